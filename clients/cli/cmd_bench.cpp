@@ -1,0 +1,130 @@
+// mirsplan bench table1: the paper's Table I (degree 3-7 x 50/100/150 steps)
+// on a scene, median over seeds.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "clients/cli/commands.h"
+#include "clients/cli/inputs.h"
+#include "core/planner.h"
+#include "core/synthetic_scene.h"
+
+namespace mirsplan::cli {
+namespace {
+
+struct Row {
+  int degree, steps;
+  std::string method;
+  double initial_cost, cost, evaluations, time_ms;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int seeds) {
+  request.degree = degree;
+  request.steps = steps;
+  std::vector<double> initial, cost, evaluations, time;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    request.optimizer.seed = static_cast<std::uint64_t>(seed);
+    const PlanResult r = plan(scene, request);
+    initial.push_back(r.initial_cost);
+    cost.push_back(r.cost);
+    evaluations.push_back(static_cast<double>(r.evaluations));
+    time.push_back(r.elapsed_ms);
+  }
+  return {degree, steps, request.optimizer.method, median(initial), median(cost),
+          median(evaluations), median(time)};
+}
+
+int table1(Arguments& args) {
+  std::optional<std::string> scene_path, request_path;
+  int seeds = 1;
+  std::optional<std::string> method;
+  bool as_json = false;
+  try {
+    scene_path = args.value("scene");
+    request_path = args.value("request");
+    seeds = static_cast<int>(args.integer("seeds", 1, 1, 1000));
+    method = args.value("method");
+    as_json = args.flag("json");
+    args.finish();
+    if (scene_path.has_value() != request_path.has_value())
+      throw UsageError("--scene and --request go together");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
+    return 2;
+  }
+  try {
+    // Default: the shipped example, which is exactly scene-gen's default output.
+    std::optional<Scene> scene;
+    PlanRequest request;
+    std::string label = "synthetic abdomen (scene-gen --seed 1)";
+    if (scene_path) {
+      scene = load_scene(*scene_path);
+      const api::json doc = load_document(*request_path, "plan request");
+      request = validated("plan request '" + *request_path + "'",
+                          [&] { return api::parse_plan_request(doc, *scene); });
+      label = *scene_path + " + " + *request_path;
+    } else {
+      const SyntheticAbdomen abdomen = make_synthetic_abdomen({});
+      scene = Scene::build(abdomen.scene);
+      request = abdomen.request;
+    }
+    if (method) {
+      if (!make_optimizer(*method)) {
+        std::fprintf(stderr, "mirsplan bench table1: unknown method '%s'\n", method->c_str());
+        return 2;
+      }
+      request.optimizer.method = *method;
+    }
+    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s\n", label.c_str(), seeds,
+                 request.optimizer.method.c_str(), request.engine.c_str());
+    if (!as_json)
+      std::printf("%4s %6s %6s %-12s %12s %12s %9s %10s\n", "num", "degree", "steps", "method",
+                  "initial_PD", "PD_after", "evals", "time_ms");
+    api::json rows = api::json::array();
+    int num = 0;
+    for (int steps : {50, 100, 150}) {
+      for (int degree = 3; degree <= 7; ++degree) {
+        const Row row = run_cell(*scene, request, degree, steps, seeds);
+        ++num;
+        if (as_json) {
+          rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
+                          {"initial_cost", row.initial_cost}, {"cost", row.cost},
+                          {"evaluations", row.evaluations}, {"time_ms", row.time_ms}});
+          std::fprintf(stderr, "  row %d/15 done\n", num);
+        } else {
+          std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.0f %10.0f\n", num, row.degree, row.steps,
+                      row.method.c_str(), row.initial_cost, row.cost, row.evaluations, row.time_ms);
+          std::fflush(stdout);
+        }
+      }
+    }
+    if (as_json) std::cout << rows.dump(1) << "\n";
+    return 0;
+  } catch (const InputError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int run_bench(Arguments& args) {
+  const auto& words = args.positional();
+  if (words.empty() || words[0] != "table1") {
+    std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
+                         "[--seeds N] [--method M] [--json]\n");
+    return 2;
+  }
+  return table1(args);
+}
+
+}  // namespace mirsplan::cli

@@ -1,0 +1,43 @@
+// mirsplan evaluate: cost and trace of a given trajectory, no optimisation.
+#include <cstdio>
+#include <exception>
+
+#include "clients/cli/commands.h"
+#include "clients/cli/files.h"
+#include "clients/cli/inputs.h"
+#include "clients/cli/summary.h"
+#include "core/planner.h"
+
+namespace mirsplan::cli {
+
+int run_evaluate(Arguments& args) {
+  std::string scene_path, request_path, out;
+  try {
+    scene_path = args.required("scene");
+    request_path = args.required("request");
+    out = args.value("out").value_or("");
+    args.finish();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mirsplan evaluate: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const Scene scene = load_scene(scene_path);
+    const api::json doc = load_document(request_path, "evaluate request");
+    const EvaluateRequest request = validated("evaluate request '" + request_path + "'",
+                                              [&] { return api::parse_evaluate_request(doc, scene); });
+    const EvaluateResult result = evaluate(scene, request);
+    emit_document(out, api::evaluate_result_to_json(result, scene));
+    std::fprintf(stderr, "G = %.3f, G/S = %.4f over %zu poses, feasible: %s\n", result.cost,
+                 result.cost_per_step, result.trace.size(), result.feasible ? "yes" : "no");
+    print_depths(stderr, result.max_penetration_by_object, scene);
+    return 0;
+  } catch (const InputError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan evaluate: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace mirsplan::cli

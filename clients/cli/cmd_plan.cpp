@@ -1,0 +1,64 @@
+// mirsplan plan: optimise a trajectory for a scene and a plan request.
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <functional>
+
+#include "clients/cli/commands.h"
+#include "clients/cli/files.h"
+#include "clients/cli/inputs.h"
+#include "clients/cli/summary.h"
+#include "core/planner.h"
+
+namespace mirsplan::cli {
+namespace {
+
+// Ctrl-C cancels the plan; the best-so-far result is still written.
+CancellationToken* g_interrupt = nullptr;
+extern "C" void on_interrupt(int) {
+  if (g_interrupt) g_interrupt->cancel();
+}
+
+}  // namespace
+
+int run_plan(Arguments& args) {
+  std::string scene_path, request_path, out;
+  bool quiet = false;
+  try {
+    scene_path = args.required("scene");
+    request_path = args.required("request");
+    out = args.value("out").value_or("");
+    quiet = args.flag("quiet");
+    args.finish();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mirsplan plan: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const Scene scene = load_scene(scene_path);
+    const api::json doc = load_document(request_path, "plan request");
+    const PlanRequest request = validated("plan request '" + request_path + "'",
+                                          [&] { return api::parse_plan_request(doc, scene); });
+    CancellationToken interrupt;
+    g_interrupt = &interrupt;
+    std::signal(SIGINT, on_interrupt);
+    ProgressPrinter progress(!quiet);
+    if (!quiet)
+      std::fprintf(stderr, "planning: %zu objects, %zu parts, degree %d, %d steps, %s, engine %s\n",
+                   scene.objects().size(), scene.part_count(), request.degree, request.steps,
+                   request.optimizer.method.c_str(), request.engine.c_str());
+    const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt});
+    std::signal(SIGINT, SIG_DFL);
+    g_interrupt = nullptr;
+    emit_document(out, api::plan_result_to_json(result, scene));
+    print_summary(stderr, result, scene);
+    return result.status == PlanStatus::cancelled ? 130 : 0;
+  } catch (const InputError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan plan: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace mirsplan::cli

@@ -1,0 +1,40 @@
+// The CLI's commands, one file each, and the small argument parser they share.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mirsplan::cli {
+
+// --name value and --flag options; positional words in order.
+class Arguments {
+ public:
+  Arguments(int argc, char** argv);
+  std::optional<std::string> value(const std::string& name);  // marks it used
+  bool flag(const std::string& name);                          // marks it used
+  std::string required(const std::string& name);
+  long integer(const std::string& name, long fallback, long min, long max);
+  const std::vector<std::string>& positional() const { return positional_; }
+  // Throws UsageError naming any option no command asked for.
+  void finish() const;
+
+ private:
+  std::map<std::string, std::optional<std::string>> options_;
+  std::map<std::string, bool> used_;
+  std::vector<std::string> positional_;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+int run_plan(Arguments& args);
+int run_evaluate(Arguments& args);
+int run_scene_gen(Arguments& args);
+int run_bench(Arguments& args);
+
+}  // namespace mirsplan::cli

@@ -1,0 +1,40 @@
+// mirsplan: the command-line planner (links core + api).
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "clients/cli/commands.h"
+
+namespace {
+
+void usage() {
+  std::fputs(
+      "usage: mirsplan <command> [options]\n"
+      "\n"
+      "commands:\n"
+      "  plan       --scene S.json --request R.json [--out result.json] [--quiet]\n"
+      "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
+      "  scene-gen  [--seed N] [--organs K] [--points P] [--scene-out S.json] [--request-out R.json]\n"
+      "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--method M] [--json]\n"
+      "\n"
+      "Exit codes: 0 success, 1 failure, 2 invalid input or usage.\n",
+      stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  mirsplan::cli::Arguments args(argc - 2, argv + 2);
+  if (command == "plan") return mirsplan::cli::run_plan(args);
+  if (command == "evaluate") return mirsplan::cli::run_evaluate(args);
+  if (command == "scene-gen") return mirsplan::cli::run_scene_gen(args);
+  if (command == "bench") return mirsplan::cli::run_bench(args);
+  std::fprintf(stderr, "mirsplan: unknown command '%s'\n", command.c_str());
+  usage();
+  return 2;
+}

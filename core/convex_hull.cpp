@@ -1,0 +1,169 @@
+#include "core/convex_hull.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace mirsplan {
+namespace {
+
+// Below this many vertices a linear scan beats walking the vertex graph.
+constexpr std::size_t kBruteForceSupportLimit = 32;
+
+// qhull reports errors on a FILE*; collect them into a string for the exception.
+class ErrorCapture {
+ public:
+  ErrorCapture() : file_(open_memstream(&buffer_, &size_)) {}
+  ~ErrorCapture() {
+    if (file_) std::fclose(file_);
+    std::free(buffer_);
+  }
+  FILE* file() const { return file_; }
+  std::string first_line() {
+    if (!file_) return {};
+    std::fflush(file_);
+    std::string text(buffer_ ? buffer_ : "", size_);
+    const auto start = text.find("QH");
+    if (start != std::string::npos) text = text.substr(start);
+    const auto end = text.find('\n');
+    return end == std::string::npos ? text : text.substr(0, end);
+  }
+
+ private:
+  char* buffer_ = nullptr;
+  std::size_t size_ = 0;
+  FILE* file_;
+};
+
+void check_input(const std::vector<Vec3>& points) {
+  if (points.size() < 4)
+    throw HullError(std::to_string(points.size()) + " points, a part needs at least 4");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw HullError("point " + std::to_string(i) + " is not finite");
+  // qhull's own precision handling accepts nearly flat input; reject the
+  // truly degenerate cases ourselves with a message a user understands.
+  const Vec3& p0 = points[0];
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if ((points[i] - p0).squaredNorm() > (points[far] - p0).squaredNorm()) far = i;
+  const Vec3 line = points[far] - p0;
+  if (line.squaredNorm() == 0.0) throw HullError("all points coincide");
+  std::size_t off_line = 0;
+  double best_area = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double area = line.cross(points[i] - p0).squaredNorm();
+    if (area > best_area) best_area = area, off_line = i;
+  }
+  const double scale = line.norm();
+  if (std::sqrt(best_area) <= 1e-12 * scale * scale) throw HullError("all points are collinear");
+  const Vec3 normal = line.cross(points[off_line] - p0).normalized();
+  double thickness = 0.0;
+  for (const Vec3& p : points) thickness = std::max(thickness, std::abs(normal.dot(p - p0)));
+  if (thickness <= 1e-9 * scale) throw HullError("all points are coplanar");
+}
+
+}  // namespace
+
+ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
+  check_input(points);
+  std::vector<coordT> coords(points.size() * 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) coords[3 * i + k] = points[i][k];
+
+  ErrorCapture errors;
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, errors.file());
+  char flags[] = "qhull Qt";  // triangulated output: every facet has 3 vertices
+  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(),
+                                     False, flags, nullptr, errors.file());
+  ConvexHull hull;
+  if (exit_code == 0) {
+    std::vector<int> hull_index(points.size(), -1);
+    vertexT* vertex;
+    FORALLvertices {
+      const int id = qh_pointid(qh, vertex->point);
+      hull_index[id] = static_cast<int>(hull.vertices_.size());
+      hull.vertices_.push_back(points[id]);
+    }
+    facetT* facet;
+    FORALLfacets {
+      HullFacet f;
+      f.normal = Vec3(facet->normal[0], facet->normal[1], facet->normal[2]);
+      f.offset = -facet->offset;
+      int k = 0;
+      vertexT** vertexp;
+      FOREACHvertex_(facet->vertices) {
+        if (k < 3) f.vertices[k] = hull_index[qh_pointid(qh, vertex->point)];
+        ++k;
+      }
+      if (k != 3) continue;  // cannot happen with Qt; be safe
+      const Vec3& a = hull.vertices_[f.vertices[0]];
+      const Vec3& b = hull.vertices_[f.vertices[1]];
+      const Vec3& c = hull.vertices_[f.vertices[2]];
+      if ((b - a).cross(c - a).dot(f.normal) < 0) std::swap(f.vertices[1], f.vertices[2]);
+      hull.facets_.push_back(f);
+    }
+  }
+  const std::string message = errors.first_line();
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong, totlong;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  if (exit_code != 0)
+    throw HullError("convex hull failed (points degenerate?): " + message);
+
+  // Vertex adjacency from the triangle edges, and the volume by the divergence theorem.
+  std::vector<std::vector<int>> adjacent(hull.vertices_.size());
+  const Vec3 origin = hull.vertices_[0];
+  for (const HullFacet& f : hull.facets_) {
+    for (int e = 0; e < 3; ++e) {
+      adjacent[f.vertices[e]].push_back(f.vertices[(e + 1) % 3]);
+      adjacent[f.vertices[(e + 1) % 3]].push_back(f.vertices[e]);
+    }
+    const Vec3 a = hull.vertices_[f.vertices[0]] - origin;
+    const Vec3 b = hull.vertices_[f.vertices[1]] - origin;
+    const Vec3 c = hull.vertices_[f.vertices[2]] - origin;
+    hull.volume_ += a.dot(b.cross(c)) / 6.0;
+  }
+  hull.neighbour_offsets_.push_back(0);
+  for (auto& list : adjacent) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    hull.neighbours_.insert(hull.neighbours_.end(), list.begin(), list.end());
+    hull.neighbour_offsets_.push_back(static_cast<int>(hull.neighbours_.size()));
+  }
+  if (!(hull.volume_ > 0.0)) throw HullError("the points enclose no volume");
+  return hull;
+}
+
+int ConvexHull::support_index(const Vec3& d, int hint) const {
+  if (vertices_.size() <= kBruteForceSupportLimit) {
+    int best = 0;
+    double best_value = d.dot(vertices_[0]);
+    for (std::size_t i = 1; i < vertices_.size(); ++i) {
+      const double value = d.dot(vertices_[i]);
+      if (value > best_value) best_value = value, best = static_cast<int>(i);
+    }
+    return best;
+  }
+  int current = (hint >= 0 && hint < static_cast<int>(vertices_.size())) ? hint : 0;
+  double current_value = d.dot(vertices_[current]);
+  for (;;) {
+    int next = current;
+    for (int k = neighbour_offsets_[current]; k < neighbour_offsets_[current + 1]; ++k) {
+      const int n = neighbours_[k];
+      const double value = d.dot(vertices_[n]);
+      if (value > current_value) current_value = value, next = n;
+    }
+    if (next == current) return current;
+    current = next;
+  }
+}
+
+}  // namespace mirsplan

@@ -1,0 +1,52 @@
+// Convex hull of a part's surface points, built once when the scene is loaded
+// (qhull). Keeps what the penetration queries need: the hull's vertices, its
+// vertex adjacency (for hill-climbing support mappings) and its facet planes.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace mirsplan {
+
+struct HullFacet {
+  Vec3 normal;    // outward unit normal
+  double offset;  // normal . x = offset on the facet's plane
+  int vertices[3];
+};
+
+class ConvexHull {
+ public:
+  // Throws HullError when the points are fewer than 4, not finite, or span
+  // less than three dimensions (all collinear or coplanar).
+  static ConvexHull build(const std::vector<Vec3>& points);
+
+  const std::vector<Vec3>& vertices() const { return vertices_; }
+  const std::vector<HullFacet>& facets() const { return facets_; }
+  // Neighbours of vertex i are neighbours()[offsets()[i] .. offsets()[i+1]).
+  const std::vector<int>& neighbour_offsets() const { return neighbour_offsets_; }
+  const std::vector<int>& neighbours() const { return neighbours_; }
+  double volume() const { return volume_; }
+
+  // Index of a vertex maximising d.x. Brute force for small hulls; for large
+  // ones, greedy ascent over the vertex graph from `hint` (exact: on a convex
+  // polytope a vertex no neighbour improves on is a global maximum).
+  int support_index(const Vec3& d, int hint = 0) const;
+  const Vec3& support(const Vec3& d) const { return vertices_[support_index(d)]; }
+
+ private:
+  std::vector<Vec3> vertices_;
+  std::vector<HullFacet> facets_;
+  std::vector<int> neighbour_offsets_;
+  std::vector<int> neighbours_;
+  double volume_ = 0.0;
+};
+
+class HullError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace mirsplan

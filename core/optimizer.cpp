@@ -1,0 +1,68 @@
+#include "core/optimizer.h"
+
+#include <limits>
+
+#include "core/nelder_mead.h"
+
+namespace mirsplan {
+
+std::unique_ptr<Optimizer> make_optimizer(const std::string& name) {
+  if (name == "nelder-mead") return std::make_unique<NelderMead>();
+  return nullptr;
+}
+
+const std::vector<std::string>& optimizer_names() {
+  static const std::vector<std::string> names = {"nelder-mead"};
+  return names;
+}
+
+EvaluationTracker::EvaluationTracker(const OptimizationProblem& problem,
+                                     const OptimizerOptions& options,
+                                     const OptimizerControl& control)
+    : problem_(problem),
+      options_(options),
+      control_(control),
+      start_(std::chrono::steady_clock::now()),
+      best_cost_(std::numeric_limits<double>::infinity()),
+      initial_cost_(std::numeric_limits<double>::quiet_NaN()),
+      best_x_(problem.x0) {}
+
+bool EvaluationTracker::should_stop() const {
+  return cancelled_ || timed_out_ || evaluations_ >= options_.max_evaluations;
+}
+
+double EvaluationTracker::operator()(const double* x) {
+  // The budgets are checked before every evaluation, so a cancel or a time
+  // limit takes effect within one cost evaluation.
+  if (control_.cancel && control_.cancel->cancelled()) cancelled_ = true;
+  const double elapsed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  // The first evaluation (x0) always runs, so there is a best-so-far to return.
+  if (evaluations_ > 0 && options_.time_limit_ms && elapsed_ms >= *options_.time_limit_ms)
+    timed_out_ = true;
+  if (evaluations_ > 0 && should_stop()) return std::numeric_limits<double>::infinity();
+  const double f = problem_.objective(x);
+  if (++evaluations_ == 1) initial_cost_ = f;
+  if (f < best_cost_) {
+    best_cost_ = f;
+    best_x_.assign(x, x + problem_.dimension);
+    convergence_.push_back({evaluations_, f});
+  }
+  if (control_.progress) control_.progress({evaluations_, best_cost_, restarts_, elapsed_ms});
+  return f;
+}
+
+OptimizerResult EvaluationTracker::result() const {
+  OptimizerResult r;
+  r.x = best_x_;
+  r.cost = best_cost_;
+  r.initial_cost = initial_cost_;
+  r.evaluations = evaluations_;
+  r.restarts = restarts_;
+  r.cancelled = cancelled_;
+  r.timed_out = timed_out_;
+  r.convergence = convergence_;
+  return r;
+}
+
+}  // namespace mirsplan

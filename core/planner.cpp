@@ -1,0 +1,158 @@
+#include "core/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/bezier.h"
+#include "core/random.h"
+
+namespace mirsplan {
+namespace {
+
+double elapsed_ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShape shape) {
+  auto engine = make_engine(name);
+  if (!engine) throw std::invalid_argument("unknown engine '" + name + "'");
+  if (!engine->supports(shape))
+    throw std::invalid_argument("engine '" + name + "' does not support the " +
+                                probe_shape_name(shape) + " probe");
+  return engine;
+}
+
+// The interior control points P_1..P_{d-1} are the 3(d-1) variables (item 5).
+std::vector<Vec3> control_points_from(const PlanRequest& r, const double* x) {
+  std::vector<Vec3> points(r.degree + 1);
+  points.front() = r.start;
+  points.back() = r.goal;
+  for (int i = 1; i < r.degree; ++i) points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
+  return points;
+}
+
+std::vector<double> initial_point(const PlanRequest& r) {
+  std::vector<double> x(3 * (r.degree - 1));
+  Random random(r.optimizer.seed);
+  for (int i = 1; i < r.degree; ++i) {
+    // The straight line, as a degree-d curve: P_i = start + i/d (goal - start).
+    const Vec3 straight = r.start + (static_cast<double>(i) / r.degree) * (r.goal - r.start);
+    for (int k = 0; k < 3; ++k) {
+      double& value = x[3 * (i - 1) + k];
+      value = r.optimizer.initial == InitialTrajectory::straight
+                  ? straight[k]
+                  : random.uniform(r.bounding_box.min[k], r.bounding_box.max[k]);
+      value = std::clamp(value, r.bounding_box.min[k], r.bounding_box.max[k]);
+    }
+  }
+  return x;
+}
+
+std::vector<ConvergencePoint> thinned(const std::vector<ConvergencePoint>& history) {
+  if (history.size() <= kMaxConvergencePoints) return history;
+  std::vector<ConvergencePoint> out;
+  const double stride = static_cast<double>(history.size() - 1) / (kMaxConvergencePoints - 1);
+  for (std::size_t k = 0; k < kMaxConvergencePoints; ++k)
+    out.push_back(history[static_cast<std::size_t>(k * stride + 0.5)]);
+  out.back() = history.back();
+  return out;
+}
+
+// Trace, per-object maxima and feasibility of a list of tips.
+void fill_trace(const CostFunction& cost, const std::vector<Vec3>& tips, const std::vector<double>* u,
+                std::vector<TraceSample>* trace, std::vector<double>* max_by_object, double* total) {
+  const std::size_t objects = cost.scene().objects().size();
+  max_by_object->assign(objects, 0.0);
+  trace->clear();
+  *total = 0.0;
+  for (std::size_t i = 0; i < tips.size(); ++i) {
+    TraceSample s = cost.trace_sample(tips[i]);
+    if (u) s.u = (*u)[i];
+    for (std::size_t o = 0; o < objects; ++o)
+      (*max_by_object)[o] = std::max((*max_by_object)[o], s.pd_by_object[o]);
+    *total += s.pd;
+    trace->push_back(std::move(s));
+  }
+}
+
+}  // namespace
+
+bool is_feasible(const Scene& scene, const std::vector<double>& max_penetration_by_object) {
+  const auto& objects = scene.objects();
+  for (std::size_t o = 0; o < objects.size(); ++o)
+    if (objects[o].max_penetration && max_penetration_by_object[o] > *objects[o].max_penetration)
+      return false;
+  return true;
+}
+
+PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallbacks& callbacks) {
+  const auto start_time = std::chrono::steady_clock::now();
+  const auto engine = engine_for(request.engine, request.probe.shape);
+  const auto optimizer = make_optimizer(request.optimizer.method);
+  if (!optimizer) throw std::invalid_argument("unknown optimizer method '" + request.optimizer.method + "'");
+  if (request.degree < kMinDegree || request.degree > kMaxDegree || request.steps < 2)
+    throw std::invalid_argument("degree or steps out of range");
+
+  const CostFunction cost(scene, request.probe, request.entry_point, *engine);
+  const BezierSampler sampler(request.degree, request.steps);
+  std::vector<Vec3> control_points = control_points_from(request, initial_point(request).data());
+  std::vector<Vec3> tips;
+
+  OptimizationProblem problem;
+  problem.dimension = 3 * (request.degree - 1);
+  for (int i = 1; i < request.degree; ++i)
+    for (int k = 0; k < 3; ++k) {
+      problem.lower.push_back(request.bounding_box.min[k]);
+      problem.upper.push_back(request.bounding_box.max[k]);
+    }
+  problem.x0 = initial_point(request);
+  problem.objective = [&](const double* x) {  // G (paper eq. 8), reusing its buffers
+    for (int i = 1; i < request.degree; ++i)
+      control_points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
+    sampler.sample(control_points, &tips);
+    return cost.trajectory_cost(tips);
+  };
+  OptimizerControl control{callbacks.progress, callbacks.cancel};
+  const OptimizerResult best = optimizer->minimize(problem, request.optimizer, control);
+
+  PlanResult result;
+  result.status = best.cancelled ? PlanStatus::cancelled : PlanStatus::succeeded;
+  result.timed_out = best.timed_out;
+  result.control_points = control_points_from(request, best.x.data());
+  result.initial_cost = best.initial_cost;
+  result.evaluations = best.evaluations;
+  result.restarts = best.restarts;
+  sampler.sample(result.control_points, &tips);
+  std::vector<double> u(request.steps);
+  for (int i = 0; i < request.steps; ++i) u[i] = sampler.u(i);
+  fill_trace(cost, tips, &u, &result.trace, &result.max_penetration_by_object, &result.cost);
+  result.cost = best.cost;  // identical to the trace's sum; the optimiser's value is the record
+  result.cost_per_step = result.cost / request.steps;
+  result.feasible = is_feasible(scene, result.max_penetration_by_object);
+  result.convergence = thinned(best.convergence);
+  result.elapsed_ms = elapsed_ms_since(start_time);
+  return result;
+}
+
+EvaluateResult evaluate(const Scene& scene, const EvaluateRequest& request) {
+  const auto engine = engine_for(request.engine, request.probe.shape);
+  const CostFunction cost(scene, request.probe, request.entry_point, *engine);
+  EvaluateResult result;
+  std::vector<Vec3> tips = request.tips;
+  std::vector<double> u;
+  if (!request.use_tips) {
+    if (request.control_points.size() < 2 || request.steps < 2)
+      throw std::invalid_argument("control_points needs at least 2 points and steps at least 2");
+    const BezierSampler sampler(static_cast<int>(request.control_points.size()) - 1, request.steps);
+    sampler.sample(request.control_points, &tips);
+    for (int i = 0; i < request.steps; ++i) u.push_back(sampler.u(i));
+  }
+  fill_trace(cost, tips, request.use_tips ? nullptr : &u, &result.trace,
+             &result.max_penetration_by_object, &result.cost);
+  result.cost_per_step = tips.empty() ? 0.0 : result.cost / tips.size();
+  result.feasible = is_feasible(scene, result.max_penetration_by_object);
+  return result;
+}
+
+}  // namespace mirsplan

@@ -1,0 +1,83 @@
+// The planner: scene + plan request -> result (ARCHITECTURE.md, items 5-9),
+// and the evaluation of a given trajectory without optimisation.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cancellation.h"
+#include "core/cost.h"
+#include "core/geometry.h"
+#include "core/optimizer.h"
+#include "core/probe.h"
+#include "core/scene.h"
+
+namespace mirsplan {
+
+struct PlanRequest {
+  Vec3 entry_point = Vec3::Zero();
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();
+  int degree = 5;
+  int steps = 100;
+  Box bounding_box;  // the api fills the default (scene bounds + margin)
+  ProbeSpec probe;
+  OptimizerOptions optimizer;
+  std::string engine = "exact";
+};
+
+enum class PlanStatus { succeeded, cancelled };
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::succeeded;
+  bool timed_out = false;
+  std::vector<Vec3> control_points;  // all degree+1
+  double initial_cost = 0.0;         // G(x0)
+  double cost = 0.0;                 // G of the result
+  double cost_per_step = 0.0;        // G/S
+  long evaluations = 0;
+  int restarts = 0;
+  double elapsed_ms = 0.0;
+  bool feasible = true;
+  std::vector<double> max_penetration_by_object;  // unweighted mm, per scene object
+  std::vector<TraceSample> trace;
+  std::vector<ConvergencePoint> convergence;      // thinned to kMaxConvergencePoints
+};
+
+constexpr std::size_t kMaxConvergencePoints = 256;
+constexpr double kDefaultBoxMargin = 10.0;  // mm around the scene when no box is given
+
+struct EvaluateRequest {
+  Vec3 entry_point = Vec3::Zero();
+  ProbeSpec probe;
+  std::string engine = "exact";
+  std::vector<Vec3> control_points;  // all degree+1, sampled at `steps`
+  int steps = 100;
+  std::vector<Vec3> tips;            // or explicit tip positions
+  bool use_tips = false;
+};
+
+struct EvaluateResult {
+  double cost = 0.0;
+  double cost_per_step = 0.0;
+  bool feasible = true;
+  std::vector<double> max_penetration_by_object;
+  std::vector<TraceSample> trace;
+};
+
+struct PlanCallbacks {
+  std::function<void(const Progress&)> progress;
+  const CancellationToken* cancel = nullptr;
+};
+
+// Throws std::invalid_argument for an unknown engine or method, or an engine
+// that does not support the probe shape (the api validates these first).
+PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallbacks& callbacks = {});
+EvaluateResult evaluate(const Scene& scene, const EvaluateRequest& request);
+
+// Feasibility (item 9): no object's largest PD exceeds its max_penetration.
+bool is_feasible(const Scene& scene, const std::vector<double>& max_penetration_by_object);
+
+}  // namespace mirsplan

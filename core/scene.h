@@ -1,0 +1,80 @@
+// The scene (ARCHITECTURE.md, model item 1): objects (organs) with a stiffness
+// factor, an optional damage threshold and one or more convex parts. SceneSpec
+// is the input as the user gives it; Scene is the built form, hulls included.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/convex_hull.h"
+#include "core/geometry.h"
+
+namespace mirsplan {
+
+struct PartSpec {
+  std::vector<Vec3> points;  // surface points ("surflets"); the part is their hull
+};
+
+struct ObjectSpec {
+  std::string name;
+  double stiffness = 1.0;                 // e_o > 0 (paper eq. 3)
+  std::optional<double> max_penetration;  // mm; 0 = must be avoided entirely
+  std::vector<PartSpec> parts;
+};
+
+struct SceneSpec {
+  std::string name;
+  std::vector<ObjectSpec> objects;
+};
+
+struct Part {
+  ConvexHull hull;
+  Box bounds;          // axis-aligned bounds of the hull
+  Vec3 center;         // centre of the bounds
+  double radius = 0;   // bounding sphere about `center`
+  std::size_t point_count = 0;
+};
+
+struct Object {
+  std::string name;
+  double stiffness = 1.0;
+  std::optional<double> max_penetration;
+  std::vector<Part> parts;
+  Box bounds;
+};
+
+// Raised for degenerate input; names the object and part it comes from.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(int object_index, int part_index, const std::string& message);
+  int object_index() const { return object_index_; }
+  int part_index() const { return part_index_; }  // -1 when the error is about the object
+  const std::string& detail() const { return detail_; }
+
+ private:
+  int object_index_;
+  int part_index_;
+  std::string detail_;
+};
+
+class Scene {
+ public:
+  // Builds every part's hull once. Throws SceneError (first error found) for
+  // degenerate input: fewer than 4 points, non-finite coordinates, points that
+  // are collinear or coplanar, stiffness <= 0, max_penetration < 0, no parts.
+  static Scene build(const SceneSpec& spec);
+
+  const std::string& name() const { return name_; }
+  const std::vector<Object>& objects() const { return objects_; }
+  const Box& bounds() const { return bounds_; }
+  std::size_t part_count() const;
+
+ private:
+  std::string name_;
+  std::vector<Object> objects_;
+  Box bounds_ = Box::empty();
+};
+
+}  // namespace mirsplan
