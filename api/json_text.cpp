@@ -3,6 +3,7 @@
 #include <string>
 
 #include "api/documents.h"
+#include "api/duplicate_keys.h"
 #include "api/json_failure_pointer.h"
 
 namespace mirsplan::api {
@@ -72,7 +73,10 @@ json parse_json_text(const std::string& text) {
                                     std::to_string(kMaxDepth) + " levels"}});
   }
   try {
-    return json::parse(text);
+    std::vector<FieldError> duplicates;
+    json doc = parse_rejecting_duplicate_keys(text, &duplicates);
+    if (!duplicates.empty()) throw ValidationError(std::move(duplicates));
+    return doc;
   } catch (const json::parse_error& e) {
     throw ValidationError(
         {{"", "invalid JSON at byte " + std::to_string(e.byte) + ": " + readable_parse_message(e.what())}});

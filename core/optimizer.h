@@ -20,7 +20,7 @@ struct OptimizerOptions {
   std::string method = "nelder-mead";
   InitialTrajectory initial = InitialTrajectory::random;
   std::uint64_t seed = 1;
-  long max_evaluations = 3000;
+  long max_evaluations = 5000;
   int restarts = 5;                    // simplex rebuilds after convergence, at most
   double tolerance = 1e-2;             // simplex size (mm) that counts as converged
   std::optional<double> time_limit_ms;

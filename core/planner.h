@@ -25,7 +25,7 @@ struct PlanRequest {
   Box bounding_box;  // the api fills the default (scene bounds + margin)
   ProbeSpec probe;
   OptimizerOptions optimizer;
-  std::string engine = "exact";
+  std::string engine = kDefaultEngine;
 };
 
 enum class PlanStatus { succeeded, cancelled };
@@ -52,7 +52,7 @@ constexpr double kDefaultBoxMargin = 10.0;  // mm around the scene when no box i
 struct EvaluateRequest {
   Vec3 entry_point = Vec3::Zero();
   ProbeSpec probe;
-  std::string engine = "exact";
+  std::string engine = kDefaultEngine;
   std::vector<Vec3> control_points;  // all degree+1, sampled at `steps`
   int steps = 100;
   std::vector<Vec3> tips;            // or explicit tip positions

@@ -452,6 +452,9 @@ SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) 
   request.bounding_box = bounds.grown(kDefaultBoxMargin);
   request.bounding_box.extend(request.start);
   request.bounding_box.extend(request.goal);
+  // Whole hundredths, like the points, so the written request reads cleanly.
+  request.bounding_box.min = round_cents(request.bounding_box.min);
+  request.bounding_box.max = round_cents(request.bounding_box.max);
   return result;
 }
 

@@ -85,8 +85,8 @@ int table1(Arguments& args) {
     std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s\n", label.c_str(), seeds,
                  request.optimizer.method.c_str(), request.engine.c_str());
     if (!as_json)
-      std::printf("%4s %6s %6s %-12s %12s %12s %9s %10s\n", "num", "degree", "steps", "method",
-                  "initial_PD", "PD_after", "evals", "time_ms");
+      std::printf("%4s %6s %6s %-12s %12s %12s %9s %9s %9s %10s\n", "num", "degree", "steps",
+                  "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
     api::json rows = api::json::array();
     int num = 0;
     for (int steps : {50, 100, 150}) {
@@ -96,11 +96,14 @@ int table1(Arguments& args) {
         if (as_json) {
           rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
                           {"initial_cost", row.initial_cost}, {"cost", row.cost},
+                          {"initial_cost_per_step", row.initial_cost / row.steps},
+                          {"cost_per_step", row.cost / row.steps},
                           {"evaluations", row.evaluations}, {"time_ms", row.time_ms}});
           std::fprintf(stderr, "  row %d/15 done\n", num);
         } else {
-          std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.0f %10.0f\n", num, row.degree, row.steps,
-                      row.method.c_str(), row.initial_cost, row.cost, row.evaluations, row.time_ms);
+          std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num, row.degree,
+                      row.steps, row.method.c_str(), row.initial_cost, row.cost,
+                      row.initial_cost / row.steps, row.cost / row.steps, row.evaluations, row.time_ms);
           std::fflush(stdout);
         }
       }

@@ -89,3 +89,28 @@ TEST(ParseJsonText, NonFiniteValuesBuiltInMemoryAreRejectedByTheValidators) {
 
 }  // namespace
 }  // namespace mirsplan::api
+
+namespace mirsplan::api {
+namespace {
+
+TEST(ParseJsonText, DuplicateKeysAreErrorsAtTheSecondOccurrence) {
+  try {
+    parse_json_text(R"({"degree": 3, "steps": 50, "degree": 20,
+                        "objects": [{"name": "a"}, {"name": "b", "name": "c"}]})");
+    FAIL() << "duplicates accepted";
+  } catch (const ValidationError& e) {
+    ASSERT_EQ(e.errors().size(), 2u);
+    EXPECT_EQ(e.errors()[0].pointer, "/degree");
+    EXPECT_EQ(e.errors()[0].message, "duplicate key: \"degree\" is given twice");
+    EXPECT_EQ(e.errors()[1].pointer, "/objects/1/name");
+  }
+}
+
+TEST(ParseJsonText, SameKeyInDifferentObjectsIsFine) {
+  const json doc = parse_json_text(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [[1, {"x": 3}], {"x": 4}]})");
+  EXPECT_EQ(doc["c"][0][1]["x"], 3);
+  EXPECT_EQ(doc["c"][1]["x"], 4);
+}
+
+}  // namespace
+}  // namespace mirsplan::api

@@ -1,0 +1,184 @@
+// The `mirsplan` binary end to end: exit codes, outputs, no partial files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "api/documents.h"
+#include "tests/support/test_paths.h"
+
+namespace mirsplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mirsplan-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+  }
+
+  Run run(const std::string& arguments) const {
+    const std::string command = "cd '" + dir_.string() + "' && '" + test::cli_path() + "' " +
+                                arguments + " > stdout.txt 2> stderr.txt < /dev/null";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_file(path("stdout.txt")),
+            test::read_file(path("stderr.txt"))};
+  }
+
+  // A small synthetic scene (4 organs, 300 points each) and its request.
+  void small_scene() const {
+    const Run r = run("scene-gen --seed 3 --organs 4 --points 300 --scene-out s.json --request-out r.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, PlanWritesTheResultDocumentAndASummary) {
+  small_scene();
+  api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  request["steps"] = 20;
+  request["optimizer"]["max_evaluations"] = 150;
+  write("r20.json", request.dump());
+  const Run r = run("plan --scene s.json --request r20.json --out result.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");  // the document went to the file
+  EXPECT_NE(r.err.find("plan succeeded: G = "), std::string::npos) << r.err;
+  const api::json result = api::parse_json_text(test::read_file(path("result.json")));
+  EXPECT_EQ(result["status"], "succeeded");
+  EXPECT_EQ(result["evaluations"], 150);
+  EXPECT_EQ(result["control_points"].size(), 6u);
+  EXPECT_EQ(result["trace"].size(), 20u);
+  EXPECT_LE(result["cost"].get<double>(), result["initial_cost"].get<double>());
+  for (const char* field : {"initial_cost", "cost_per_step", "restarts", "elapsed_ms", "feasible",
+                            "max_penetration_by_object", "convergence"})
+    EXPECT_TRUE(result.contains(field)) << field;
+}
+
+TEST_F(Cli, PlanToStdoutWhenNoOutIsGiven) {
+  small_scene();
+  api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  request["steps"] = 10;
+  request["optimizer"]["max_evaluations"] = 20;
+  write("r10.json", request.dump());
+  const Run r = run("plan --scene s.json --request r10.json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(api::parse_json_text(r.out)["trace"].size(), 10u);
+}
+
+TEST_F(Cli, InvalidRequestPrintsEveryErrorExitsTwoAndWritesNothing) {
+  small_scene();
+  api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  request["degre"] = 4;
+  request["steps"] = 1;
+  request["probe"]["radius"] = -1;
+  write("bad.json", request.dump());
+  const Run r = run("plan --scene s.json --request bad.json --out result.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/degre: unknown field"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/steps:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/probe/radius:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("result.json")));
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(Cli, InvalidSceneNamesTheObjectAndPart) {
+  write("s.json", R"({"objects": [{"name": "liver", "stiffness": 2,
+      "parts": [{"points": [[0,0,0],[1,0,0],[0,1,0]]}]}]})");
+  write("r.json", R"({"entry_point": [0,0,50], "start": [0,0,5], "goal": [0.5,0.5,0]})");
+  const Run r = run("plan --scene s.json --request r.json --out result.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/objects/0/parts/0/points: 3 points, a part needs at least 4"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("result.json")));
+}
+
+TEST_F(Cli, MalformedJsonAndMissingFilesExitTwo) {
+  write("s.json", R"({"objects": [)");
+  Run r = run("plan --scene s.json --request r.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
+  r = run("plan --scene nowhere.json --request r.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("plan --scene s.json").exit_code, 2);
+  EXPECT_EQ(run("plan --scene s.json --request r.json --frobnicate 1").exit_code, 2);
+  EXPECT_EQ(run("launch").exit_code, 2);
+  EXPECT_EQ(run("bench table2").exit_code, 2);
+  EXPECT_EQ(run("scene-gen --organs 1").exit_code, 2);
+}
+
+TEST_F(Cli, EvaluatePrintsCostAndTrace) {
+  small_scene();
+  const api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  api::json evaluate = {{"entry_point", request["entry_point"]},
+                        {"control_points", {request["start"], request["goal"]}},
+                        {"steps", 7}};
+  write("e.json", evaluate.dump());
+  const Run r = run("evaluate --scene s.json --request e.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json answer = api::parse_json_text(r.out);
+  EXPECT_EQ(answer["trace"].size(), 7u);
+  double sum = 0;
+  for (const auto& s : answer["trace"]) sum += s["pd"].get<double>();
+  EXPECT_NEAR(answer["cost"].get<double>(), sum, 1e-9);
+}
+
+TEST_F(Cli, SceneGenIsDeterministicAndTheShippedExampleIsItsDefault) {
+  ASSERT_EQ(run("scene-gen --scene-out a.json --request-out ar.json").exit_code, 0);
+  ASSERT_EQ(run("scene-gen --seed 1 --scene-out b.json --request-out br.json").exit_code, 0);
+  EXPECT_EQ(test::read_file(path("a.json")), test::read_file(path("b.json")));
+  EXPECT_EQ(test::read_file(path("ar.json")), test::read_file(path("br.json")));
+  const std::string examples = test::source_dir() + "/clients/examples/";
+  EXPECT_EQ(test::read_file(path("a.json")), test::read_file(examples + "synthetic-abdomen.scene.json"));
+  EXPECT_EQ(test::read_file(path("ar.json")), test::read_file(examples + "synthetic-abdomen.request.json"));
+  ASSERT_EQ(run("scene-gen --seed 2 --scene-out c.json --request-out cr.json").exit_code, 0);
+  EXPECT_NE(test::read_file(path("a.json")), test::read_file(path("c.json")));
+}
+
+TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
+  small_scene();
+  api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  request["optimizer"]["max_evaluations"] = 30;
+  write("r30.json", request.dump());
+  const Run r = run("bench table1 --scene s.json --request r30.json --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json rows = api::parse_json_text(r.out);
+  ASSERT_EQ(rows.size(), 15u);
+  int i = 0;
+  for (int steps : {50, 100, 150})
+    for (int degree = 3; degree <= 7; ++degree, ++i) {
+      EXPECT_EQ(rows[i]["degree"], degree);
+      EXPECT_EQ(rows[i]["steps"], steps);
+      EXPECT_EQ(rows[i]["method"], "nelder-mead");
+      EXPECT_EQ(rows[i]["evaluations"].get<double>(), 30.0);
+      EXPECT_LE(rows[i]["cost"].get<double>(), rows[i]["initial_cost"].get<double>());
+      EXPECT_GE(rows[i]["time_ms"].get<double>(), 0.0);
+    }
+}
+
+}  // namespace
+}  // namespace mirsplan
