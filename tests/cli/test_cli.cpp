@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CommandRun {
   int exit_code;
   std::string out, err;
 };
@@ -37,7 +37,7 @@ class Cli : public ::testing::Test {
     std::ofstream(path(name)) << text;
   }
 
-  Run run(const std::string& arguments) const {
+  CommandRun run(const std::string& arguments) const {
     const std::string command = "cd '" + dir_.string() + "' && '" + test::cli_path() + "' " +
                                 arguments + " > stdout.txt 2> stderr.txt < /dev/null";
     const int status = std::system(command.c_str());
@@ -47,7 +47,7 @@ class Cli : public ::testing::Test {
 
   // A small synthetic scene (4 organs, 300 points each) and its request.
   void small_scene() const {
-    const Run r = run("scene-gen --seed 3 --organs 4 --points 300 --scene-out s.json --request-out r.json");
+    const CommandRun r = run("scene-gen --seed 3 --organs 4 --points 300 --scene-out s.json --request-out r.json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
 
@@ -60,7 +60,7 @@ TEST_F(Cli, PlanWritesTheResultDocumentAndASummary) {
   request["steps"] = 20;
   request["optimizer"]["max_evaluations"] = 150;
   write("r20.json", request.dump());
-  const Run r = run("plan --scene s.json --request r20.json --out result.json");
+  const CommandRun r = run("plan --scene s.json --request r20.json --out result.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");  // the document went to the file
   EXPECT_NE(r.err.find("plan succeeded: G = "), std::string::npos) << r.err;
@@ -81,7 +81,7 @@ TEST_F(Cli, PlanToStdoutWhenNoOutIsGiven) {
   request["steps"] = 10;
   request["optimizer"]["max_evaluations"] = 20;
   write("r10.json", request.dump());
-  const Run r = run("plan --scene s.json --request r10.json --quiet");
+  const CommandRun r = run("plan --scene s.json --request r10.json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(api::parse_json_text(r.out)["trace"].size(), 10u);
 }
@@ -93,7 +93,7 @@ TEST_F(Cli, InvalidRequestPrintsEveryErrorExitsTwoAndWritesNothing) {
   request["steps"] = 1;
   request["probe"]["radius"] = -1;
   write("bad.json", request.dump());
-  const Run r = run("plan --scene s.json --request bad.json --out result.json");
+  const CommandRun r = run("plan --scene s.json --request bad.json --out result.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/degre: unknown field"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("/steps:"), std::string::npos) << r.err;
@@ -106,7 +106,7 @@ TEST_F(Cli, InvalidSceneNamesTheObjectAndPart) {
   write("s.json", R"({"objects": [{"name": "liver", "stiffness": 2,
       "parts": [{"points": [[0,0,0],[1,0,0],[0,1,0]]}]}]})");
   write("r.json", R"({"entry_point": [0,0,50], "start": [0,0,5], "goal": [0.5,0.5,0]})");
-  const Run r = run("plan --scene s.json --request r.json --out result.json");
+  const CommandRun r = run("plan --scene s.json --request r.json --out result.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/objects/0/parts/0/points: 3 points, a part needs at least 4"), std::string::npos)
       << r.err;
@@ -115,7 +115,7 @@ TEST_F(Cli, InvalidSceneNamesTheObjectAndPart) {
 
 TEST_F(Cli, MalformedJsonAndMissingFilesExitTwo) {
   write("s.json", R"({"objects": [)");
-  Run r = run("plan --scene s.json --request r.json");
+  CommandRun r = run("plan --scene s.json --request r.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
   r = run("plan --scene nowhere.json --request r.json");
@@ -138,7 +138,7 @@ TEST_F(Cli, EvaluatePrintsCostAndTrace) {
                         {"control_points", {request["start"], request["goal"]}},
                         {"steps", 7}};
   write("e.json", evaluate.dump());
-  const Run r = run("evaluate --scene s.json --request e.json");
+  const CommandRun r = run("evaluate --scene s.json --request e.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const api::json answer = api::parse_json_text(r.out);
   EXPECT_EQ(answer["trace"].size(), 7u);
@@ -164,7 +164,7 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
   api::json request = api::parse_json_text(test::read_file(path("r.json")));
   request["optimizer"]["max_evaluations"] = 30;
   write("r30.json", request.dump());
-  const Run r = run("bench table1 --scene s.json --request r30.json --json");
+  const CommandRun r = run("bench table1 --scene s.json --request r30.json --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const api::json rows = api::parse_json_text(r.out);
   ASSERT_EQ(rows.size(), 15u);

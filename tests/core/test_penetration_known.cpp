@@ -250,6 +250,47 @@ TEST(PenetrationKnown, CapsuleInTheBox) {
   check_cases(cases, make_part(box_corners(10)), 1e-6);
 }
 
+TEST(PenetrationKnown, EveryShapeInARotatedBox) {
+  // The box cases again with box and probe rotated together: the cylinder and
+  // the capsule are symmetric about their axis, so their answers stay; the
+  // prism's vertex frame follows the world axes, so only answers that do not
+  // depend on it (backing out, touching) are checked for it. An oblique axis
+  // matters: support directions along it are no longer exact.
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  std::vector<Vec3> corners = box_corners(10);
+  for (Vec3& p : corners) p = rotation * p;
+  const Part part = make_part(corners);
+  auto rotated = [&](std::vector<KnownCase> cases) {
+    for (KnownCase& c : cases) {
+      c.entry = rotation * c.entry;
+      c.tip = rotation * c.tip;
+      c.normal = rotation * c.normal;
+    }
+    return cases;
+  };
+  const ProbeSpec p = prism(10, kR), cyl = cylinder(kR), cap = capsule(kR);
+  check_cases(rotated({
+                  {"prism shallow", p, {-50, 0, 0}, {-7, 0, 0}, 3.0, {-1, 0, 0}},
+                  {"prism touching", p, {-50, 0, 0}, {-10, 0, 0}, 0.0, Vec3::Zero()},
+                  {"prism touching, off-centre", p, {-50, 4, -3}, {-10, 4, -3}, 0.0, Vec3::Zero()},
+              }),
+              part, 1e-9);
+  check_cases(rotated({
+                  {"cylinder shallow", cyl, {-50, 0, 0}, {-7, 0, 0}, 3.0, {-1, 0, 0}},
+                  {"cylinder touching", cyl, {-50, 0, 0}, {-10, 0, 0}, 0.0, Vec3::Zero()},
+                  {"cylinder touching, off-centre", cyl, {-50, 4, -3}, {-10, 4, -3}, 0.0, Vec3::Zero()},
+                  {"cylinder off-centre: sideways", cyl, {-50, 9, 0}, {-5, 9, 0}, 1.0 + kR, {0, 1, 0}},
+                  {"cylinder through", cyl, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
+              }),
+              part, 1e-4);
+  check_cases(rotated({
+                  {"capsule cap 3 mm in", cap, {-50, 0, 0}, {-7 - kR, 0, 0}, 3.0, {-1, 0, 0}},
+                  {"capsule touching", cap, {-50, 0, 0}, {-10 - kR, 0, 0}, 0.0, Vec3::Zero()},
+                  {"capsule through", cap, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
+              }),
+              part, 1e-6);
+}
+
 TEST(PenetrationKnown, DisjointIsExactlyZero) {
   const Part box = make_part(box_corners(10));
   for (const std::string& name : engine_names()) {
