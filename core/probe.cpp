@@ -79,9 +79,13 @@ Vec3 ProbePose::support(const Vec3& d) const {
     }
     case ProbeShape::cylinder: {
       const Vec3 cap = segment_support(d);
+      // For d (nearly) along the axis every point of the cap ties, and the
+      // radial part is rounding noise whose direction need not be
+      // perpendicular to the axis: take the cap's centre then. The support
+      // value is off by at most radius * 1e-9 * |d|.
       const Vec3 radial = d - d.dot(axis_) * axis_;
       const double n = radial.norm();
-      return n > 1e-300 ? Vec3(cap + radius_ / n * radial) : cap;
+      return n > 1e-9 * d.norm() ? Vec3(cap + radius_ / n * radial) : cap;
     }
     case ProbeShape::capsule: {
       const double n = d.norm();

@@ -41,12 +41,6 @@ Part make_part(const std::vector<Vec3>& points) {
   return Scene::build(spec).objects()[0].parts[0];
 }
 
-std::vector<Vec3> prism_vertices(const ProbePose& pose) {
-  std::vector<Vec3> v;
-  for (int i = 0; i < pose.vertex_count(); ++i) v.push_back(pose.vertex(i));
-  return v;
-}
-
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
@@ -313,7 +307,7 @@ void report(const std::string& engine_name, const Measurement& m) {
   ::testing::Test::RecordProperty("summary_" + engine_name, line.str());
   std::ostringstream detail;
   detail << "  by category:";
-  for (Category c : kCategories) detail << " " << category_name(c) << " " << m.max_error_by_category[c];
+  for (Category c : kCategories) detail << " " << category_name(c) << " " << (m.max_error_by_category.count(c) ? m.max_error_by_category.at(c) : 0.0);
   detail << "; worst: " << describe(pool(), pool().poses[m.worst]) << ", reference "
          << pool().reference[m.worst] << ", got " << m.results[m.worst].depth;
   std::cout << detail.str() << "\n";
@@ -385,7 +379,13 @@ TEST(PenetrationAccuracy, CcdEpaAgainstTheReference) {
       EXPECT_FALSE(m.results[i].intersecting) << describe(p, pose);
     }
     // And it sees every clear overlap.
-    if (p.reference[i] > 1e-3) EXPECT_TRUE(m.results[i].intersecting) << describe(p, pose);
+    if (p.reference[i] > 1e-3) {
+      EXPECT_TRUE(m.results[i].intersecting) << describe(p, pose);
+    }
+    // Its polytope is built from points of D and encloses the origin, so the
+    // distance to its nearest point never exceeds the distance to D's
+    // boundary: libccd's EPA errs by stopping short, never beyond PD.
+    EXPECT_LE(m.results[i].depth, p.reference[i] + 1e-6) << describe(p, pose);
   }
 }
 
@@ -399,7 +399,9 @@ TEST(PenetrationAccuracy, CcdMprAgainstTheReference) {
       EXPECT_EQ(m.results[i].depth, 0.0) << describe(p, pose);
       EXPECT_FALSE(m.results[i].intersecting) << describe(p, pose);
     }
-    if (p.reference[i] > 1e-3) EXPECT_TRUE(m.results[i].intersecting) << describe(p, pose);
+    if (p.reference[i] > 1e-3) {
+      EXPECT_TRUE(m.results[i].intersecting) << describe(p, pose);
+    }
     // MPR stops on a portal whose plane is within mpr_tolerance of D's
     // support in the portal's normal direction, and reports the origin's
     // distance to that portal triangle: never below PD by more than the
@@ -408,6 +410,48 @@ TEST(PenetrationAccuracy, CcdMprAgainstTheReference) {
       EXPECT_GE(m.results[i].depth, p.reference[i] - 1e-5) << describe(p, pose);
     }
   }
+}
+
+TEST(PenetrationAccuracy, CylinderAndCapsuleBetweenPrisms) {
+  // The reference handles polytopes only, but PD grows with the probe: A ⊂ A'
+  // gives A ⊖ B ⊂ A' ⊖ B, so the origin is no deeper in the smaller. A
+  // 32-gon of circumradius r lies inside the cylinder of radius r, which lies
+  // inside the 32-gon of circumradius r / cos(π/32); the capsule lies between
+  // the inner 32-gon and the outer one lengthened by r at both ends.
+  const Pool& p = pool();
+  const auto exact = make_engine("exact");
+  const auto reference = make_engine("reference");
+  constexpr int kSides = 32;
+  const double grow = 1.0 / std::cos(M_PI / kSides);
+  int checked = 0;
+  double widest = 0.0;
+  for (std::size_t i = 0; i < p.poses.size(); i += 5) {
+    const Pose& pose = p.poses[i];
+    if (pose.category == Category::sphere) continue;  // a 3000-vertex hull: slow for the reference
+    const Part& part = p.parts[pose.part];
+    const double r = pose.spec.radius;
+    const Vec3 a = (pose.tip - pose.entry).normalized();
+    const ProbeSpec inner{ProbeShape::prism, kSides, r}, outer{ProbeShape::prism, kSides, r * grow};
+    const double low = reference->penetration_depth(ProbePose(inner, pose.entry, pose.tip), part).depth;
+    const double high = reference->penetration_depth(ProbePose(outer, pose.entry, pose.tip), part).depth;
+    const double high_capsule =
+        reference->penetration_depth(ProbePose(outer, pose.entry - r * a, pose.tip + r * a), part).depth;
+    const double cylinder =
+        exact->penetration_depth(ProbePose({ProbeShape::cylinder, 10, r}, pose.entry, pose.tip), part).depth;
+    const double capsule =
+        exact->penetration_depth(ProbePose({ProbeShape::capsule, 10, r}, pose.entry, pose.tip), part).depth;
+    SCOPED_TRACE(describe(p, pose));
+    EXPECT_GE(cylinder, low - kExactTolerance);
+    EXPECT_LE(cylinder, high + kExactTolerance);
+    EXPECT_GE(capsule, low - kExactTolerance);
+    EXPECT_LE(capsule, high_capsule + kExactTolerance);
+    EXPECT_GE(capsule, cylinder - kExactTolerance);  // the capsule holds the cylinder
+    widest = std::max(widest, high - low);
+    ++checked;
+  }
+  std::cout << "cylinder and capsule bracketed by 32-gon prisms on " << checked
+            << " poses; widest cylinder bracket " << widest << " mm\n";
+  EXPECT_GE(checked, 60);
 }
 
 TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
@@ -437,7 +481,9 @@ TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
          << " off by > 1e-3 mm on " << off << " of " << sphere.size() << " poses, worst " << worst << " mm";
     std::cout << line.str() << "\n";
     ::testing::Test::RecordProperty(std::string("sphere_") + name, line.str());
-    if (std::string(name) == "exact") EXPECT_EQ(off, 0);
+    if (std::string(name) == "exact") {
+      EXPECT_EQ(off, 0);
+    }
   }
 }
 

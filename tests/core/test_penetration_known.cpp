@@ -250,13 +250,13 @@ TEST(PenetrationKnown, CapsuleInTheBox) {
   check_cases(cases, make_part(box_corners(10)), 1e-6);
 }
 
-TEST(PenetrationKnown, EveryShapeInARotatedBox) {
-  // The box cases again with box and probe rotated together: the cylinder and
-  // the capsule are symmetric about their axis, so their answers stay; the
-  // prism's vertex frame follows the world axes, so only answers that do not
-  // depend on it (backing out, touching) are checked for it. An oblique axis
-  // matters: support directions along it are no longer exact.
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+// The box cases again with box and probe rotated together: the cylinder and
+// the capsule are symmetric about their axis, so their answers stay; the
+// prism's vertex frame follows the world axes, so only answers that do not
+// depend on it (backing out, touching) are checked for it. An oblique axis
+// matters: a support direction along the axis then has a radial part of
+// rounding noise only.
+void check_rotated_box(const Eigen::Matrix3d& rotation) {
   std::vector<Vec3> corners = box_corners(10);
   for (Vec3& p : corners) p = rotation * p;
   const Part part = make_part(corners);
@@ -289,6 +289,14 @@ TEST(PenetrationKnown, EveryShapeInARotatedBox) {
                   {"capsule through", cap, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
               }),
               part, 1e-6);
+}
+
+TEST(PenetrationKnown, EveryShapeInARotatedBox) {
+  for (int k = 0; k < 24; ++k) {
+    SCOPED_TRACE("rotation " + std::to_string(k));
+    const Vec3 about = Vec3(std::cos(1.3 * k), std::sin(0.7 * k + 1), std::cos(0.4 * k + 2)).normalized();
+    check_rotated_box(Eigen::AngleAxisd(0.3 + 0.25 * k, about).toRotationMatrix());
+  }
 }
 
 TEST(PenetrationKnown, DisjointIsExactlyZero) {
