@@ -21,6 +21,7 @@ option(MIRSPLAN_BUILD_TESTS "Build the test suite" ON)
 
 add_subdirectory(core)
 add_subdirectory(api)
+add_subdirectory(server)
 add_subdirectory(clients/cli)
 
 if(MIRSPLAN_BUILD_TESTS)

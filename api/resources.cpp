@@ -1,0 +1,70 @@
+#include "api/resources.h"
+
+#include "api/json_writer.h"
+
+namespace mirsplan::api {
+namespace {
+
+json box_to_json(const Box& b) { return {{"min", vec3_to_json(b.min)}, {"max", vec3_to_json(b.max)}}; }
+
+json optional_text(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
+
+}  // namespace
+
+json scene_summary_to_json(const std::string& id, const std::string& created_at, const Scene& scene) {
+  json objects = json::array();
+  std::size_t total_parts = 0, total_points = 0;
+  for (const Object& o : scene.objects()) {
+    std::size_t points = 0, hull_vertices = 0;
+    for (const Part& p : o.parts) points += p.point_count, hull_vertices += p.hull.vertices().size();
+    objects.push_back({{"name", o.name},
+                       {"stiffness", o.stiffness},
+                       {"max_penetration", o.max_penetration ? json(*o.max_penetration) : json(nullptr)},
+                       {"parts", o.parts.size()},
+                       {"points", points},
+                       {"hull_vertices", hull_vertices},
+                       {"bounds", box_to_json(o.bounds)}});
+    total_parts += o.parts.size();
+    total_points += points;
+  }
+  return {{"id", id},           {"name", scene.name()},         {"created_at", created_at},
+          {"objects", objects}, {"parts", total_parts},        {"points", total_points},
+          {"bounds", box_to_json(scene.bounds())}};
+}
+
+json progress_to_json(const PlanProgress& p) {
+  return {{"evaluations", p.evaluations},
+          {"best_cost", p.best_cost ? json(*p.best_cost) : json(nullptr)},
+          {"restarts", p.restarts},
+          {"elapsed_ms", p.elapsed_ms}};
+}
+
+json plan_resource_to_json(const PlanResource& p) {
+  return {{"id", p.id},
+          {"scene_id", p.scene_id},
+          {"status", p.status},
+          {"request", p.request},
+          {"progress", progress_to_json(p.progress)},
+          {"created_at", p.created_at},
+          {"started_at", optional_text(p.started_at)},
+          {"finished_at", optional_text(p.finished_at)},
+          {"result", p.result ? *p.result : json(nullptr)},
+          {"error", p.error ? json{{"reason", p.error->reason}, {"message", p.error->message}} : json(nullptr)}};
+}
+
+json problem_to_json(const std::string& kind, const std::string& title, int status, const std::string& detail,
+                     const std::vector<FieldError>& errors, const std::string& request_id) {
+  json problem = {{"type", "urn:mirsplan:problem:" + kind},
+                  {"title", title},
+                  {"status", status},
+                  {"detail", detail},
+                  {"request_id", request_id}};
+  if (!errors.empty()) {
+    json list = json::array();
+    for (const FieldError& e : errors) list.push_back({{"pointer", e.pointer}, {"message", e.message}});
+    problem["errors"] = list;
+  }
+  return problem;
+}
+
+}  // namespace mirsplan::api

@@ -1,0 +1,46 @@
+// The HTTP service's resources (see /openapi.yaml): scene summaries, plan
+// resources, progress and problem details (RFC 9457). The server fills them;
+// only the api knows how they are written.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "api/documents.h"
+#include "core/optimizer.h"
+#include "core/scene.h"
+
+namespace mirsplan::api {
+
+json scene_summary_to_json(const std::string& id, const std::string& created_at, const Scene& scene);
+
+struct PlanProgress {
+  long evaluations = 0;
+  std::optional<double> best_cost;
+  int restarts = 0;
+  double elapsed_ms = 0.0;
+};
+json progress_to_json(const PlanProgress& progress);
+
+struct PlanError {
+  std::string reason;  // interrupted | scene_deleted | internal
+  std::string message;
+};
+
+struct PlanResource {
+  std::string id, scene_id, status;
+  json request;  // as run (plan_request_to_json)
+  PlanProgress progress;
+  std::string created_at;
+  std::optional<std::string> started_at, finished_at;
+  std::optional<json> result;  // plan_result_to_json
+  std::optional<PlanError> error;
+};
+json plan_resource_to_json(const PlanResource& plan);
+
+// application/problem+json: type urn:mirsplan:problem:<kind>.
+json problem_to_json(const std::string& kind, const std::string& title, int status, const std::string& detail,
+                     const std::vector<FieldError>& errors, const std::string& request_id);
+
+}  // namespace mirsplan::api

@@ -1,0 +1,30 @@
+# mirsplan-server: the HTTP/JSON planning service (cpp-httplib, spdlog, SQLite).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(spdlog REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+# The OpenAPI document is served at /openapi.yaml; embed it so the binary
+# needs no file beside it.
+set(OPENAPI_FILE ${PROJECT_SOURCE_DIR}/api/openapi.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OPENAPI_FILE})
+if(EXISTS ${OPENAPI_FILE})
+  file(READ ${OPENAPI_FILE} OPENAPI_TEXT)
+else()
+  set(OPENAPI_TEXT "")
+endif()
+set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp)
+file(CONFIGURE OUTPUT ${OPENAPI_CPP} CONTENT
+  "// Generated from api/openapi.yaml.\n#include \"server/openapi_text.h\"\nnamespace mirsplan::server {\nconst char* openapi_text() {\n  return R\"MIRSPLAN_OPENAPI(@OPENAPI_TEXT@)MIRSPLAN_OPENAPI\";\n}\n}  // namespace mirsplan::server\n"
+  @ONLY)
+
+file(GLOB MIRSPLAN_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM MIRSPLAN_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(mirsplan_server STATIC ${MIRSPLAN_SERVER_SOURCES} ${OPENAPI_CPP})
+target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mirsplan_server PUBLIC mirsplan_api mirsplan_core PkgConfig::HTTPLIB
+                      spdlog::spdlog SQLite::SQLite3 Threads::Threads)
+
+add_executable(mirsplan-server main.cpp)
+target_link_libraries(mirsplan-server PRIVATE mirsplan_server)
+install(TARGETS mirsplan-server RUNTIME DESTINATION bin)

@@ -1,0 +1,136 @@
+#include "server/config.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <functional>
+#include <thread>
+
+namespace mirsplan::server {
+namespace {
+
+struct Flag {
+  const char* name;
+  const char* env;
+  const char* help;
+  std::function<bool(ServerConfig&, const std::string&)> set;
+};
+
+bool to_long(const std::string& s, long min, long max, long* out) {
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < min || v > max) return false;
+  *out = v;
+  return true;
+}
+
+bool to_double(const std::string& s, double min, double max, double* out) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !(v >= min && v <= max)) return false;
+  *out = v;
+  return true;
+}
+
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> table = {
+      {"host", "MIRSPLAN_HOST", "address to listen on (default 127.0.0.1; 0.0.0.0 in the container)",
+       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.host = v, true); }},
+      {"port", "MIRSPLAN_PORT", "TCP port (default 8080; 0 picks a free one)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 0, 65535, &n) && (c.port = static_cast<int>(n), true);
+       }},
+      {"workers", "MIRSPLAN_WORKERS", "planning threads (default: the machine's cores)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 256, &n) && (c.workers = static_cast<int>(n), true);
+       }},
+      {"queue-limit", "MIRSPLAN_QUEUE_LIMIT", "queued plans before POST /v1/plans answers 429 (default 64)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 1000000, &n) && (c.queue_limit = static_cast<std::size_t>(n), true);
+       }},
+      {"max-plan-seconds", "MIRSPLAN_MAX_PLAN_SECONDS", "wall-time cap of one plan (default 600)",
+       [](ServerConfig& c, const std::string& v) { return to_double(v, 0.001, 86400, &c.max_plan_seconds); }},
+      {"max-wait-seconds", "MIRSPLAN_MAX_WAIT_SECONDS", "cap of POST /v1/plans?wait= (default 60)",
+       [](ServerConfig& c, const std::string& v) { return to_double(v, 0, 3600, &c.max_wait_seconds); }},
+      {"max-body-bytes", "MIRSPLAN_MAX_BODY_BYTES", "largest request body (default 67108864 = 64 MiB)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1024, 1L << 34, &n) && (c.max_body_bytes = static_cast<std::size_t>(n), true);
+       }},
+      {"data-dir", "MIRSPLAN_DATA_DIR", "folder of the SQLite store (default ./data; :memory: keeps nothing)",
+       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},
+      {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE", "file of bearer tokens, one a line; /v1 then needs one",
+       [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},
+      {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json",
+       [](ServerConfig& c, const std::string& v) {
+         return (v == "text" || v == "json") && (c.log_format = v, true);
+       }},
+      {"shutdown-grace-seconds", "MIRSPLAN_SHUTDOWN_GRACE_SECONDS",
+       "on SIGTERM, how long running plans may go on before they are cancelled (default 10)",
+       [](ServerConfig& c, const std::string& v) { return to_double(v, 0, 3600, &c.shutdown_grace_seconds); }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string help_text() {
+  std::string text =
+      "usage: mirsplan-server [--flag value ...]\n\n"
+      "The mirsplan planning service (HTTP/JSON). Every flag can also be set by\n"
+      "its environment variable; a flag given on the command line wins.\n\n";
+  for (const Flag& f : flags()) {
+    text += "  --" + std::string(f.name) + " (" + f.env + ")\n      " + f.help + "\n";
+  }
+  text += "  --help\n      this text\n";
+  return text;
+}
+
+std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std::string* message) {
+  ServerConfig config;
+  *help = false;
+  for (const Flag& f : flags()) {
+    if (const char* value = std::getenv(f.env)) {
+      if (!f.set(config, value)) {
+        *message = std::string("invalid value for ") + f.env + ": '" + value + "'";
+        return std::nullopt;
+      }
+    }
+  }
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word == "--help" || word == "-h") {
+      *help = true;
+      return config;
+    }
+    std::string value;
+    bool has_value = false;
+    if (const auto eq = word.find('='); eq != std::string::npos) {
+      value = word.substr(eq + 1), word = word.substr(0, eq), has_value = true;
+    }
+    const Flag* flag = nullptr;
+    for (const Flag& f : flags())
+      if (word == std::string("--") + f.name) flag = &f;
+    if (!flag) {
+      *message = "unknown flag '" + word + "' (see --help)";
+      return std::nullopt;
+    }
+    if (!has_value) {
+      if (i + 1 >= argc) {
+        *message = word + " needs a value";
+        return std::nullopt;
+      }
+      value = argv[++i];
+    }
+    if (!flag->set(config, value)) {
+      *message = "invalid value for " + word + ": '" + value + "'";
+      return std::nullopt;
+    }
+  }
+  if (config.workers == 0) config.workers = std::max(1u, std::thread::hardware_concurrency());
+  return config;
+}
+
+}  // namespace mirsplan::server

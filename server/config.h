@@ -1,0 +1,31 @@
+// The server's settings, from flags and MIRSPLAN_* environment variables
+// (flags win).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mirsplan::server {
+
+struct ServerConfig {
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port
+  int workers = 0;  // 0: the machine's cores
+  std::size_t queue_limit = 64;
+  double max_plan_seconds = 600;
+  double max_wait_seconds = 60;
+  std::size_t max_body_bytes = 64u << 20;
+  std::string data_dir = "./data";  // ":memory:" keeps nothing on disk
+  std::string auth_token_file;
+  std::string log_format = "text";  // text | json
+  double shutdown_grace_seconds = 10;
+};
+
+// Parses argv and the environment. Returns nullopt and fills `message` on a
+// usage error; `help` is set when --help was asked for.
+std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std::string* message);
+std::string help_text();
+
+}  // namespace mirsplan::server

@@ -1,0 +1,30 @@
+// The HTTP front: routes with 405 for known paths, problem+json for every
+// error, request ids, bearer auth on /v1, metrics and one log line a request.
+#pragma once
+
+#include <memory>
+#include <regex>
+
+#include "server/http_support.h"  // before httplib.h (see there)
+
+namespace mirsplan::server {
+
+class HttpServer {
+ public:
+  explicit HttpServer(Services& services);
+  // Binds host:port (port 0: any free one); returns the port, or -1.
+  int bind();
+  void serve();  // blocks until stop()
+  void stop() { server_.stop(); }
+
+ private:
+  void install_routes();
+  void install_hooks();
+  const std::string& route_label(const std::string& path) const;
+
+  Services& s_;
+  httplib::Server server_;
+  std::vector<std::pair<std::regex, std::string>> labels_;
+};
+
+}  // namespace mirsplan::server

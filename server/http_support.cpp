@@ -1,0 +1,74 @@
+#include "server/http_support.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "api/resources.h"
+
+namespace mirsplan::server {
+
+RequestContext& current_request() {
+  thread_local RequestContext context;
+  return context;
+}
+
+void send_json(httplib::Response& res, int status, const std::string& body) {
+  res.status = status;
+  res.set_content(body, "application/json");
+}
+
+void send_json(httplib::Response& res, int status, const api::json& body) { send_json(res, status, body.dump()); }
+
+void send_problem(httplib::Response& res, int status, const std::string& kind, const std::string& title,
+                  const std::string& detail, const std::vector<api::FieldError>& errors) {
+  res.status = status;
+  res.set_content(api::problem_to_json(kind, title, status, detail, errors, current_request().request_id).dump(-1, ' ', false, api::json::error_handler_t::replace),
+                  "application/problem+json");
+}
+
+void send_validation_problem(httplib::Response& res, const api::ValidationError& e) {
+  send_problem(res, 422, "validation", "The document is invalid",
+               std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
+}
+
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res) {
+  std::string type = req.get_header_value("Content-Type");
+  type = type.substr(0, type.find(';'));
+  type.erase(std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }), type.end());
+  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (type != "application/json") {
+    send_problem(res, 415, "unsupported-media-type", "Unsupported media type",
+                 "the body must be application/json, got '" + req.get_header_value("Content-Type") + "'");
+    return std::nullopt;
+  }
+  try {
+    return api::parse_json_text(req.body);
+  } catch (const api::ValidationError& e) {
+    // A syntax error, too deep a nesting or a duplicate key: the text is not
+    // a JSON document we read (400); an overflowing number is a bad value (422).
+    const bool syntax = !e.errors().empty() && e.errors()[0].pointer.empty();
+    if (syntax) {
+      send_problem(res, 400, "malformed-json", "Malformed JSON", e.errors()[0].message, e.errors());
+    } else {
+      send_validation_problem(res, e);
+    }
+    return std::nullopt;
+  }
+}
+
+std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res, const std::string& name,
+                                      long fallback, long min, long max) {
+  if (!req.has_param(name.c_str())) return fallback;
+  const std::string text = req.get_param_value(name.c_str());
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < min || value > max) {
+    send_problem(res, 400, "bad-request", "Bad query parameter",
+                 name + " must be an integer from " + std::to_string(min) + " to " + std::to_string(max));
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace mirsplan::server

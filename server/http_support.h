@@ -1,0 +1,68 @@
+// What every route handler shares: the services, the per-request context,
+// and the helpers that write JSON and problem+json answers.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+// Eigen before httplib: <resolv.h>, which httplib pulls in, defines a macro
+// `_res` that breaks Eigen's headers when they come after it.
+#include "api/documents.h"
+#include "api/errors.h"
+#include "server/auth.h"
+#include "server/config.h"
+#include "server/metrics.h"
+#include "server/plan_service.h"
+#include "server/scene_registry.h"
+#include "server/store.h"
+
+#include <httplib.h>
+
+namespace mirsplan::server {
+
+struct Services {
+  const ServerConfig& config;
+  Store& store;
+  SceneRegistry& scenes;
+  PlanService& plans;
+  Metrics& metrics;
+  const Authenticator& auth;
+};
+
+// The request being handled on this thread (set before routing).
+struct RequestContext {
+  std::string request_id;
+  std::string route = "unmatched";
+  std::chrono::steady_clock::time_point start;
+};
+RequestContext& current_request();
+
+void send_json(httplib::Response& res, int status, const std::string& body);
+void send_json(httplib::Response& res, int status, const api::json& body);
+void send_problem(httplib::Response& res, int status, const std::string& kind, const std::string& title,
+                  const std::string& detail, const std::vector<api::FieldError>& errors = {});
+void send_validation_problem(httplib::Response& res, const api::ValidationError& e);
+
+// The body as JSON, after the checks every JSON body gets (415 without an
+// application/json Content-Type, 400 when it does not parse). nullopt when
+// an error answer has been written.
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res);
+
+// A query parameter as an integer in [min, max], or the fallback; nullopt
+// (and a 400 written) when it is malformed.
+std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res, const std::string& name,
+                                      long fallback, long min, long max);
+
+using RouteHandler = std::function<void(const httplib::Request&, httplib::Response&)>;
+struct Route {
+  std::string pattern;  // regex for httplib
+  std::string label;    // the route as the metrics name it, e.g. /v1/plans/{id}
+  std::vector<std::pair<std::string, RouteHandler>> methods;
+};
+
+std::vector<Route> scene_routes(Services& s);
+std::vector<Route> plan_routes(Services& s);
+std::vector<Route> operation_routes(Services& s);
+
+}  // namespace mirsplan::server

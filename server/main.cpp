@@ -1,0 +1,79 @@
+// mirsplan-server: the planning service. Flags and environment in config.cpp.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "server/auth.h"
+#include "server/config.h"
+#include "server/http_server.h"
+#include "server/job_queue.h"
+#include "server/log.h"
+#include "server/metrics.h"
+#include "server/plan_service.h"
+#include "server/scene_registry.h"
+#include "server/store.h"
+
+using namespace mirsplan::server;
+
+int main(int argc, char** argv) {
+  bool help = false;
+  std::string message;
+  const auto config = parse_config(argc, argv, &help, &message);
+  if (help) {
+    std::fputs(help_text().c_str(), stdout);
+    return 0;
+  }
+  if (!config) {
+    std::fprintf(stderr, "mirsplan-server: %s\n", message.c_str());
+    return 2;
+  }
+  // SIGTERM and SIGINT are taken by one thread with sigwait: block them
+  // before any other thread starts, so every thread inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  configure_logging(config->log_format);
+  std::unique_ptr<Store> store;
+  Authenticator auth;
+  try {
+    store = open_sqlite_store(config->data_dir);
+    if (!config->auth_token_file.empty()) auth = Authenticator::from_file(config->auth_token_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan-server: %s\n", e.what());
+    return 1;
+  }
+  SceneRegistry scenes(*store);
+  InProcessQueue queue(config->queue_limit);
+  PlanService plans(*store, scenes, queue, {config->workers, config->max_plan_seconds});
+  plans.recover_interrupted();
+  Metrics metrics;
+  Services services{*config, *store, scenes, plans, metrics, auth};
+  HttpServer http(services);
+  const int port = http.bind();
+  if (port < 0) {
+    std::fprintf(stderr, "mirsplan-server: cannot listen on %s:%d\n", config->host.c_str(), config->port);
+    return 1;
+  }
+  plans.start();
+
+  std::thread stopper([&] {
+    int signal = 0;
+    sigwait(&signals, &signal);
+    log_info(std::string("received ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") + ", shutting down");
+    plans.shutdown(std::chrono::duration<double>(config->shutdown_grace_seconds));
+    http.stop();
+  });
+  log_info("listening on http://" + config->host + ":" + std::to_string(port) + " with " +
+           std::to_string(config->workers) + " workers, data in " + config->data_dir +
+           (auth.enabled() ? ", auth on" : ", auth off"));
+  std::cout << "mirsplan-server listening on http://" << config->host << ":" << port << std::endl;
+  http.serve();
+  stopper.join();
+  log_info("stopped");
+  return 0;
+}

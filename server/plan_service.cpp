@@ -1,0 +1,240 @@
+#include "server/plan_service.h"
+
+#include <algorithm>
+
+#include "api/documents.h"
+#include "server/clock.h"
+#include "server/log.h"
+
+namespace mirsplan::server {
+namespace {
+
+bool is_final(const std::string& status) {
+  return status == "succeeded" || status == "failed" || status == "cancelled";
+}
+
+}  // namespace
+
+bool LivePlan::finished() const { return is_final(resource.status); }
+
+PlanService::PlanService(Store& store, SceneRegistry& scenes, JobQueue& queue, PlanServiceOptions options)
+    : store_(store), scenes_(scenes), queue_(queue), options_(options) {}
+
+PlanService::~PlanService() { shutdown(std::chrono::seconds(0)); }
+
+void PlanService::recover_interrupted() {
+  for (StoredPlan& p : store_.unfinished_plans()) {
+    api::json resource = api::parse_json_text(p.resource);
+    resource["status"] = "failed";
+    resource["finished_at"] = now_rfc3339();
+    resource["error"] = {{"reason", "interrupted"},
+                         {"message", "the server stopped while this plan was " + p.status}};
+    p.status = "failed";
+    p.resource = resource.dump();
+    store_.put_plan(p);
+  }
+}
+
+void PlanService::start() {
+  for (int i = 0; i < options_.workers; ++i) threads_.emplace_back([this] { worker_loop(); });
+}
+
+void PlanService::persist(LivePlan& plan) {
+  StoredPlan record{plan.resource.id, 0, plan.resource.scene_id, plan.resource.status,
+                    api::plan_resource_to_json(plan.resource).dump()};
+  store_.put_plan(record);
+}
+
+PlanService::Submitted PlanService::submit(const std::shared_ptr<LivePlan>& plan) {
+  if (stopping_) return Submitted::shutting_down;
+  const std::string id = plan->resource.id;
+  {
+    std::lock_guard lock(plan->mutex);
+    persist(*plan);
+  }
+  {
+    std::lock_guard lock(live_mutex_);
+    live_[id] = plan;
+  }
+  if (queue_.try_push(id)) {
+    log_job(id, "queued", "scene " + plan->resource.scene_id);
+  } else {
+    {
+      std::lock_guard lock(live_mutex_);
+      live_.erase(id);
+    }
+    store_.delete_plan(id);  // never accepted: leave no record
+    return stopping_ ? Submitted::shutting_down : Submitted::queue_full;
+  }
+  return Submitted::ok;
+}
+
+std::shared_ptr<LivePlan> PlanService::live(const std::string& id) {
+  std::lock_guard lock(live_mutex_);
+  const auto it = live_.find(id);
+  return it == live_.end() ? nullptr : it->second;
+}
+
+std::optional<std::string> PlanService::resource_text(const std::string& id) {
+  if (const auto plan = live(id)) {
+    std::lock_guard lock(plan->mutex);
+    return api::plan_resource_to_json(plan->resource).dump();
+  }
+  if (auto stored = store_.get_plan(id)) return std::move(stored->resource);
+  return std::nullopt;
+}
+
+PlanService::Cancelled PlanService::cancel(const std::string& id) {
+  const auto plan = live(id);
+  if (!plan) return store_.get_plan(id) ? Cancelled::finished : Cancelled::not_found;
+  bool was_queued = false;
+  {
+    std::lock_guard lock(plan->mutex);
+    if (plan->finished()) return Cancelled::finished;
+    plan->cancel.cancel();
+    was_queued = plan->resource.status == "queued";
+  }
+  // A queued plan ends now; a running one ends within one cost evaluation.
+  if (was_queued && queue_.remove(id)) {
+    {
+      std::lock_guard lock(plan->mutex);
+      plan->resource.status = "cancelled";
+      plan->resource.finished_at = now_rfc3339();
+    }
+    finish(plan);
+  }
+  return Cancelled::cancelling;
+}
+
+void PlanService::cancel_scene(const std::string& scene_id) {
+  std::vector<std::string> ids;
+  {
+    std::lock_guard lock(live_mutex_);
+    for (const auto& [id, plan] : live_)
+      if (plan->resource.scene_id == scene_id) ids.push_back(id);
+  }
+  for (const std::string& id : ids) cancel(id);
+}
+
+bool PlanService::wait(const std::shared_ptr<LivePlan>& plan, std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock lock(plan->mutex);
+  return plan->changed.wait_until(lock, deadline, [&] { return plan->finished(); });
+}
+
+// Stores the final record, then lets go of the live one and wakes waiters.
+void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
+  std::string status, detail;
+  {
+    std::lock_guard lock(plan->mutex);
+    persist(*plan);
+    ++plan->version;
+    status = plan->resource.status;
+    if (plan->resource.error) detail = plan->resource.error->reason + ": " + plan->resource.error->message;
+    else if (plan->resource.result) detail = "cost " + std::to_string((*plan->resource.result)["cost"].get<double>());
+  }
+  log_job(plan->resource.id, status, detail);
+  {
+    std::lock_guard lock(live_mutex_);
+    live_.erase(plan->resource.id);
+  }
+  plan->changed.notify_all();
+}
+
+void PlanService::worker_loop() {
+  ++running_workers_;
+  while (const auto id = queue_.pop()) {
+    if (const auto plan = live(*id)) run(plan);
+  }
+  --running_workers_;
+}
+
+void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
+  {
+    std::lock_guard lock(plan->mutex);
+    if (plan->resource.status != "queued") return;
+    plan->resource.status = "running";
+    plan->resource.started_at = now_rfc3339();
+    ++plan->version;
+    persist(*plan);
+  }
+  log_job(plan->resource.id, "running", "");
+  plan->changed.notify_all();
+  ++busy_;
+  PlanRequest request = plan->request;
+  // The server's cap bounds every plan's wall time, whatever the request says.
+  const double cap_ms = options_.max_plan_seconds * 1000.0;
+  request.optimizer.time_limit_ms = std::min(request.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  long counted = 0;
+  PlanCallbacks callbacks;
+  callbacks.cancel = &plan->cancel;
+  callbacks.progress = [&](const Progress& p) {
+    evaluations_ += static_cast<std::uint64_t>(p.evaluations - counted);
+    counted = p.evaluations;
+    {
+      std::lock_guard lock(plan->mutex);
+      plan->resource.progress = {p.evaluations, p.best_cost, p.restarts, p.elapsed_ms};
+      ++plan->version;
+    }
+    plan->changed.notify_all();
+  };
+  std::optional<PlanResult> result;
+  std::optional<api::PlanError> error;
+  std::shared_ptr<const Scene> scene;
+  try {
+    scene = scenes_.get(plan->resource.scene_id);
+    if (!scene) {
+      error = api::PlanError{"scene_deleted", "the scene was deleted before the plan started"};
+    } else {
+      result = mirsplan::plan(*scene, request, callbacks);
+    }
+  } catch (const std::exception& e) {
+    error = api::PlanError{"internal", e.what()};
+  }
+  --busy_;
+  {
+    std::lock_guard lock(plan->mutex);
+    plan->resource.finished_at = now_rfc3339();
+    if (result) {
+      plan->resource.status = result->status == PlanStatus::cancelled ? "cancelled" : "succeeded";
+      plan->resource.result = api::plan_result_to_json(*result, *scene);
+      plan->resource.progress = {result->evaluations, result->cost, result->restarts, result->elapsed_ms};
+    } else {
+      plan->resource.status = "failed";
+      plan->resource.error = error;
+    }
+  }
+  finish(plan);
+}
+
+void PlanService::shutdown(std::chrono::duration<double> grace) {
+  if (stopping_.exchange(true)) {
+    for (auto& t : threads_)
+      if (t.joinable()) t.join();
+    return;
+  }
+  // Plans still waiting will not run: they end cancelled, with no result.
+  for (const std::string& id : queue_.close()) {
+    if (const auto plan = live(id)) {
+      {
+        std::lock_guard lock(plan->mutex);
+        plan->cancel.cancel();
+        plan->resource.status = "cancelled";
+        plan->resource.finished_at = now_rfc3339();
+      }
+      finish(plan);
+    }
+  }
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(grace);
+  while (busy_ > 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  {
+    // Out of grace: cancel what still runs; each keeps its best-so-far result.
+    std::lock_guard lock(live_mutex_);
+    for (const auto& [id, plan] : live_) plan->cancel.cancel();
+  }
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+}
+
+}  // namespace mirsplan::server

@@ -1,0 +1,204 @@
+// /v1/plans: submit (optionally waiting), list, read, cancel or remove, and
+// the server-sent event stream of a plan's progress.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "api/resources.h"
+#include "server/clock.h"
+#include "server/http_support.h"
+#include "server/ids.h"
+
+namespace mirsplan::server {
+namespace {
+
+constexpr const char* kPlan = R"(/v1/plans/(pl_[0-9a-f]{32}))";
+const std::vector<std::string> kStatuses = {"queued", "running", "succeeded", "failed", "cancelled"};
+
+void plan_not_found(httplib::Response& res, const std::string& id) {
+  send_problem(res, 404, "not-found", "Not found", "no plan with id '" + id + "'");
+}
+
+// ?wait=SECONDS: a non-negative number, capped by the server.
+std::optional<double> wait_parameter(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (!req.has_param("wait")) return 0.0;
+  const std::string text = req.get_param_value("wait");
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= 0) || !std::isfinite(value)) {
+    send_problem(res, 400, "bad-request", "Bad query parameter", "wait must be a number of seconds >= 0");
+    return std::nullopt;
+  }
+  return std::min(value, s.config.max_wait_seconds);
+}
+
+void create_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const auto wait = wait_parameter(s, req, res);
+  if (!wait) return;
+  const auto doc = json_body(req, res);
+  if (!doc) return;
+  std::shared_ptr<const Scene> scene;
+  std::string scene_id;
+  if (!doc->is_object() || !doc->contains("scene_id") || !(*doc)["scene_id"].is_string()) {
+    return send_validation_problem(
+        res, api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "required: the id of an uploaded scene (a string)"}}));
+  }
+  scene_id = (*doc)["scene_id"].get<std::string>();
+  scene = s.scenes.get(scene_id);
+  if (!scene) return send_validation_problem(res, api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "no scene with this id"}}));
+  auto plan = std::make_shared<LivePlan>();
+  try {
+    plan->request = api::parse_plan_request(*doc, *scene, {"scene_id"});
+  } catch (const api::ValidationError& e) {
+    return send_validation_problem(res, e);
+  }
+  const std::string id = random_id("pl_");
+  plan->resource.id = id;
+  plan->resource.scene_id = scene_id;
+  plan->resource.status = "queued";
+  plan->resource.request = api::plan_request_to_json(plan->request);
+  plan->resource.created_at = now_rfc3339();
+  switch (s.plans.submit(plan)) {
+    case PlanService::Submitted::queue_full:
+      res.set_header("Retry-After", "5");
+      return send_problem(res, 429, "queue-full", "Too many plans queued",
+                          "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
+    case PlanService::Submitted::shutting_down:
+      return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
+    case PlanService::Submitted::ok:
+      break;
+  }
+  res.set_header("Location", "/v1/plans/" + id);
+  const bool ended =
+      *wait > 0 && s.plans.wait(plan, std::chrono::steady_clock::now() +
+                                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double>(*wait)));
+  send_json(res, ended ? 200 : 202, *s.plans.resource_text(id));
+}
+
+void list_plans(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const auto limit = integer_parameter(req, res, "limit", 50, 1, 200);
+  if (!limit) return;
+  const auto before = integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
+  if (!before) return;
+  PlanFilter filter;
+  if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
+  if (req.has_param("status")) {
+    filter.status = req.get_param_value("status");
+    if (std::find(kStatuses.begin(), kStatuses.end(), *filter.status) == kStatuses.end())
+      return send_problem(res, 400, "bad-request", "Bad query parameter",
+                          "status must be one of queued, running, succeeded, failed, cancelled");
+  }
+  const auto plans = s.store.list_plans(filter, *before, static_cast<int>(*limit));
+  api::json items = api::json::array();
+  for (const StoredPlan& p : plans) {
+    // A live plan's progress is newer than its stored record.
+    const auto text = s.plans.resource_text(p.id);
+    api::json item = api::json::parse(text ? *text : p.resource);
+    item.erase("result");
+    items.push_back(std::move(item));
+  }
+  const bool more = static_cast<long>(plans.size()) == *limit;
+  send_json(res, 200, api::json{{"items", items},
+                                {"next_page_token", more ? api::json(std::to_string(plans.back().seq)) : api::json(nullptr)}});
+}
+
+void get_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  const auto text = s.plans.resource_text(id);
+  if (!text) return plan_not_found(res, id);
+  send_json(res, 200, *text);
+}
+
+void delete_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  switch (s.plans.cancel(id)) {
+    case PlanService::Cancelled::not_found:
+      return plan_not_found(res, id);
+    case PlanService::Cancelled::cancelling:
+      return send_json(res, 202, *s.plans.resource_text(id));
+    case PlanService::Cancelled::finished:
+      s.store.delete_plan(id);
+      res.status = 204;
+      return;
+  }
+}
+
+std::string sse_event(const std::string& name, const api::json& data) {
+  return "event: " + name + "\ndata: " + data.dump() + "\n\n";
+}
+
+// The stream: progress at most every 100 ms while something changes, then
+// one `end` event. Writes happen outside the plan's lock, so a slow client
+// never holds up the worker.
+void plan_events(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  const auto plan = s.plans.live(id);
+  if (!plan) {
+    const auto stored = s.store.get_plan(id);
+    if (!stored) return plan_not_found(res, id);
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(sse_event("end", {{"id", id}, {"status", stored->status}}), "text/event-stream");
+    return;
+  }
+  res.set_header("Cache-Control", "no-store");
+  struct State {
+    std::uint64_t version = 0;
+    bool started = false;
+    std::chrono::steady_clock::time_point last_sent;
+  };
+  auto state = std::make_shared<State>();
+  PlanService& plans = s.plans;
+  res.set_chunked_content_provider("text/event-stream", [plan, state, &plans](std::size_t, httplib::DataSink& sink) {
+    using clock = std::chrono::steady_clock;
+    if (state->started) {
+      // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
+      std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
+      std::unique_lock lock(plan->mutex);
+      const auto deadline = clock::now() + std::chrono::seconds(1);
+      plan->changed.wait_until(lock, deadline, [&] { return plan->version != state->version || plan->finished(); });
+    }
+    std::string text;
+    {
+      std::lock_guard lock(plan->mutex);
+      if (plan->finished()) {
+        text = sse_event("end", {{"id", plan->resource.id}, {"status", plan->resource.status}});
+      } else if (!state->started || plan->version != state->version) {
+        api::json data = api::progress_to_json(plan->resource.progress);
+        data["status"] = plan->resource.status;
+        text = sse_event("progress", data);
+        state->version = plan->version;
+      }
+    }
+    state->started = true;
+    const bool end = text.rfind("event: end", 0) == 0;
+    if (text.empty()) {
+      if (!plans.accepting()) text = ": the server is stopping\n\n";
+      else text = ": keep-alive\n\n";
+    }
+    if (!sink.write(text.data(), text.size())) return false;
+    state->last_sent = clock::now();
+    if (end) sink.done();
+    return true;
+  });
+}
+
+}  // namespace
+
+std::vector<Route> plan_routes(Services& s) {
+  using R = const httplib::Request&;
+  using W = httplib::Response&;
+  return {
+      {"/v1/plans", "/v1/plans",
+       {{"POST", [&s](R req, W res) { create_plan(s, req, res); }},
+        {"GET", [&s](R req, W res) { list_plans(s, req, res); }}}},
+      {kPlan, "/v1/plans/{id}",
+       {{"GET", [&s](R req, W res) { get_plan(s, req, res); }},
+        {"DELETE", [&s](R req, W res) { delete_plan(s, req, res); }}}},
+      {std::string(kPlan) + "/events", "/v1/plans/{id}/events",
+       {{"GET", [&s](R req, W res) { plan_events(s, req, res); }}}},
+  };
+}
+
+}  // namespace mirsplan::server

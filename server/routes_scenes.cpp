@@ -1,0 +1,103 @@
+// /v1/scenes: upload (hulls built here, once), list, read, delete, evaluate.
+#include <limits>
+
+#include "api/resources.h"
+#include "server/clock.h"
+#include "server/http_support.h"
+#include "server/ids.h"
+
+namespace mirsplan::server {
+namespace {
+
+constexpr const char* kScene = R"(/v1/scenes/(sc_[0-9a-f]{32}))";
+
+void scene_not_found(httplib::Response& res, const std::string& id) {
+  send_problem(res, 404, "not-found", "Not found", "no scene with id '" + id + "'");
+}
+
+void create_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const auto doc = json_body(req, res);
+  if (!doc) return;
+  try {
+    const SceneSpec spec = api::parse_scene(*doc);
+    auto scene = std::make_shared<const Scene>(api::build_scene(spec, &*doc));
+    StoredScene record;
+    record.id = random_id("sc_");
+    record.summary = api::scene_summary_to_json(record.id, now_rfc3339(), *scene).dump();
+    record.document = api::scene_to_json(spec).dump();
+    s.store.put_scene(record);
+    s.scenes.add(record.id, std::move(scene));
+    res.set_header("Location", "/v1/scenes/" + record.id);
+    send_json(res, 201, record.summary);
+  } catch (const api::ValidationError& e) {
+    send_validation_problem(res, e);
+  }
+}
+
+void list_scenes(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const auto limit = integer_parameter(req, res, "limit", 50, 1, 200);
+  if (!limit) return;
+  const auto before = integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
+  if (!before) return;
+  api::json items = api::json::array();
+  const auto scenes = s.store.list_scenes(*before, static_cast<int>(*limit));
+  for (const StoredScene& scene : scenes) items.push_back(api::json::parse(scene.summary));
+  const bool more = static_cast<long>(scenes.size()) == *limit;
+  send_json(res, 200, api::json{{"items", items},
+                                {"next_page_token", more ? api::json(std::to_string(scenes.back().seq)) : api::json(nullptr)}});
+}
+
+void get_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  const auto scene = s.store.get_scene(id);
+  if (!scene) return scene_not_found(res, id);
+  if (!req.has_param("include")) return send_json(res, 200, scene->summary);
+  if (req.get_param_value("include") != "points")
+    return send_problem(res, 400, "bad-request", "Bad query parameter", "include must be 'points'");
+  // The stored texts, joined: the summary with the document as one more field.
+  std::string body = scene->summary;
+  body.pop_back();
+  body += ",\"document\":" + scene->document + "}";
+  send_json(res, 200, body);
+}
+
+void delete_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  if (!s.store.delete_scene(id)) return scene_not_found(res, id);
+  s.scenes.remove(id);
+  s.plans.cancel_scene(id);
+  res.status = 204;
+}
+
+void evaluate_on_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  const auto scene = s.scenes.get(id);
+  if (!scene) return scene_not_found(res, id);
+  const auto doc = json_body(req, res);
+  if (!doc) return;
+  try {
+    const EvaluateRequest request = api::parse_evaluate_request(*doc, *scene);
+    send_json(res, 200, api::evaluate_result_to_json(evaluate(*scene, request), *scene));
+  } catch (const api::ValidationError& e) {
+    send_validation_problem(res, e);
+  }
+}
+
+}  // namespace
+
+std::vector<Route> scene_routes(Services& s) {
+  using R = const httplib::Request&;
+  using W = httplib::Response&;
+  return {
+      {"/v1/scenes", "/v1/scenes",
+       {{"POST", [&s](R req, W res) { create_scene(s, req, res); }},
+        {"GET", [&s](R req, W res) { list_scenes(s, req, res); }}}},
+      {kScene, "/v1/scenes/{id}",
+       {{"GET", [&s](R req, W res) { get_scene(s, req, res); }},
+        {"DELETE", [&s](R req, W res) { delete_scene(s, req, res); }}}},
+      {std::string(kScene) + "/evaluate", "/v1/scenes/{id}/evaluate",
+       {{"POST", [&s](R req, W res) { evaluate_on_scene(s, req, res); }}}},
+  };
+}
+
+}  // namespace mirsplan::server

@@ -1,0 +1,32 @@
+#include "server/scene_registry.h"
+
+#include "api/documents.h"
+
+namespace mirsplan::server {
+
+void SceneRegistry::add(const std::string& id, std::shared_ptr<const Scene> scene) {
+  std::lock_guard lock(mutex_);
+  scenes_[id] = std::move(scene);
+}
+
+std::shared_ptr<const Scene> SceneRegistry::get(const std::string& id) {
+  {
+    std::lock_guard lock(mutex_);
+    if (const auto it = scenes_.find(id); it != scenes_.end()) return it->second;
+  }
+  const auto stored = store_.get_scene(id);
+  if (!stored) return nullptr;
+  // Built outside the lock: other scenes stay available meanwhile. The stored
+  // document passed validation when it was uploaded.
+  const api::json doc = api::parse_json_text(stored->document);
+  auto scene = std::make_shared<const Scene>(api::build_scene(api::parse_scene(doc), &doc));
+  std::lock_guard lock(mutex_);
+  return scenes_.emplace(id, std::move(scene)).first->second;
+}
+
+void SceneRegistry::remove(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  scenes_.erase(id);
+}
+
+}  // namespace mirsplan::server

@@ -1,0 +1,30 @@
+// Built scenes (hulls included) by id. A scene's hulls are built once, when
+// it is uploaded; after a restart, the first request that needs a scene
+// rebuilds it from the stored document.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "core/scene.h"
+#include "server/store.h"
+
+namespace mirsplan::server {
+
+class SceneRegistry {
+ public:
+  explicit SceneRegistry(Store& store) : store_(store) {}
+  void add(const std::string& id, std::shared_ptr<const Scene> scene);
+  // nullptr when no such scene is stored.
+  std::shared_ptr<const Scene> get(const std::string& id);
+  void remove(const std::string& id);
+
+ private:
+  Store& store_;
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const Scene>> scenes_;
+};
+
+}  // namespace mirsplan::server
