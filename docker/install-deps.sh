@@ -7,8 +7,14 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libccd-dev libqhull-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libcpp-httplib-dev libspdlog-dev libsqlite3-dev
 )
+# The test suites: GoogleTest, Google Benchmark, and the HTTP integration
+# tests (Debian's python3 with jsonschema and yaml, curl for the scripts).
+# MIRSPLAN_NO_TEST_DEPS=1 (the Dockerfile's build stage) leaves them out.
+if [ "${MIRSPLAN_NO_TEST_DEPS:-0}" != 1 ]; then
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema python3-yaml curl)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -42,6 +42,10 @@ HttpServer::HttpServer(Services& services) : s_(services) {
   server_.set_payload_max_length(s_.config.max_body_bytes);
   server_.set_read_timeout(30, 0);
   server_.set_write_timeout(30, 0);
+  server_.set_keep_alive_max_count(1000);  // clients that keep a connection should not redial every 5 requests
+  // httplib writes headers and body separately; with Nagle on, each answer
+  // then waits out the client's delayed ACK (~40 ms).
+  server_.set_tcp_nodelay(true);
   install_hooks();
   install_routes();
 }

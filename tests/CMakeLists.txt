@@ -24,3 +24,14 @@ endforeach()
 if(TARGET cli_tests)
   add_dependencies(cli_tests mirsplan)
 endif()
+
+# The HTTP service end to end: the real mirsplan-server on a free loopback
+# port, driven by Debian's python3 (stdlib + jsonschema + yaml) and checked
+# against api/openapi.yaml.
+if(TARGET mirsplan-server)
+  add_test(NAME http_integration
+           COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/integration -v)
+  set_tests_properties(http_integration PROPERTIES
+    TIMEOUT 900
+    ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>;MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
+endif()
