@@ -180,7 +180,8 @@ void facet_point(Random& rng, const Part& part, Vec3* point, Vec3* normal) {
   const auto& facets = part.hull.facets();
   const HullFacet& f = facets[rng.integer(0, static_cast<int>(facets.size()) - 1)];
   const auto& v = part.hull.vertices();
-  double s = std::sqrt(rng.uniform(0, 1)), t = rng.uniform(0, 1);
+  const double s = std::sqrt(rng.uniform(0, 1));
+  const double t = rng.uniform(0, 1);
   *point = (1 - s) * v[f.vertices[0]] + s * (1 - t) * v[f.vertices[1]] + s * t * v[f.vertices[2]];
   *normal = f.normal;
 }
@@ -345,6 +346,9 @@ TEST(PenetrationAccuracy, ExactMatchesTheReference) {
     if (p.poses[i].category == Category::separated) {
       EXPECT_EQ(m.results[i].depth, 0.0) << describe(p, p.poses[i]);
     }
+    if (p.poses[i].category == Category::touching) {
+      EXPECT_LT(m.results[i].depth, kExactTolerance) << describe(p, p.poses[i]);
+    }
   }
 }
 
@@ -402,10 +406,11 @@ TEST(PenetrationAccuracy, CcdMprAgainstTheReference) {
     if (p.reference[i] > 1e-3) {
       EXPECT_TRUE(m.results[i].intersecting) << describe(p, pose);
     }
-    // MPR stops on a portal whose plane is within mpr_tolerance of D's
-    // support in the portal's normal direction, and reports the origin's
-    // distance to that portal triangle: never below PD by more than the
-    // tolerance, because every support value bounds PD from above.
+    // MPR stops on a portal triangle whose plane (unit normal n) lies within
+    // mpr_tolerance of D's support h_D(n), and reports the origin's distance
+    // to that triangle: >= the distance to its plane >= h_D(n) - tolerance
+    // >= PD - tolerance, as PD = min over n of h_D(n). It overshoots instead:
+    // its depth is measured along the ray from the centres, not the minimum.
     if (m.results[i].intersecting) {
       EXPECT_GE(m.results[i].depth, p.reference[i] - 1e-5) << describe(p, pose);
     }
