@@ -1,4 +1,5 @@
 #include "core/convex_hull.h"
+#include "core/qhull_errors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,31 +15,6 @@ namespace {
 
 // Below this many vertices a linear scan beats walking the vertex graph.
 constexpr std::size_t kBruteForceSupportLimit = 32;
-
-// qhull reports errors on a FILE*; collect them into a string for the exception.
-class ErrorCapture {
- public:
-  ErrorCapture() : file_(open_memstream(&buffer_, &size_)) {}
-  ~ErrorCapture() {
-    if (file_) std::fclose(file_);
-    std::free(buffer_);
-  }
-  FILE* file() const { return file_; }
-  std::string first_line() {
-    if (!file_) return {};
-    std::fflush(file_);
-    std::string text(buffer_ ? buffer_ : "", size_);
-    const auto start = text.find("QH");
-    if (start != std::string::npos) text = text.substr(start);
-    const auto end = text.find('\n');
-    return end == std::string::npos ? text : text.substr(0, end);
-  }
-
- private:
-  char* buffer_ = nullptr;
-  std::size_t size_ = 0;
-  FILE* file_;
-};
 
 void check_input(const std::vector<Vec3>& points) {
   if (points.size() < 4)
@@ -76,7 +52,7 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
   for (std::size_t i = 0; i < points.size(); ++i)
     for (int k = 0; k < 3; ++k) coords[3 * i + k] = points[i][k];
 
-  ErrorCapture errors;
+  QhullErrorCapture errors;
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/convex_hull.h"
+#include "core/qhull_errors.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -14,31 +15,6 @@ extern "C" {
 
 namespace mirsplan {
 namespace {
-
-// qhull reports errors on a FILE*; keep them for the exception.
-class ErrorCapture {
- public:
-  ErrorCapture() : file_(open_memstream(&buffer_, &size_)) {}
-  ~ErrorCapture() {
-    if (file_) std::fclose(file_);
-    std::free(buffer_);
-  }
-  FILE* file() const { return file_; }
-  std::string text() {
-    if (!file_) return {};
-    std::fflush(file_);
-    std::string all(buffer_ ? buffer_ : "", size_);
-    const auto start = all.find("QH");
-    if (start != std::string::npos) all = all.substr(start);
-    const auto end = all.find('\n');
-    return end == std::string::npos ? all : all.substr(0, end);
-  }
-
- private:
-  char* buffer_ = nullptr;
-  std::size_t size_ = 0;
-  FILE* file_;
-};
 
 // Only a polytope's vertices matter for the difference; the hull drops the
 // rest so that |a|·|b| stays small. Degenerate input (flat, too few points)
@@ -69,7 +45,7 @@ double reference_penetration_depth(const std::vector<Vec3>& a, const std::vector
       for (int k = 0; k < 3; ++k) coords.push_back(p[k] - q[k]);
   const int count = static_cast<int>(va.size() * vb.size());
 
-  ErrorCapture errors;
+  QhullErrorCapture errors;
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file());
@@ -89,7 +65,7 @@ double reference_penetration_depth(const std::vector<Vec3>& a, const std::vector
       }
     }
   }
-  const std::string message = errors.text();
+  const std::string message = errors.first_line();
   qh_freeqhull(qh, !qh_ALL);
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);

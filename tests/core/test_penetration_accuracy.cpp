@@ -25,6 +25,7 @@
 #include "core/probe.h"
 #include "core/reference_depth.h"
 #include "core/scene.h"
+#include "tests/support/point_clouds.h"
 
 namespace mirsplan {
 namespace {
@@ -117,16 +118,7 @@ std::vector<Vec3> point_ball(Random& rng) {
   return points;
 }
 
-std::vector<Vec3> fibonacci_sphere(int n, double radius, const Vec3& center) {
-  std::vector<Vec3> points;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double z = 1.0 - (i + 0.5) * 2.0 / n;
-    const double rho = std::sqrt(1.0 - z * z);
-    points.push_back(center + radius * Vec3(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
-  }
-  return points;
-}
+using test::fibonacci_sphere;
 
 enum class Category { separated, touching, shallow, deep, through, sphere };
 constexpr Category kCategories[] = {Category::separated, Category::touching, Category::shallow,

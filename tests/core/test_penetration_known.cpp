@@ -17,6 +17,7 @@
 #include "core/probe.h"
 #include "core/reference_depth.h"
 #include "core/scene.h"
+#include "tests/support/point_clouds.h"
 
 namespace mirsplan {
 namespace {
@@ -54,16 +55,7 @@ std::vector<Vec3> box_surface(double h, int n) {
   return points;
 }
 
-std::vector<Vec3> fibonacci_sphere(int n, double radius, const Vec3& center) {
-  std::vector<Vec3> points;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double z = 1.0 - (i + 0.5) * 2.0 / n;
-    const double rho = std::sqrt(1.0 - z * z);
-    points.push_back(center + radius * Vec3(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
-  }
-  return points;
-}
+using test::fibonacci_sphere;
 
 ProbeSpec prism(int sides, double radius) { return ProbeSpec{ProbeShape::prism, sides, radius}; }
 ProbeSpec cylinder(double radius) { return ProbeSpec{ProbeShape::cylinder, 10, radius}; }
