@@ -32,7 +32,14 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
                std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
 }
 
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res) {
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res, std::size_t max_bytes) {
+  // httplib enforces the limit only for bodies with a Content-Length; a
+  // chunked one arrives whole and is refused here.
+  if (req.body.size() > max_bytes) {
+    send_problem(res, 413, "payload-too-large", "Payload too large",
+                 "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
+    return std::nullopt;
+  }
   std::string type = req.get_header_value("Content-Type");
   type = type.substr(0, type.find(';'));
   type.erase(std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }), type.end());

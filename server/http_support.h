@@ -44,10 +44,11 @@ void send_problem(httplib::Response& res, int status, const std::string& kind, c
                   const std::string& detail, const std::vector<api::FieldError>& errors = {});
 void send_validation_problem(httplib::Response& res, const api::ValidationError& e);
 
-// The body as JSON, after the checks every JSON body gets (415 without an
-// application/json Content-Type, 400 when it does not parse). nullopt when
+// The body as JSON, after the checks every JSON body gets (413 over
+// `max_bytes`, 415 without an application/json Content-Type, 400 when it
+// does not parse). nullopt when
 // an error answer has been written.
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res);
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res, std::size_t max_bytes);
 
 // A query parameter as an integer in [min, max], or the fallback; nullopt
 // (and a 400 written) when it is malformed.

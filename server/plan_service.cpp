@@ -56,9 +56,10 @@ PlanService::Submitted PlanService::submit(const std::shared_ptr<LivePlan>& plan
     std::lock_guard lock(live_mutex_);
     live_[id] = plan;
   }
-  if (queue_.try_push(id)) {
-    log_job(id, "queued", "scene " + plan->resource.scene_id);
-  } else {
+  // Logged first: once pushed, a worker may start it before this line runs.
+  log_job(id, "queued", "scene " + plan->resource.scene_id);
+  if (!queue_.try_push(id)) {
+    log_job(id, "rejected", stopping_ ? "shutting down" : "queue full");
     {
       std::lock_guard lock(live_mutex_);
       live_.erase(id);

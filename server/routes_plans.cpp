@@ -36,11 +36,15 @@ std::optional<double> wait_parameter(Services& s, const httplib::Request& req, h
 void create_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
   const auto wait = wait_parameter(s, req, res);
   if (!wait) return;
-  const auto doc = json_body(req, res);
+  const auto doc = json_body(req, res, s.config.max_body_bytes);
   if (!doc) return;
   std::shared_ptr<const Scene> scene;
   std::string scene_id;
-  if (!doc->is_object() || !doc->contains("scene_id") || !(*doc)["scene_id"].is_string()) {
+  if (!doc->is_object()) {
+    return send_validation_problem(
+        res, api::ValidationError(std::vector<api::FieldError>{{"", "must be an object"}}));
+  }
+  if (!doc->contains("scene_id") || !(*doc)["scene_id"].is_string()) {
     return send_validation_problem(
         res, api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "required: the id of an uploaded scene (a string)"}}));
   }

@@ -16,7 +16,7 @@ void scene_not_found(httplib::Response& res, const std::string& id) {
 }
 
 void create_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
-  const auto doc = json_body(req, res);
+  const auto doc = json_body(req, res, s.config.max_body_bytes);
   if (!doc) return;
   try {
     const SceneSpec spec = api::parse_scene(*doc);
@@ -73,7 +73,7 @@ void evaluate_on_scene(Services& s, const httplib::Request& req, httplib::Respon
   const std::string id = req.matches[1];
   const auto scene = s.scenes.get(id);
   if (!scene) return scene_not_found(res, id);
-  const auto doc = json_body(req, res);
+  const auto doc = json_body(req, res, s.config.max_body_bytes);
   if (!doc) return;
   try {
     const EvaluateRequest request = api::parse_evaluate_request(*doc, *scene);

@@ -1,0 +1,1670 @@
+openapi: 3.1.0
+jsonSchemaDialect: https://json-schema.org/draft/2020-12/schema
+info:
+  title: mirsplan-server
+  version: 1.0.0
+  summary: Plans the path of a rigid laparoscopic probe through a scene of soft organs.
+  description: |
+    The HTTP/JSON service around the mirsplan planning core. A client uploads a
+    scene (organs as point-cloud parts), then submits plan jobs on it; jobs run
+    asynchronously on a worker pool and are followed by polling, by `?wait=`,
+    or by the server-sent event stream `/v1/plans/{id}/events`.
+
+    The documents (scene, plan request, evaluate request, result, evaluate
+    answer) are the same ones the `mirsplan` command reads and writes; the
+    server parses them with the same code, so a file that `mirsplan plan`
+    accepts is a body that `POST /v1/plans` accepts (plus `scene_id`).
+    Validation collects every error, each with a JSON pointer (RFC 6901).
+    Unknown fields, duplicate keys, NaN/Inf/overflowing numbers (such as
+    `1e400`), wrong types and wrong lengths are all errors. Lengths are in
+    millimetres.
+
+    **Conventions**
+
+    - Bodies are `application/json` unless stated. Request bodies need
+      `Content-Type: application/json` (a `charset` parameter is allowed),
+      else 415.
+    - Times are RFC 3339 UTC strings with milliseconds,
+      e.g. `2026-12-13T07:28:55.123Z`.
+    - Ids are 128 random bits: scenes `sc_` + 32 lowercase hex characters,
+      plans `pl_` + 32 lowercase hex characters.
+    - Errors are `application/problem+json` (RFC 9457), see the `Problem`
+      schema. An unknown path is a 404 problem; a known path with a method it
+      does not have is a 405 problem with an `Allow` header listing the
+      methods it has (this is a property of every path below and is not
+      repeated per operation).
+    - Every response carries `X-Request-Id`: the client's own value when it
+      sent a valid one (1 to 128 characters of `[A-Za-z0-9._-]`), otherwise a
+      generated one. Problems repeat it in `request_id`.
+    - Lists are paginated: `limit` (1..200, default 50) and the opaque
+      `page_token` taken from the previous page's `next_page_token`
+      (`null` on the last page). Newest first.
+
+    **Authentication.** When the server is started with
+    `--auth-token-file FILE` (one token a line), every `/v1` request needs
+    `Authorization: Bearer <token>` with one of the file's tokens, else 401
+    with `WWW-Authenticate: Bearer`. Without the flag no authentication is
+    required. `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are
+    always open.
+
+    **Persistence.** Scenes and plans are kept in a SQLite database in
+    `--data-dir` (`:memory:` keeps nothing). After a restart every scene and
+    every finished plan is returned byte for byte as before; a plan that was
+    queued or running when the process died is `failed` with
+    `error.reason` `interrupted`. On SIGTERM/SIGINT the server stops
+    accepting, gives running jobs `--shutdown-grace-seconds`, then cancels
+    them (they end `cancelled`, keeping their best-so-far result) and exits 0.
+
+    **Server flags** (each also from the environment as `MIRSPLAN_<UPPER_SNAKE>`,
+    flags win): `--host` (127.0.0.1), `--port` (8080; 0 picks a free port),
+    `--workers` (the machine's cores), `--queue-limit` (64),
+    `--max-plan-seconds` (600), `--max-wait-seconds` (60),
+    `--max-body-bytes` (67108864), `--data-dir` (./data),
+    `--auth-token-file`, `--log-format` (text|json),
+    `--shutdown-grace-seconds` (10).
+  license:
+    name: Proprietary
+    identifier: LicenseRef-mirsplan
+servers:
+  - url: http://127.0.0.1:8080
+    description: the default listen address
+security:
+  - {}
+  - bearerAuth: []
+tags:
+  - name: scenes
+    description: Uploaded scenes; hulls are built once, at upload.
+  - name: plans
+    description: Asynchronous planning jobs.
+  - name: operations
+    description: Health, readiness, metrics and this document.
+paths:
+  /v1/scenes:
+    post:
+      tags: [scenes]
+      operationId: createScene
+      summary: Upload a scene
+      description: |
+        Parses and validates the scene document and builds the convex hull
+        of every part (once; later plans reuse them). Answers 201 with the
+        scene's summary and `Location: /v1/scenes/{id}`.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SceneDocument'
+      responses:
+        '201':
+          description: The scene was stored.
+          headers:
+            Location:
+              $ref: '#/components/headers/SceneLocation'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneSummary'
+        '400':
+          $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    get:
+      tags: [scenes]
+      operationId: listScenes
+      summary: List scene summaries, newest first
+      parameters:
+        - $ref: '#/components/parameters/Limit'
+        - $ref: '#/components/parameters/PageToken'
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: One page of scene summaries.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneList'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes/{id}:
+    parameters:
+      - $ref: '#/components/parameters/SceneId'
+    get:
+      tags: [scenes]
+      operationId: getScene
+      summary: A scene's summary, optionally with its whole document
+      parameters:
+        - name: include
+          in: query
+          required: false
+          description: |
+            `points` adds the field `document`: the scene document as stored
+            (every object with a `parts` array, as `mirsplan` writes it).
+          schema:
+            type: string
+            enum: [points]
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The scene's summary.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneSummary'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    delete:
+      tags: [scenes]
+      operationId: deleteScene
+      summary: Delete a scene
+      description: |
+        Removes the scene. Plans on it that are queued or running are
+        cancelled: they end `cancelled`, keeping their best-so-far result (a
+        plan that had not started has result `null`). Finished plans on it
+        stay readable.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '204':
+          description: The scene was deleted. No body.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes/{id}/evaluate:
+    parameters:
+      - $ref: '#/components/parameters/SceneId'
+    post:
+      tags: [scenes]
+      operationId: evaluateTrajectory
+      summary: The cost and trace of a given trajectory, synchronously
+      description: |
+        No optimisation: evaluates the curve through the given control points
+        at `steps` poses, or the given list of tip positions, on the scene.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/EvaluateRequest'
+      responses:
+        '200':
+          description: The evaluate answer.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/EvaluateAnswer'
+        '400':
+          $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/plans:
+    post:
+      tags: [plans]
+      operationId: createPlan
+      summary: Submit a plan job
+      description: |
+        Validates the plan request against the scene `scene_id` and queues
+        the job. Answers 202 with the plan (status `queued`, or later if it
+        already moved) and `Location: /v1/plans/{id}`.
+
+        With `?wait=SECONDS` the call blocks until the plan ends or the wait
+        runs out: 200 with the finished plan, or 202 as without `wait`.
+
+        An unknown `scene_id` is a 422 with a validation error at pointer
+        `/scene_id`. When the queue holds `--queue-limit` jobs the answer is
+        429 with `Retry-After`.
+      parameters:
+        - name: wait
+          in: query
+          required: false
+          description: |
+            Seconds to wait for the plan to end, 0 to 60, fractional allowed;
+            capped at the server's `--max-wait-seconds`. Not a number or
+            negative: 400.
+          schema:
+            type: number
+            minimum: 0
+            maximum: 60
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanCreateRequest'
+      responses:
+        '200':
+          description: (`wait` only) the plan ended within the wait.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FinishedPlan'
+        '202':
+          description: The plan was accepted (and, with `wait`, has not ended yet).
+          headers:
+            Location:
+              $ref: '#/components/headers/PlanLocation'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Plan'
+        '400':
+          description: Malformed JSON (`malformed-json`) or a bad `wait` (`bad-request`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
+        '429':
+          description: The job queue is full (`queue-full`); retry later.
+          headers:
+            Retry-After:
+              description: Seconds to wait before retrying (an integer).
+              required: true
+              schema:
+                type: string
+                pattern: '^[0-9]+$'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    get:
+      tags: [plans]
+      operationId: listPlans
+      summary: List plans, newest first, without their results
+      description: |
+        The items are plans without the field `result` (it is absent, not
+        null); fetch `/v1/plans/{id}` for it. A `status` outside the five, a
+        bad `limit` or a bad `page_token` is 400.
+      parameters:
+        - name: scene_id
+          in: query
+          required: false
+          description: Only the plans on this scene.
+          schema:
+            type: string
+        - name: status
+          in: query
+          required: false
+          description: Only the plans with this status.
+          schema:
+            $ref: '#/components/schemas/PlanStatus'
+        - $ref: '#/components/parameters/Limit'
+        - $ref: '#/components/parameters/PageToken'
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: One page of plans.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PlanList'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/plans/{id}:
+    parameters:
+      - $ref: '#/components/parameters/PlanId'
+    get:
+      tags: [plans]
+      operationId: getPlan
+      summary: A plan, with its result once it has one
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The plan.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Plan'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    delete:
+      tags: [plans]
+      operationId: cancelOrDeletePlan
+      summary: Cancel a queued or running plan; remove a finished one
+      description: |
+        - Queued or running: 202 with the plan. A queued plan is `cancelled`
+          at once (result `null`); a running one becomes `cancelled` within
+          one cost evaluation, keeping its best-so-far result; poll
+          `GET /v1/plans/{id}` or follow `/v1/plans/{id}/events`.
+        - Finished (succeeded, failed or cancelled): 204 and the plan is
+          removed; a later GET is 404.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '202':
+          description: The plan is being cancelled (or was, if it was queued).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Plan'
+        '204':
+          description: The finished plan was removed. No body.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/plans/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/PlanId'
+    get:
+      tags: [plans]
+      operationId: followPlan
+      summary: Live progress of a plan as server-sent events
+      description: |
+        A `text/event-stream` (HTML Living Standard, server-sent events).
+
+        While the plan is queued or running the server sends
+
+            event: progress
+            data: {"evaluations": 812, "best_cost": 41.3, "restarts": 1, "elapsed_ms": 230.5, "status": "running"}
+
+        at most about every 100 ms, and only when something changed; at
+        least one `progress` event is sent to a client that connects to an
+        unfinished plan. The data is a `ProgressEvent`.
+
+        When the plan ends the server sends exactly one
+
+            event: end
+            data: {"id": "pl_...", "status": "succeeded"}
+
+        (an `EndEvent`; status `succeeded`, `failed` or `cancelled`) and
+        closes the stream. A client that connects after the plan ended gets
+        only the `end` event, at once. Fetch `/v1/plans/{id}` for the result.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The event stream; see the operation's description.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            text/event-stream:
+              schema:
+                type: string
+                description: |
+                  Events separated by blank lines, each an `event:` line
+                  (`progress` or `end`) and a `data:` line holding one JSON
+                  object: a ProgressEvent or an EndEvent.
+              x-sse-events:
+                progress:
+                  $ref: '#/components/schemas/ProgressEvent'
+                end:
+                  $ref: '#/components/schemas/EndEvent'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /healthz:
+    get:
+      tags: [operations]
+      operationId: health
+      summary: The process is alive
+      security: []
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: Alive.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: ready
+      summary: The server can take work
+      description: Ready when the store is open, the workers are up and the server is not shutting down.
+      security: []
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: Ready.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Ready'
+        '503':
+          description: Not ready; `reasons` says why.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/NotReady'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: metrics
+      summary: Prometheus metrics
+      description: |
+        Prometheus text exposition format 0.0.4
+        (`Content-Type: text/plain; version=0.0.4`). Families:
+
+        | family | type | labels |
+        |---|---|---|
+        | `mirsplan_http_requests_total` | counter | `route`, `method`, `status` |
+        | `mirsplan_http_request_duration_seconds` | histogram (`_bucket{le}`, `_sum`, `_count`) | `route` |
+        | `mirsplan_plans` | gauge: plans known, by status | `status` |
+        | `mirsplan_queue_depth` | gauge | |
+        | `mirsplan_workers` | gauge | |
+        | `mirsplan_workers_busy` | gauge | |
+        | `mirsplan_cost_evaluations_total` | counter | |
+
+        `route` is the route pattern as in this document, e.g. `/v1/plans/{id}`.
+      security: []
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The metrics.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            text/plain:
+              schema:
+                type: string
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /openapi.yaml:
+    get:
+      tags: [operations]
+      operationId: openapi
+      summary: This document
+      security: []
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: api/openapi.yaml, as shipped.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/yaml:
+              schema:
+                type: string
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: |
+        Only when the server runs with `--auth-token-file FILE`: one of the
+        file's tokens (one a line), compared in constant time. Without the
+        flag, requests need no credentials.
+  parameters:
+    SceneId:
+      name: id
+      in: path
+      required: true
+      description: The scene's id.
+      schema:
+        type: string
+        examples: [sc_3f1c0a9e5b7d4c2e8a6f1b3d5c7e9a0b]
+    PlanId:
+      name: id
+      in: path
+      required: true
+      description: The plan's id.
+      schema:
+        type: string
+        examples: [pl_0b9a7e5c3d1f6a8e2c4d7b5e9a0c1f3e]
+    Limit:
+      name: limit
+      in: query
+      required: false
+      description: Items per page, 1 to 200. Out of range or not an integer is 400.
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 50
+    PageToken:
+      name: page_token
+      in: query
+      required: false
+      description: The `next_page_token` of the previous page (opaque). Not one the server issued is 400.
+      schema:
+        type: string
+    RequestId:
+      name: X-Request-Id
+      in: header
+      required: false
+      description: Echoed in the response when valid; otherwise the server generates one.
+      schema:
+        $ref: '#/components/schemas/RequestId'
+  headers:
+    RequestId:
+      description: The request's id (the client's own when it sent a valid one, else generated).
+      required: true
+      schema:
+        $ref: '#/components/schemas/RequestId'
+    SceneLocation:
+      description: The new scene, `/v1/scenes/{id}`.
+      required: true
+      schema:
+        type: string
+        pattern: '^/v1/scenes/sc_[0-9a-f]{32}$'
+    PlanLocation:
+      description: The plan, `/v1/plans/{id}`.
+      required: true
+      schema:
+        type: string
+        pattern: '^/v1/plans/pl_[0-9a-f]{32}$'
+  responses:
+    MalformedJson:
+      description: The body is not JSON (`malformed-json`, `errors` with pointer `""`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    BadRequest:
+      description: A bad query parameter (`bad-request`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    Unauthorized:
+      description: Authentication is on and the request has no valid bearer token (`unauthorized`).
+      headers:
+        WWW-Authenticate:
+          description: '`Bearer` (with parameters such as `realm` possibly).'
+          required: true
+          schema:
+            type: string
+            pattern: '^Bearer'
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    NotFound:
+      description: No such scene or plan (`not-found`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    MethodNotAllowed:
+      description: |
+        The path exists but not with this method (`method-not-allowed`).
+        Possible on every path, for every method the path does not list.
+      headers:
+        Allow:
+          description: The path's methods, comma separated.
+          required: true
+          schema:
+            type: string
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    PayloadTooLarge:
+      description: The body is larger than `--max-body-bytes` (`payload-too-large`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    UnsupportedMediaType:
+      description: The body is not `application/json` (`unsupported-media-type`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    ValidationFailed:
+      description: The body is JSON but not a valid document (`validation`); `errors` lists every problem.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    ShuttingDown:
+      description: The server is shutting down (`shutting-down`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    UnexpectedProblem:
+      description: |
+        Any other problem: a 404 for an unknown path, a 405 (see
+        MethodNotAllowed) or a 500 `internal` error.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+  schemas:
+    # ------------------------------------------------------------ building blocks
+    RequestId:
+      type: string
+      pattern: '^[A-Za-z0-9._-]{1,128}$'
+    Timestamp:
+      type: string
+      format: date-time
+      description: RFC 3339 UTC with milliseconds.
+      pattern: '^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\.[0-9]{3}Z$'
+      examples: ['2026-12-13T07:28:55.123Z']
+    SceneIdValue:
+      type: string
+      pattern: '^sc_[0-9a-f]{32}$'
+    PlanIdValue:
+      type: string
+      pattern: '^pl_[0-9a-f]{32}$'
+    Name:
+      type: string
+      pattern: '^[A-Za-z0-9_.-]{1,64}$'
+      description: 1 to 64 characters of `[A-Za-z0-9_.-]`.
+    Vec3:
+      type: array
+      description: A point or vector [x, y, z] in mm; finite numbers.
+      items:
+        type: number
+      minItems: 3
+      maxItems: 3
+    Box:
+      type: object
+      description: An axis-aligned box; `min` is at most `max` on every axis.
+      additionalProperties: false
+      required: [min, max]
+      properties:
+        min:
+          $ref: '#/components/schemas/Vec3'
+        max:
+          $ref: '#/components/schemas/Vec3'
+    PointCloud:
+      type: array
+      description: At least 4 points, not all coplanar; the part is their convex hull.
+      minItems: 4
+      items:
+        $ref: '#/components/schemas/Vec3'
+    PerObject:
+      type: object
+      description: A depth in mm (unweighted) per scene object, keyed by object name.
+      propertyNames:
+        $ref: '#/components/schemas/Name'
+      additionalProperties:
+        type: number
+        minimum: 0
+    # ------------------------------------------------------------ scene
+    SceneDocument:
+      type: object
+      description: |
+        The scene: organs as named objects with a stiffness and one or more
+        convex parts. Object names are unique within the scene.
+      additionalProperties: false
+      required: [objects]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        objects:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/SceneObject'
+    SceneObject:
+      type: object
+      description: One organ. It has either `parts` or `points` (shorthand for a single part), not both.
+      additionalProperties: false
+      required: [name, stiffness]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        stiffness:
+          type: number
+          exclusiveMinimum: 0
+          description: The weight of this organ's penetration depth in the cost.
+        max_penetration:
+          type: number
+          minimum: 0
+          description: Damage threshold in mm (optional); 0 means the object must not be touched.
+        parts:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/ScenePart'
+        points:
+          $ref: '#/components/schemas/PointCloud'
+      oneOf:
+        - required: [parts]
+        - required: [points]
+    ScenePart:
+      type: object
+      additionalProperties: false
+      required: [points]
+      properties:
+        points:
+          $ref: '#/components/schemas/PointCloud'
+    SceneObjectSummary:
+      type: object
+      additionalProperties: false
+      required: [name, stiffness, max_penetration, parts, points, hull_vertices, bounds]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        stiffness:
+          type: number
+          exclusiveMinimum: 0
+        max_penetration:
+          type: [number, 'null']
+          minimum: 0
+        parts:
+          type: integer
+          minimum: 1
+          description: Convex parts.
+        points:
+          type: integer
+          minimum: 4
+          description: Input points over all parts.
+        hull_vertices:
+          type: integer
+          minimum: 4
+          description: Hull vertices over all parts.
+        bounds:
+          $ref: '#/components/schemas/Box'
+    SceneSummary:
+      type: object
+      additionalProperties: false
+      required: [id, name, created_at, objects, parts, points, bounds]
+      properties:
+        id:
+          $ref: '#/components/schemas/SceneIdValue'
+        name:
+          type: string
+          description: The document's name, "" if it had none.
+          pattern: '^([A-Za-z0-9_.-]{1,64})?$'
+        created_at:
+          $ref: '#/components/schemas/Timestamp'
+        objects:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/SceneObjectSummary'
+        parts:
+          type: integer
+          minimum: 1
+          description: Parts over all objects.
+        points:
+          type: integer
+          minimum: 4
+          description: Points over all objects.
+        bounds:
+          $ref: '#/components/schemas/Box'
+        document:
+          $ref: '#/components/schemas/SceneDocument'
+          description: Only with `?include=points`; every object in the `parts` form.
+    SceneList:
+      type: object
+      additionalProperties: false
+      required: [items, next_page_token]
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/SceneSummary'
+        next_page_token:
+          type: [string, 'null']
+          description: Pass as `page_token` for the next page; null on the last page.
+    # ------------------------------------------------------------ plan request
+    Engine:
+      type: string
+      description: |
+        Penetration-depth engine: `exact` (own GJK + EPA; the default),
+        `ccd-epa` (libccd EPA), `ccd-mpr` (libccd MPR, fast, approximate),
+        `reference` (qhull Minkowski hull; prism probe only, slow).
+      enum: [exact, ccd-epa, ccd-mpr, reference]
+      default: exact
+    Probe:
+      type: object
+      description: |
+        The rigid probe; its body spans the entry point to the tip. A right
+        prism with `sides` faces and circumradius `radius` (the default), an
+        exact cylinder or a capsule. Only a prism has `sides`.
+      additionalProperties: false
+      properties:
+        shape:
+          type: string
+          enum: [prism, cylinder, capsule]
+          default: prism
+        sides:
+          type: integer
+          minimum: 3
+          maximum: 64
+          default: 10
+        radius:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+          default: 2.5
+          description: mm; the circumradius for a prism.
+      if:
+        required: [shape]
+        properties:
+          shape:
+            enum: [cylinder, capsule]
+      then:
+        not:
+          required: [sides]
+      default:
+        shape: prism
+        sides: 10
+        radius: 2.5
+    ProbeAsRun:
+      description: The probe with every default explicit (`sides` present exactly for a prism).
+      allOf:
+        - $ref: '#/components/schemas/Probe'
+      required: [shape, radius]
+      if:
+        properties:
+          shape:
+            const: prism
+      then:
+        required: [sides]
+    Optimizer:
+      type: object
+      additionalProperties: false
+      properties:
+        method:
+          type: string
+          enum: [nelder-mead]
+          default: nelder-mead
+          description: The paper's downhill simplex with restarts.
+        initial:
+          type: string
+          enum: [random, straight]
+          default: random
+          description: The first curve, `random` (seeded, uniform in the box) or `straight`.
+        seed:
+          type: integer
+          minimum: 0
+          maximum: 18446744073709551615
+          default: 1
+          description: The same seed gives the same result, bit for bit, on one machine.
+        max_evaluations:
+          type: integer
+          minimum: 1
+          maximum: 10000000
+          default: 5000
+          description: Budget of cost evaluations.
+        restarts:
+          type: integer
+          minimum: 0
+          maximum: 1000
+          default: 5
+          description: Simplex rebuilds after convergence, at most.
+        tolerance:
+          type: number
+          exclusiveMinimum: 0
+          default: 0.01
+          description: Simplex size (mm) that counts as converged.
+        time_limit_ms:
+          type: number
+          exclusiveMinimum: 0
+          description: Wall-time budget (none by default); the server caps it at `--max-plan-seconds`.
+      default:
+        method: nelder-mead
+        initial: random
+        seed: 1
+        max_evaluations: 5000
+        restarts: 5
+        tolerance: 0.01
+    OptimizerAsRun:
+      description: The optimiser with every default explicit (`time_limit_ms` only when given).
+      allOf:
+        - $ref: '#/components/schemas/Optimizer'
+      required: [method, initial, seed, max_evaluations, restarts, tolerance]
+    Degree:
+      type: integer
+      minimum: 1
+      maximum: 15
+      default: 5
+      description: Bézier degree d; 3(d-1) numbers are optimised.
+    Steps:
+      type: integer
+      minimum: 2
+      maximum: 10000
+      default: 100
+      description: Sampled poses S, at u = i/(S-1).
+    PlanRequest:
+      type: object
+      description: |
+        The plan request, as `mirsplan plan --request` reads it. Every field
+        but `entry_point`, `start` and `goal` has a default. `start` and
+        `goal` must lie inside the bounding box, which defaults to the scene
+        bounds grown by 10 mm. The `reference` engine supports the prism
+        probe only.
+      additionalProperties: false
+      required: [entry_point, start, goal]
+      properties:
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+          description: The trocar E; the probe's body always spans E..tip.
+        start:
+          $ref: '#/components/schemas/Vec3'
+          description: The first control point P0.
+        goal:
+          $ref: '#/components/schemas/Vec3'
+          description: The last control point Pd.
+        degree:
+          $ref: '#/components/schemas/Degree'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+          description: Holds every interior control point; default the scene bounds + 10 mm.
+        probe:
+          $ref: '#/components/schemas/Probe'
+        optimizer:
+          $ref: '#/components/schemas/Optimizer'
+        engine:
+          $ref: '#/components/schemas/Engine'
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    PlanCreateRequest:
+      type: object
+      description: The body of `POST /v1/plans`, the plan request plus `scene_id`.
+      additionalProperties: false
+      required: [scene_id, entry_point, start, goal]
+      properties:
+        scene_id:
+          type: string
+          description: The scene to plan on; an unknown one is a 422 at `/scene_id`.
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        start:
+          $ref: '#/components/schemas/Vec3'
+        goal:
+          $ref: '#/components/schemas/Vec3'
+        degree:
+          $ref: '#/components/schemas/Degree'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+        probe:
+          $ref: '#/components/schemas/Probe'
+        optimizer:
+          $ref: '#/components/schemas/Optimizer'
+        engine:
+          $ref: '#/components/schemas/Engine'
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    PlanRequestAsRun:
+      type: object
+      description: The plan request as run, every default explicit, without `scene_id`.
+      additionalProperties: false
+      required: [entry_point, start, goal, degree, steps, bounding_box, probe, optimizer, engine]
+      properties:
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        start:
+          $ref: '#/components/schemas/Vec3'
+        goal:
+          $ref: '#/components/schemas/Vec3'
+        degree:
+          $ref: '#/components/schemas/Degree'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+        probe:
+          $ref: '#/components/schemas/ProbeAsRun'
+        optimizer:
+          $ref: '#/components/schemas/OptimizerAsRun'
+        engine:
+          $ref: '#/components/schemas/Engine'
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    ReferenceEngineNeedsPrism:
+      description: The `reference` engine supports the prism probe only.
+      if:
+        required: [engine]
+        properties:
+          engine:
+            const: reference
+      then:
+        properties:
+          probe:
+            properties:
+              shape:
+                const: prism
+    # ------------------------------------------------------------ evaluate
+    EvaluateRequest:
+      type: object
+      description: |
+        A trajectory to evaluate: either all d+1 `control_points` of a Bézier
+        curve (sampled at `steps` poses, default 100), or an explicit list of
+        `tips`. `steps` is only allowed with `control_points`.
+      additionalProperties: false
+      required: [entry_point]
+      properties:
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        probe:
+          $ref: '#/components/schemas/Probe'
+        engine:
+          $ref: '#/components/schemas/Engine'
+        control_points:
+          type: array
+          minItems: 2
+          maxItems: 16
+          items:
+            $ref: '#/components/schemas/Vec3'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        tips:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items:
+            $ref: '#/components/schemas/Vec3'
+      oneOf:
+        - required: [control_points]
+        - required: [tips]
+      dependentRequired:
+        steps: [control_points]
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    TraceSample:
+      type: object
+      description: One pose. `u` is absent for explicit tips.
+      additionalProperties: false
+      required: [tip, pd, pd_by_object]
+      properties:
+        u:
+          type: number
+          minimum: 0
+          maximum: 1
+        tip:
+          $ref: '#/components/schemas/Vec3'
+        pd:
+          type: number
+          minimum: 0
+          description: Stiffness-weighted penetration depth summed over objects.
+        pd_by_object:
+          $ref: '#/components/schemas/PerObject'
+    EvaluateAnswer:
+      type: object
+      additionalProperties: false
+      required: [cost, cost_per_step, feasible, max_penetration_by_object, trace]
+      properties:
+        cost:
+          type: number
+          minimum: 0
+          description: G, the sum of `pd` over the trace.
+        cost_per_step:
+          type: number
+          minimum: 0
+          description: G/S.
+        feasible:
+          type: boolean
+          description: No object's max_penetration is exceeded.
+        max_penetration_by_object:
+          $ref: '#/components/schemas/PerObject'
+        trace:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/TraceSample'
+    # ------------------------------------------------------------ result
+    Result:
+      type: object
+      description: The result document of a plan, as `mirsplan plan` writes it.
+      additionalProperties: false
+      required: [status, timed_out, control_points, initial_cost, cost, cost_per_step, evaluations,
+                 restarts, elapsed_ms, feasible, max_penetration_by_object, trace, convergence]
+      properties:
+        status:
+          type: string
+          enum: [succeeded, cancelled]
+        timed_out:
+          type: boolean
+          description: The wall-time budget ended the search.
+        control_points:
+          type: array
+          description: All d+1 control points.
+          minItems: 2
+          maxItems: 16
+          items:
+            $ref: '#/components/schemas/Vec3'
+        initial_cost:
+          type: number
+          minimum: 0
+          description: G(x0).
+        cost:
+          type: number
+          minimum: 0
+          description: G of the result, never above initial_cost.
+        cost_per_step:
+          type: number
+          minimum: 0
+          description: G/S.
+        evaluations:
+          type: integer
+          minimum: 0
+        restarts:
+          type: integer
+          minimum: 0
+        elapsed_ms:
+          type: number
+          minimum: 0
+        feasible:
+          type: boolean
+        max_penetration_by_object:
+          $ref: '#/components/schemas/PerObject'
+        trace:
+          type: array
+          minItems: 2
+          items:
+            allOf:
+              - $ref: '#/components/schemas/TraceSample'
+            required: [u]
+        convergence:
+          type: array
+          description: Every improvement of the best cost, thinned evenly to at most 256 points.
+          maxItems: 256
+          items:
+            type: object
+            additionalProperties: false
+            required: [evaluation, cost]
+            properties:
+              evaluation:
+                type: integer
+                minimum: 1
+              cost:
+                type: number
+                minimum: 0
+    # ------------------------------------------------------------ plan resource
+    PlanStatus:
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled]
+    Progress:
+      type: object
+      additionalProperties: false
+      required: [evaluations, best_cost, restarts, elapsed_ms]
+      properties:
+        evaluations:
+          type: integer
+          minimum: 0
+        best_cost:
+          type: [number, 'null']
+          description: null until the first evaluation.
+        restarts:
+          type: integer
+          minimum: 0
+        elapsed_ms:
+          type: number
+          minimum: 0
+    PlanError:
+      type: object
+      additionalProperties: false
+      required: [reason, message]
+      properties:
+        reason:
+          type: string
+          enum: [interrupted, scene_deleted, internal]
+          description: '`interrupted`: the server died while the plan was queued or running.'
+        message:
+          type: string
+    PlanFields:
+      description: The fields every plan representation has (all but `result`).
+      type: object
+      required: [id, scene_id, status, request, progress, created_at, started_at, finished_at, error]
+      properties:
+        id:
+          $ref: '#/components/schemas/PlanIdValue'
+        scene_id:
+          $ref: '#/components/schemas/SceneIdValue'
+        status:
+          $ref: '#/components/schemas/PlanStatus'
+        request:
+          $ref: '#/components/schemas/PlanRequestAsRun'
+        progress:
+          $ref: '#/components/schemas/Progress'
+        created_at:
+          $ref: '#/components/schemas/Timestamp'
+        started_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        finished_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        result:
+          oneOf:
+            - $ref: '#/components/schemas/Result'
+            - type: 'null'
+        error:
+          oneOf:
+            - $ref: '#/components/schemas/PlanError'
+            - type: 'null'
+      allOf:
+        - if:
+            properties:
+              status:
+                enum: [queued, running]
+          then:
+            properties:
+              finished_at:
+                type: 'null'
+              result:
+                type: 'null'
+              error:
+                type: 'null'
+          else:
+            properties:
+              finished_at:
+                $ref: '#/components/schemas/Timestamp'
+        - if:
+            properties:
+              status:
+                const: queued
+          then:
+            properties:
+              started_at:
+                type: 'null'
+          else:
+            if:
+              properties:
+                status:
+                  const: running
+            then:
+              properties:
+                started_at:
+                  $ref: '#/components/schemas/Timestamp'
+        - if:
+            properties:
+              status:
+                const: succeeded
+          then:
+            properties:
+              error:
+                type: 'null'
+              result:
+                $ref: '#/components/schemas/Result'
+                properties:
+                  status:
+                    const: succeeded
+        - if:
+            properties:
+              status:
+                const: cancelled
+          then:
+            description: Result is the best so far, or null when the plan never started.
+            properties:
+              error:
+                type: 'null'
+              result:
+                oneOf:
+                  - type: 'null'
+                  - $ref: '#/components/schemas/Result'
+                    properties:
+                      status:
+                        const: cancelled
+        - if:
+            properties:
+              status:
+                const: failed
+          then:
+            properties:
+              error:
+                $ref: '#/components/schemas/PlanError'
+              result:
+                type: 'null'
+    Plan:
+      description: |
+        A plan job: its request as run, live progress, times, and once
+        finished its result (succeeded, or cancelled with the best so far) or
+        its error (failed).
+      allOf:
+        - $ref: '#/components/schemas/PlanFields'
+      required: [result]
+      unevaluatedProperties: false
+    FinishedPlan:
+      description: A plan that has ended.
+      allOf:
+        - $ref: '#/components/schemas/Plan'
+      properties:
+        status:
+          enum: [succeeded, failed, cancelled]
+    PlanListItem:
+      description: A plan in a list, without `result` (absent).
+      allOf:
+        - $ref: '#/components/schemas/PlanFields'
+      not:
+        required: [result]
+      unevaluatedProperties: false
+    PlanList:
+      type: object
+      additionalProperties: false
+      required: [items, next_page_token]
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/PlanListItem'
+        next_page_token:
+          type: [string, 'null']
+          description: Pass as `page_token` for the next page; null on the last page.
+    # ------------------------------------------------------------ events
+    ProgressEvent:
+      description: The data of an SSE `progress` event.
+      type: object
+      additionalProperties: false
+      required: [evaluations, best_cost, restarts, elapsed_ms, status]
+      properties:
+        evaluations:
+          type: integer
+          minimum: 0
+        best_cost:
+          type: [number, 'null']
+        restarts:
+          type: integer
+          minimum: 0
+        elapsed_ms:
+          type: number
+          minimum: 0
+        status:
+          type: string
+          enum: [queued, running]
+    EndEvent:
+      description: The data of the SSE `end` event, the stream's last.
+      type: object
+      additionalProperties: false
+      required: [id, status]
+      properties:
+        id:
+          $ref: '#/components/schemas/PlanIdValue'
+        status:
+          type: string
+          enum: [succeeded, failed, cancelled]
+    # ------------------------------------------------------------ operations
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status:
+          const: ok
+    Ready:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status:
+          const: ready
+    NotReady:
+      type: object
+      additionalProperties: false
+      required: [status, reasons]
+      properties:
+        status:
+          const: not ready
+        reasons:
+          type: array
+          minItems: 1
+          items:
+            type: string
+    # ------------------------------------------------------------ errors
+    FieldError:
+      type: object
+      additionalProperties: false
+      required: [pointer, message]
+      properties:
+        pointer:
+          type: string
+          description: RFC 6901 JSON pointer into the body; "" for the whole body.
+          pattern: '^(/.*)?$'
+        message:
+          type: string
+          minLength: 1
+    Problem:
+      type: object
+      description: |
+        RFC 9457 problem details. `type` is `urn:mirsplan:problem:<kind>`;
+        each kind has one status:
+
+        | kind | status | when |
+        |---|---|---|
+        | malformed-json | 400 | the body is not JSON (errors: one at pointer "") |
+        | bad-request | 400 | a bad query parameter |
+        | unauthorized | 401 | no or a wrong bearer token (with `WWW-Authenticate: Bearer`) |
+        | not-found | 404 | unknown path, scene or plan |
+        | method-not-allowed | 405 | a known path with a wrong method (with `Allow`) |
+        | payload-too-large | 413 | the body is over `--max-body-bytes` |
+        | unsupported-media-type | 415 | a body that is not `application/json` |
+        | validation | 422 | JSON that is not a valid document (errors: every problem) |
+        | queue-full | 429 | the job queue is full (with `Retry-After`) |
+        | shutting-down | 503 | the server is stopping |
+        | internal | 500 | a bug; should never happen |
+
+        `errors` is present exactly for `malformed-json` and `validation`.
+      required: [type, title, status, detail, request_id]
+      properties:
+        type:
+          type: string
+          enum:
+            - urn:mirsplan:problem:malformed-json
+            - urn:mirsplan:problem:bad-request
+            - urn:mirsplan:problem:unauthorized
+            - urn:mirsplan:problem:not-found
+            - urn:mirsplan:problem:method-not-allowed
+            - urn:mirsplan:problem:payload-too-large
+            - urn:mirsplan:problem:unsupported-media-type
+            - urn:mirsplan:problem:validation
+            - urn:mirsplan:problem:queue-full
+            - urn:mirsplan:problem:shutting-down
+            - urn:mirsplan:problem:internal
+        title:
+          type: string
+          minLength: 1
+        status:
+          type: integer
+          minimum: 400
+          maximum: 599
+        detail:
+          type: string
+        errors:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/FieldError'
+        request_id:
+          $ref: '#/components/schemas/RequestId'
+      allOf:
+        - if:
+            properties:
+              type:
+                enum: [urn:mirsplan:problem:malformed-json, urn:mirsplan:problem:validation]
+          then:
+            required: [errors]
+          else:
+            not:
+              required: [errors]
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:malformed-json'}}}
+          then: {properties: {status: {const: 400}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:bad-request'}}}
+          then: {properties: {status: {const: 400}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:unauthorized'}}}
+          then: {properties: {status: {const: 401}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:not-found'}}}
+          then: {properties: {status: {const: 404}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:method-not-allowed'}}}
+          then: {properties: {status: {const: 405}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:payload-too-large'}}}
+          then: {properties: {status: {const: 413}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:unsupported-media-type'}}}
+          then: {properties: {status: {const: 415}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:validation'}}}
+          then: {properties: {status: {const: 422}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:queue-full'}}}
+          then: {properties: {status: {const: 429}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:shutting-down'}}}
+          then: {properties: {status: {const: 503}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:internal'}}}
+          then: {properties: {status: {const: 500}}}
+      examples:
+        - type: urn:mirsplan:problem:validation
+          title: The document is not valid
+          status: 422
+          detail: 2 errors in the plan request
+          errors:
+            - pointer: /degre
+              message: 'unknown field; allowed here: "entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe", "optimizer", "engine", "scene_id"'
+            - pointer: /steps
+              message: must be an integer from 2 to 10000 (got 1)
+          request_id: 4bf92f3577b34da6
