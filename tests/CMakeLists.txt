@@ -13,7 +13,7 @@ target_compile_definitions(mirsplan_test_support PRIVATE
   MIRSPLAN_DEFAULT_SHARED_DIR="${MIRSPLAN_SHARED_DIR}"
   MIRSPLAN_CLI_PATH="$<TARGET_FILE:mirsplan>")
 
-foreach(layer core api cli)
+foreach(layer core api cli server)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(sources)
     add_executable(${layer}_tests ${sources})
@@ -23,6 +23,9 @@ foreach(layer core api cli)
 endforeach()
 if(TARGET cli_tests)
   add_dependencies(cli_tests mirsplan)
+endif()
+if(TARGET server_tests)
+  target_link_libraries(server_tests PRIVATE mirsplan_server)
 endif()
 
 # The HTTP service end to end: the real mirsplan-server on a free loopback

@@ -1,0 +1,144 @@
+// The server's pieces on their own: flags and environment, the SQLite store,
+// the job queue and bearer tokens.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "server/auth.h"
+#include "server/config.h"
+#include "server/job_queue.h"
+#include "server/store.h"
+
+namespace mirsplan::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<ServerConfig> parse(std::vector<std::string> words, std::string* message = nullptr) {
+  std::vector<char*> argv;
+  static std::string name = "mirsplan-server";
+  argv.push_back(name.data());
+  for (auto& w : words) argv.push_back(w.data());
+  bool help = false;
+  std::string ignored;
+  return parse_config(static_cast<int>(argv.size()), argv.data(), &help, message ? message : &ignored);
+}
+
+TEST(ServerConfig, DefaultsFlagsAndEnvironment) {
+  const auto defaults = parse({});
+  ASSERT_TRUE(defaults);
+  EXPECT_EQ(defaults->host, "127.0.0.1");
+  EXPECT_EQ(defaults->port, 8080);
+  EXPECT_EQ(defaults->queue_limit, 64u);
+  EXPECT_EQ(defaults->data_dir, "./data");
+  EXPECT_GE(defaults->workers, 1);
+  ::setenv("MIRSPLAN_PORT", "9000", 1);
+  ::setenv("MIRSPLAN_WORKERS", "3", 1);
+  const auto from_env = parse({"--port", "9100", "--log-format=json"});
+  ::unsetenv("MIRSPLAN_PORT");
+  ::unsetenv("MIRSPLAN_WORKERS");
+  ASSERT_TRUE(from_env);
+  EXPECT_EQ(from_env->port, 9100);  // the flag wins
+  EXPECT_EQ(from_env->workers, 3);
+  EXPECT_EQ(from_env->log_format, "json");
+}
+
+TEST(ServerConfig, BadFlagsAreNamed) {
+  std::string message;
+  EXPECT_FALSE(parse({"--port", "70000"}, &message));
+  EXPECT_NE(message.find("--port"), std::string::npos) << message;
+  EXPECT_FALSE(parse({"--colour", "red"}, &message));
+  EXPECT_NE(message.find("unknown flag '--colour'"), std::string::npos) << message;
+  EXPECT_FALSE(parse({"--log-format", "xml"}, &message));
+  EXPECT_FALSE(parse({"--workers"}, &message));
+  EXPECT_NE(message.find("needs a value"), std::string::npos) << message;
+  EXPECT_NE(help_text().find("MIRSPLAN_QUEUE_LIMIT"), std::string::npos);
+}
+
+TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {
+  const fs::path dir = fs::temp_directory_path() / ("mirsplan-store-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::int64_t first_seq = 0;
+  {
+    auto store = open_sqlite_store(dir.string());
+    StoredScene a{"sc_a", 0, R"({"id":"sc_a","x":1.5})", R"({"objects":[]})"};
+    StoredScene b{"sc_b", 0, R"({"id":"sc_b"})", "{}"};
+    store->put_scene(a);
+    store->put_scene(b);
+    first_seq = a.seq;
+    EXPECT_GT(b.seq, a.seq);
+    StoredPlan p{"pl_1", 0, "sc_a", "queued", R"({"status":"queued"})"};
+    store->put_plan(p);
+    p.status = "succeeded", p.resource = R"({"status":"succeeded","result":{}})";
+    store->put_plan(p);  // replaces, keeps its place
+    StoredPlan q{"pl_2", 0, "sc_b", "running", "{}"};
+    store->put_plan(q);
+  }
+  auto store = open_sqlite_store(dir.string());
+  EXPECT_EQ(store->get_scene("sc_a")->summary, R"({"id":"sc_a","x":1.5})");
+  EXPECT_EQ(store->get_scene("sc_a")->seq, first_seq);
+  const auto newest = store->list_scenes(0, 1);
+  ASSERT_EQ(newest.size(), 1u);
+  EXPECT_EQ(newest[0].id, "sc_b");
+  const auto older = store->list_scenes(newest[0].seq, 10);
+  ASSERT_EQ(older.size(), 1u);
+  EXPECT_EQ(older[0].id, "sc_a");
+  EXPECT_EQ(store->get_plan("pl_1")->resource, R"({"status":"succeeded","result":{}})");
+  EXPECT_EQ(store->list_plans({std::string("sc_a"), std::nullopt}, 0, 10).size(), 1u);
+  EXPECT_EQ(store->list_plans({std::nullopt, std::string("running")}, 0, 10)[0].id, "pl_2");
+  EXPECT_EQ(store->unfinished_plans().size(), 1u);
+  EXPECT_EQ(store->plan_counts()["succeeded"], 1);
+  EXPECT_TRUE(store->delete_scene("sc_a"));
+  EXPECT_FALSE(store->delete_scene("sc_a"));
+  EXPECT_TRUE(store->get_plan("pl_1"));  // a plan outlives its scene
+  fs::remove_all(dir);
+}
+
+TEST(SqliteStore, MemoryStoreWritesNoFile) {
+  const auto before = fs::current_path();
+  auto store = open_sqlite_store(":memory:");
+  StoredScene s{"sc_m", 0, "{}", "{}"};
+  store->put_scene(s);
+  EXPECT_TRUE(store->get_scene("sc_m"));
+  EXPECT_FALSE(fs::exists(before / ":memory:"));
+}
+
+TEST(JobQueue, BoundedFirstInFirstOutAndClosable) {
+  InProcessQueue queue(2);
+  EXPECT_TRUE(queue.try_push("a"));
+  EXPECT_TRUE(queue.try_push("b"));
+  EXPECT_FALSE(queue.try_push("c"));  // full
+  EXPECT_EQ(queue.size(), 2u);
+  EXPECT_EQ(*queue.pop(), "a");
+  EXPECT_TRUE(queue.remove("b"));
+  EXPECT_FALSE(queue.remove("b"));
+  EXPECT_TRUE(queue.try_push("d"));
+  const auto left = queue.close();
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0], "d");
+  EXPECT_FALSE(queue.pop());
+  EXPECT_FALSE(queue.try_push("e"));
+}
+
+TEST(Authenticator, AcceptsExactlyTheListedTokens) {
+  const fs::path file = fs::temp_directory_path() / ("mirsplan-tokens-" + std::to_string(::getpid()));
+  std::ofstream(file) << "# operators\nalpha-123\n\n  beta-456  \n";
+  const Authenticator auth = Authenticator::from_file(file.string());
+  EXPECT_TRUE(auth.enabled());
+  EXPECT_TRUE(auth.allows("Bearer alpha-123"));
+  EXPECT_TRUE(auth.allows("Bearer beta-456"));
+  EXPECT_FALSE(auth.allows("Bearer alpha-12"));
+  EXPECT_FALSE(auth.allows("Bearer alpha-1234"));
+  EXPECT_FALSE(auth.allows("alpha-123"));
+  EXPECT_FALSE(auth.allows("Bearer "));
+  EXPECT_FALSE(auth.allows("Bearer # operators"));
+  EXPECT_FALSE(Authenticator().enabled());
+  std::ofstream(file) << "# nothing\n";
+  EXPECT_THROW(Authenticator::from_file(file.string()), std::runtime_error);
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace mirsplan::server
