@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite on a fresh Debian bookworm machine: installs the
-# dependencies, builds, runs every test under CTest, then the containerised
-# integration test.
+# dependencies, builds, runs the containerised integration test (the image
+# users run, built with podman and tested over HTTP), then every test under
+# CTest, whose summary closes the output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash docker/build.sh
+bash tests/container/run.sh
 cd build
 ctest --output-on-failure -j"$(nproc)" --timeout 900
-cd ..
-# The image users run, built with podman and tested over HTTP.
-bash tests/container/run.sh
