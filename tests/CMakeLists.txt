@@ -38,3 +38,9 @@ if(TARGET mirsplan-server)
     TIMEOUT 900
     ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>;MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
 endif()
+
+# The penetration-depth benchmark (Google Benchmark): a benchmark, not a test,
+# so not registered with CTest. Run build/tests/pd_benchmark.
+find_package(benchmark REQUIRED)
+add_executable(pd_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/bench/pd_benchmark.cpp)
+target_link_libraries(pd_benchmark PRIVATE mirsplan_pd_baseline mirsplan_core ccd benchmark::benchmark)

@@ -122,12 +122,13 @@ int table1(Arguments& args) {
 
 int run_bench(Arguments& args) {
   const auto& words = args.positional();
-  if (words.empty() || words[0] != "table1") {
-    std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
-                         "[--seeds N] [--method M] [--json]\n");
-    return 2;
-  }
-  return table1(args);
+  if (!words.empty() && words[0] == "table1") return table1(args);
+  if (!words.empty() && words[0] == "pd") return bench_pd(args);
+  std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
+                       "[--seeds N] [--method M] [--json]\n"
+                       "       mirsplan bench pd [--scene S.json --request R.json] "
+                       "[--trajectories N] [--repeats K] [--json]\n");
+  return 2;
 }
 
 }  // namespace mirsplan::cli

@@ -180,5 +180,54 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
     }
 }
 
+TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
+  small_scene();
+  const CommandRun r = run("bench pd --scene s.json --request r.json --trajectories 2 --repeats 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("machine: "), std::string::npos) << r.err;
+  const api::json rows = api::parse_json_text(r.out);
+  ASSERT_TRUE(rows.is_array());
+  ASSERT_GE(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["kind"], "machine");
+  EXPECT_GE(rows[0]["nproc"].get<int>(), 1);
+  std::vector<api::json> engines, points, organs;
+  for (const api::json& row : rows) {
+    if (row["kind"] == "engines") engines.push_back(row);
+    if (row["kind"] == "scaling" && row["group"] == "points") points.push_back(row);
+    if (row["kind"] == "scaling" && row["group"] == "organs") organs.push_back(row);
+  }
+  ASSERT_EQ(engines.size(), 2u);  // the synthetic abdomen, then s.json + r.json
+  EXPECT_NE(engines[1]["scene"].get<std::string>().find("s.json"), std::string::npos);
+  EXPECT_EQ(engines[1]["objects"], 4);
+  for (const api::json& row : engines) {
+    EXPECT_EQ(row["engine"], "exact");
+    EXPECT_EQ(row["degree"], 5);
+    EXPECT_EQ(row["steps"], 150);
+    EXPECT_EQ(row["trajectories"], 2);
+    EXPECT_EQ(row["repeats"], 1);
+    EXPECT_GT(row["engine_ms_per_g"].get<double>(), 0.0);
+    EXPECT_GT(row["baseline_ms_per_g"].get<double>(), 0.0);
+    EXPECT_GT(row["ratio"].get<double>(), 0.0);
+    EXPECT_GE(row["max_abs_g_diff"].get<double>(), 0.0);
+    EXPECT_GT(row["reference_pairs"].get<int>(), 0) << row.dump();
+    ASSERT_TRUE(row["max_error"].is_number()) << row.dump();
+    EXPECT_LE(row["max_error"].get<double>(), 1e-6) << row.dump();
+  }
+  ASSERT_EQ(points.size(), 3u);
+  ASSERT_EQ(organs.size(), 3u);
+  int i = 0;
+  for (int p : {3000, 30000, 300000}) EXPECT_EQ(points[i++]["points_per_organ"], p);
+  i = 0;
+  for (int k : {10, 100, 1000}) EXPECT_EQ(organs[i++]["organs"], k);
+  EXPECT_EQ(points[0]["ratio_to_first"].get<double>(), 1.0);
+  EXPECT_EQ(organs[0]["ratio_to_first"].get<double>(), 1.0);
+  for (const auto* group : {&points, &organs})
+    for (const api::json& row : *group)
+      if (!row.contains("skipped")) {
+        EXPECT_GT(row["engine_ms_per_g"].get<double>(), 0.0) << row.dump();
+        EXPECT_GT(row["parts"].get<int>(), 0) << row.dump();
+      }
+}
+
 }  // namespace
 }  // namespace mirsplan
