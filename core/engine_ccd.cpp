@@ -5,6 +5,7 @@
 // ray from D's interior point through the origin, not the minimum one.
 #include <ccd/ccd.h>
 
+#include "core/ccd_adapter.h"
 #include "core/engines.h"
 #include "core/minkowski.h"
 
@@ -20,23 +21,10 @@ constexpr double kEpaTolerance = 1e-6;   // mm
 constexpr double kMprTolerance = 1e-6;   // mm
 constexpr double kDistTolerance = 1e-8;  // mm
 
-Vec3 to_vec(const ccd_vec3_t* v) { return Vec3(v->v[0], v->v[1], v->v[2]); }
-
-void to_ccd(const Vec3& p, ccd_vec3_t* v) {
-  v->v[0] = p.x();
-  v->v[1] = p.y();
-  v->v[2] = p.z();
-}
-
-// libccd hands each callback the object pointer it was given: the probe pose
-// and the part's warm-started hull support.
-void probe_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
-  to_ccd(static_cast<const ProbePose*>(object)->support(to_vec(dir)), out);
-}
-
-void probe_center(const void* object, ccd_vec3_t* out) {
-  to_ccd(static_cast<const ProbePose*>(object)->center(), out);
-}
+using ccd_adapter::probe_center;
+using ccd_adapter::probe_support;
+using ccd_adapter::to_ccd;
+using ccd_adapter::to_vec;
 
 struct PartObject {
   HullSupport support;

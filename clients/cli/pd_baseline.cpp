@@ -5,26 +5,16 @@
 #include <algorithm>
 
 #include "core/bezier.h"
+#include "core/ccd_adapter.h"
 #include "core/random.h"
 
 namespace mirsplan::bench {
 namespace {
 
-Vec3 to_vec(const ccd_vec3_t* v) { return Vec3(v->v[0], v->v[1], v->v[2]); }
-
-void to_ccd(const Vec3& p, ccd_vec3_t* v) {
-  v->v[0] = p.x();
-  v->v[1] = p.y();
-  v->v[2] = p.z();
-}
-
-void probe_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
-  to_ccd(static_cast<const ProbePose*>(object)->support(to_vec(dir)), out);
-}
-
-void probe_center(const void* object, ccd_vec3_t* out) {
-  to_ccd(static_cast<const ProbePose*>(object)->center(), out);
-}
+using ccd_adapter::probe_center;
+using ccd_adapter::probe_support;
+using ccd_adapter::to_ccd;
+using ccd_adapter::to_vec;
 
 struct PointCloud {
   const std::vector<Vec3>& points;
