@@ -1590,6 +1590,7 @@ components:
         | validation | 422 | JSON that is not a valid document (errors: every problem) |
         | queue-full | 429 | the job queue is full (with `Retry-After`) |
         | shutting-down | 503 | the server is stopping |
+        | busy | 503 | too many `?wait=` calls and event streams are open (with `Retry-After`) |
         | internal | 500 | a bug; should never happen |
 
         `errors` is present exactly for `malformed-json` and `validation`.
@@ -1608,6 +1609,7 @@ components:
             - urn:mirsplan:problem:validation
             - urn:mirsplan:problem:queue-full
             - urn:mirsplan:problem:shutting-down
+            - urn:mirsplan:problem:busy
             - urn:mirsplan:problem:internal
         title:
           type: string
@@ -1654,6 +1656,8 @@ components:
         - if: {properties: {type: {const: 'urn:mirsplan:problem:queue-full'}}}
           then: {properties: {status: {const: 429}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:shutting-down'}}}
+          then: {properties: {status: {const: 503}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:busy'}}}
           then: {properties: {status: {const: 503}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:internal'}}}
           then: {properties: {status: {const: 500}}}

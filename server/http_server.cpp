@@ -1,6 +1,7 @@
 #include "server/http_server.h"
 
 #include <regex>
+#include <thread>
 
 #include "server/ids.h"
 #include "server/log.h"
@@ -46,6 +47,8 @@ HttpServer::HttpServer(Services& services) : s_(services) {
   // httplib writes headers and body separately; with Nagle on, each answer
   // then waits out the client's delayed ACK (~40 ms).
   server_.set_tcp_nodelay(true);
+  // Idle keep-alive connections hold up the end of a shutdown by this much.
+  server_.set_keep_alive_timeout(2);
   install_hooks();
   install_routes();
 }
@@ -146,6 +149,16 @@ int HttpServer::bind() {
   return server_.bind_to_port(s_.config.host, s_.config.port) ? s_.config.port : -1;
 }
 
-void HttpServer::serve() { server_.listen_after_bind(); }
+void HttpServer::serve() {
+  server_.listen_after_bind();
+  serving_done_ = true;
+}
+
+void HttpServer::stop() {
+  // httplib's stop() is a no-op until the listen loop runs; a SIGTERM that
+  // comes right after bind() would otherwise be lost.
+  while (!server_.is_running() && !serving_done_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  server_.stop();
+}
 
 }  // namespace mirsplan::server

@@ -2,6 +2,7 @@
 // error, request ids, bearer auth on /v1, metrics and one log line a request.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <regex>
 
@@ -15,7 +16,8 @@ class HttpServer {
   // Binds host:port (port 0: any free one); returns the port, or -1.
   int bind();
   void serve();  // blocks until stop()
-  void stop() { server_.stop(); }
+  // Safe before serve() has started listening: the stop is not lost.
+  void stop();
 
  private:
   void install_routes();
@@ -24,6 +26,7 @@ class HttpServer {
 
   Services& s_;
   httplib::Server server_;
+  std::atomic<bool> serving_done_{false};
   std::vector<std::pair<std::regex, std::string>> labels_;
 };
 

@@ -48,25 +48,21 @@ void PlanService::persist(LivePlan& plan) {
 PlanService::Submitted PlanService::submit(const std::shared_ptr<LivePlan>& plan) {
   if (stopping_) return Submitted::shutting_down;
   const std::string id = plan->resource.id;
-  {
-    std::lock_guard lock(plan->mutex);
-    persist(*plan);
-  }
+  // Held until the queued record is written: a worker that pops the plan at
+  // once waits here before it marks it running. A refused plan leaves no record.
+  std::lock_guard plan_lock(plan->mutex);
   {
     std::lock_guard lock(live_mutex_);
     live_[id] = plan;
   }
-  // Logged first: once pushed, a worker may start it before this line runs.
-  log_job(id, "queued", "scene " + plan->resource.scene_id);
   if (!queue_.try_push(id)) {
+    std::lock_guard lock(live_mutex_);
+    live_.erase(id);
     log_job(id, "rejected", stopping_ ? "shutting down" : "queue full");
-    {
-      std::lock_guard lock(live_mutex_);
-      live_.erase(id);
-    }
-    store_.delete_plan(id);  // never accepted: leave no record
     return stopping_ ? Submitted::shutting_down : Submitted::queue_full;
   }
+  persist(*plan);
+  log_job(id, "queued", "scene " + plan->resource.scene_id);
   return Submitted::ok;
 }
 
@@ -85,15 +81,18 @@ std::optional<std::string> PlanService::resource_text(const std::string& id) {
   return std::nullopt;
 }
 
-PlanService::Cancelled PlanService::cancel(const std::string& id) {
+PlanService::CancelOutcome PlanService::cancel(const std::string& id) {
   const auto plan = live(id);
-  if (!plan) return store_.get_plan(id) ? Cancelled::finished : Cancelled::not_found;
+  if (!plan) return {store_.get_plan(id) ? Cancelled::finished : Cancelled::not_found, {}};
+  // While a plan is live its record may still be written, so it is never
+  // reported finished (and removable) from here: removal waits until it is gone.
   bool was_queued = false;
   {
     std::lock_guard lock(plan->mutex);
-    if (plan->finished()) return Cancelled::finished;
-    plan->cancel.cancel();
-    was_queued = plan->resource.status == "queued";
+    if (!plan->finished()) {
+      plan->cancel.cancel();
+      was_queued = plan->resource.status == "queued";
+    }
   }
   // A queued plan ends now; a running one ends within one cost evaluation.
   if (was_queued && queue_.remove(id)) {
@@ -104,7 +103,8 @@ PlanService::Cancelled PlanService::cancel(const std::string& id) {
     }
     finish(plan);
   }
-  return Cancelled::cancelling;
+  std::lock_guard lock(plan->mutex);
+  return {Cancelled::cancelling, api::plan_resource_to_json(plan->resource).dump()};
 }
 
 void PlanService::cancel_scene(const std::string& scene_id) {
@@ -114,12 +114,12 @@ void PlanService::cancel_scene(const std::string& scene_id) {
     for (const auto& [id, plan] : live_)
       if (plan->resource.scene_id == scene_id) ids.push_back(id);
   }
-  for (const std::string& id : ids) cancel(id);
+  for (const std::string& id : ids) (void)cancel(id);
 }
 
 bool PlanService::wait(const std::shared_ptr<LivePlan>& plan, std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(plan->mutex);
-  return plan->changed.wait_until(lock, deadline, [&] { return plan->finished(); });
+  return plan->ended.wait_until(lock, deadline, [&] { return plan->finished(); });
 }
 
 // Stores the final record, then lets go of the live one and wakes waiters.
@@ -127,7 +127,11 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
   std::string status, detail;
   {
     std::lock_guard lock(plan->mutex);
-    persist(*plan);
+    try {
+      persist(*plan);
+    } catch (const std::exception& e) {
+      log_error("plan " + plan->resource.id + ": cannot store its final record: " + e.what());
+    }
     ++plan->version;
     status = plan->resource.status;
     if (plan->resource.error) detail = plan->resource.error->reason + ": " + plan->resource.error->message;
@@ -139,20 +143,47 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
     live_.erase(plan->resource.id);
   }
   plan->changed.notify_all();
+  plan->ended.notify_all();
 }
 
 void PlanService::worker_loop() {
   ++running_workers_;
   while (const auto id = queue_.pop()) {
-    if (const auto plan = live(*id)) run(plan);
+    // Busy from the pop on, so a shutdown in this gap still grants the grace.
+    ++busy_;
+    if (const auto plan = live(*id)) {
+      try {
+        run(plan);
+      } catch (const std::exception& e) {
+        // A store failure must not take the process (and every plan) down.
+        log_error("plan " + *id + ": " + e.what());
+        {
+          std::lock_guard lock(plan->mutex);
+          if (!plan->finished()) {
+            plan->resource.status = "failed";
+            plan->resource.finished_at = now_rfc3339();
+            plan->resource.error = api::PlanError{"internal", e.what()};
+          }
+        }
+        finish(plan);
+      }
+    }
+    --busy_;
   }
   --running_workers_;
 }
 
 void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   {
-    std::lock_guard lock(plan->mutex);
+    std::unique_lock lock(plan->mutex);
     if (plan->resource.status != "queued") return;
+    if (plan->cancel.cancelled()) {  // DELETE came between the pop and here
+      plan->resource.status = "cancelled";
+      plan->resource.finished_at = now_rfc3339();
+      lock.unlock();
+      finish(plan);
+      return;
+    }
     plan->resource.status = "running";
     plan->resource.started_at = now_rfc3339();
     ++plan->version;
@@ -160,7 +191,6 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   }
   log_job(plan->resource.id, "running", "");
   plan->changed.notify_all();
-  ++busy_;
   PlanRequest request = plan->request;
   // The server's cap bounds every plan's wall time, whatever the request says.
   const double cap_ms = options_.max_plan_seconds * 1000.0;
@@ -191,7 +221,6 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   } catch (const std::exception& e) {
     error = api::PlanError{"internal", e.what()};
   }
-  --busy_;
   {
     std::lock_guard lock(plan->mutex);
     plan->resource.finished_at = now_rfc3339();

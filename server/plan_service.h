@@ -26,6 +26,7 @@ namespace mirsplan::server {
 struct LivePlan {
   std::mutex mutex;
   std::condition_variable changed;  // progress or status moved
+  std::condition_variable ended;    // the plan finished (for ?wait=)
   std::uint64_t version = 0;
   api::PlanResource resource;       // under `mutex`
   PlanRequest request;              // as run; read-only once queued
@@ -57,7 +58,13 @@ class PlanService {
   std::optional<std::string> resource_text(const std::string& id);
 
   enum class Cancelled { not_found, cancelling, finished };
-  Cancelled cancel(const std::string& id);
+  struct CancelOutcome {
+    Cancelled kind;
+    std::string resource;  // the Plan JSON text when cancelling
+  };
+  // `finished` only once the plan has left the live records, so that its
+  // stored record can be removed without a worker writing it back.
+  CancelOutcome cancel(const std::string& id);
   void cancel_scene(const std::string& scene_id);
 
   // Waits until the plan ends or `deadline`; true if it ended.

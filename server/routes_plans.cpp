@@ -1,6 +1,7 @@
 // /v1/plans: submit (optionally waiting), list, read, cancel or remove, and
 // the server-sent event stream of a plan's progress.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -15,6 +16,28 @@ namespace {
 
 constexpr const char* kPlan = R"(/v1/plans/(pl_[0-9a-f]{32}))";
 const std::vector<std::string> kStatuses = {"queued", "running", "succeeded", "failed", "cancelled"};
+
+// ?wait= calls and event streams each hold an HTTP thread (64 in the pool);
+// past this many, /healthz and everything else would queue behind them.
+constexpr int kMaxLongRequests = 48;
+std::atomic<int> g_long_requests{0};
+
+// A slot among the long-lived requests, released when it goes out of scope.
+class LongRequestSlot {
+ public:
+  LongRequestSlot() : held_(++g_long_requests <= kMaxLongRequests) {
+    if (!held_) --g_long_requests;
+  }
+  ~LongRequestSlot() {
+    if (held_) --g_long_requests;
+  }
+  LongRequestSlot(const LongRequestSlot&) = delete;
+  LongRequestSlot& operator=(const LongRequestSlot&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  bool held_;
+};
 
 void plan_not_found(httplib::Response& res, const std::string& id) {
   send_problem(res, 404, "not-found", "Not found", "no plan with id '" + id + "'");
@@ -74,11 +97,16 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
       break;
   }
   res.set_header("Location", "/v1/plans/" + id);
+  // With every slot taken the call answers at once (202), as without wait.
+  const LongRequestSlot slot;
   const bool ended =
-      *wait > 0 && s.plans.wait(plan, std::chrono::steady_clock::now() +
+      *wait > 0 && slot.held() && s.plans.wait(plan, std::chrono::steady_clock::now() +
                                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                               std::chrono::duration<double>(*wait)));
-  send_json(res, ended ? 200 : 202, *s.plans.resource_text(id));
+  // The plan may be gone already if another client removed it meanwhile.
+  const auto text = s.plans.resource_text(id);
+  if (!text) return plan_not_found(res, id);
+  send_json(res, ended ? 200 : 202, *text);
 }
 
 void list_plans(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -117,13 +145,14 @@ void get_plan(Services& s, const httplib::Request& req, httplib::Response& res) 
 
 void delete_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
   const std::string id = req.matches[1];
-  switch (s.plans.cancel(id)) {
+  const auto outcome = s.plans.cancel(id);
+  switch (outcome.kind) {
     case PlanService::Cancelled::not_found:
       return plan_not_found(res, id);
     case PlanService::Cancelled::cancelling:
-      return send_json(res, 202, *s.plans.resource_text(id));
+      return send_json(res, 202, outcome.resource);
     case PlanService::Cancelled::finished:
-      s.store.delete_plan(id);
+      if (!s.store.delete_plan(id)) return plan_not_found(res, id);  // another DELETE won
       res.status = 204;
       return;
   }
@@ -146,13 +175,22 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
     res.set_content(sse_event("end", {{"id", id}, {"status", stored->status}}), "text/event-stream");
     return;
   }
+  auto slot = std::make_shared<LongRequestSlot>();
+  if (!slot->held()) {
+    res.set_header("Retry-After", "5");
+    return send_problem(res, 503, "busy", "Too many open streams",
+                        "the server holds " + std::to_string(kMaxLongRequests) +
+                            " waiting requests and streams; retry later");
+  }
   res.set_header("Cache-Control", "no-store");
   struct State {
+    std::shared_ptr<LongRequestSlot> slot;  // released with the stream
     std::uint64_t version = 0;
     bool started = false;
     std::chrono::steady_clock::time_point last_sent;
   };
   auto state = std::make_shared<State>();
+  state->slot = slot;
   PlanService& plans = s.plans;
   res.set_chunked_content_provider("text/event-stream", [plan, state, &plans](std::size_t, httplib::DataSink& sink) {
     using clock = std::chrono::steady_clock;

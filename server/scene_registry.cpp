@@ -13,6 +13,7 @@ std::shared_ptr<const Scene> SceneRegistry::get(const std::string& id) {
   {
     std::lock_guard lock(mutex_);
     if (const auto it = scenes_.find(id); it != scenes_.end()) return it->second;
+    if (deleted_.count(id)) return nullptr;
   }
   const auto stored = store_.get_scene(id);
   if (!stored) return nullptr;
@@ -21,12 +22,14 @@ std::shared_ptr<const Scene> SceneRegistry::get(const std::string& id) {
   const api::json doc = api::parse_json_text(stored->document);
   auto scene = std::make_shared<const Scene>(api::build_scene(api::parse_scene(doc), &doc));
   std::lock_guard lock(mutex_);
+  if (deleted_.count(id)) return nullptr;  // deleted while it was being rebuilt
   return scenes_.emplace(id, std::move(scene)).first->second;
 }
 
 void SceneRegistry::remove(const std::string& id) {
   std::lock_guard lock(mutex_);
   scenes_.erase(id);
+  deleted_.insert(id);
 }
 
 }  // namespace mirsplan::server

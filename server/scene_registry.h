@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "core/scene.h"
@@ -25,6 +26,7 @@ class SceneRegistry {
   Store& store_;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const Scene>> scenes_;
+  std::set<std::string> deleted_;  // ids are never reused: a rebuild in flight must not bring one back
 };
 
 }  // namespace mirsplan::server
