@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "clients/cli/commands.h"
+#include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
 #include "core/planner.h"
 #include "core/synthetic_scene.h"
@@ -18,12 +19,6 @@ struct Row {
   std::string method;
   double initial_cost, cost, evaluations, time_ms;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int seeds) {
   request.degree = degree;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "clients/cli/commands.h"
+#include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/pd_baseline.h"
 #include "core/cost.h"
@@ -56,12 +57,6 @@ Machine machine() {
     }
   }
   return m;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 template <class Cost>
