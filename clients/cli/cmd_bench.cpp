@@ -9,7 +9,6 @@
 #include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
 #include "core/planner.h"
-#include "core/synthetic_scene.h"
 
 namespace mirsplan::cli {
 namespace {
@@ -55,21 +54,10 @@ int table1(Arguments& args) {
     return 2;
   }
   try {
-    // Default: the shipped example, which is exactly scene-gen's default output.
-    std::optional<Scene> scene;
-    PlanRequest request;
-    std::string label = "synthetic abdomen (scene-gen --seed 1)";
-    if (scene_path) {
-      scene = load_scene(*scene_path);
-      const api::json doc = load_document(*request_path, "plan request");
-      request = validated("plan request '" + *request_path + "'",
-                          [&] { return api::parse_plan_request(doc, *scene); });
-      label = *scene_path + " + " + *request_path;
-    } else {
-      const SyntheticAbdomen abdomen = make_synthetic_abdomen({});
-      scene = Scene::build(abdomen.scene);
-      request = abdomen.request;
-    }
+    // Default: the shipped example.
+    Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    PlanRequest& request = workload.request;
+    const std::string& label = workload.label;
     if (method) {
       if (!make_optimizer(*method)) {
         std::fprintf(stderr, "mirsplan bench table1: unknown method '%s'\n", method->c_str());
@@ -86,7 +74,7 @@ int table1(Arguments& args) {
     int num = 0;
     for (int steps : {50, 100, 150}) {
       for (int degree = 3; degree <= 7; ++degree) {
-        const Row row = run_cell(*scene, request, degree, steps, seeds);
+        const Row row = run_cell(workload.scene, request, degree, steps, seeds);
         ++num;
         if (as_json) {
           rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},

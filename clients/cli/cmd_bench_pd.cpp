@@ -74,13 +74,6 @@ std::size_t point_count(const SceneSpec& spec) {
   return n;
 }
 
-struct Workload {
-  std::string label;
-  SceneSpec spec;
-  Scene scene;
-  PlanRequest request;
-};
-
 struct CompareRow {
   std::string scene;
   std::size_t objects = 0, parts = 0, points = 0;
@@ -289,22 +282,8 @@ int bench_pd(Arguments& args) {
   }
   try {
     std::vector<Workload> workloads;
-    {
-      // The shipped example, which is exactly scene-gen's default output.
-      SyntheticAbdomen abdomen = make_synthetic_abdomen({});
-      Scene scene = Scene::build(abdomen.scene);
-      workloads.push_back({"synthetic abdomen (scene-gen --seed 1)", std::move(abdomen.scene),
-                           std::move(scene), abdomen.request});
-    }
-    if (scene_path) {
-      const api::json scene_doc = load_document(*scene_path, "scene");
-      SceneSpec spec = validated("scene '" + *scene_path + "'", [&] { return api::parse_scene(scene_doc); });
-      Scene scene = validated("scene '" + *scene_path + "'", [&] { return api::build_scene(spec, &scene_doc); });
-      const api::json doc = load_document(*request_path, "plan request");
-      PlanRequest request = validated("plan request '" + *request_path + "'",
-                                      [&] { return api::parse_plan_request(doc, scene); });
-      workloads.push_back({*scene_path + " + " + *request_path, std::move(spec), std::move(scene), request});
-    }
+    workloads.push_back(example_workload());
+    if (scene_path) workloads.push_back(load_workload(*scene_path, *request_path));
 
     const Machine m = machine();
     std::FILE* header = as_json ? stderr : stdout;

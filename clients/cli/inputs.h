@@ -4,6 +4,7 @@
 #include <string>
 
 #include "api/documents.h"
+#include "core/planner.h"
 #include "core/scene.h"
 
 namespace mirsplan::cli {
@@ -22,6 +23,18 @@ template <class Parse>
 auto validated(const std::string& what, Parse parse) -> decltype(parse());
 
 void report(const std::string& what, const api::ValidationError& e);
+
+// A scene with a plan request, as the bench commands run them.
+struct Workload {
+  std::string label;
+  SceneSpec spec;  // the points as given (the plain-libccd baseline needs them raw)
+  Scene scene;
+  PlanRequest request;
+};
+// The shipped example, which is exactly scene-gen's default output.
+Workload example_workload();
+// A scene file with a plan request file, validated (InputError on failure).
+Workload load_workload(const std::string& scene_path, const std::string& request_path);
 
 template <class Parse>
 auto validated(const std::string& what, Parse parse) -> decltype(parse()) {
