@@ -115,7 +115,56 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
     hull.neighbour_offsets_.push_back(static_cast<int>(hull.neighbours_.size()));
   }
   if (!(hull.volume_ > 0.0)) throw HullError("the points enclose no volume");
+  hull.build_direction_cells();
   return hull;
+}
+
+int ConvexHull::climb(const Vec3& d, int current) const {
+  double current_value = d.dot(vertices_[current]);
+  for (;;) {
+    int next = current;
+    for (int k = neighbour_offsets_[current]; k < neighbour_offsets_[current + 1]; ++k) {
+      const int n = neighbours_[k];
+      const double value = d.dot(vertices_[n]);
+      if (value > current_value) current_value = value, next = n;
+    }
+    if (next == current) return current;
+    current = next;
+  }
+}
+
+// Cell of the cube map that direction d falls in: the face of its largest
+// component, then a KxK grid over the other two components divided by it.
+int ConvexHull::cell_of(const Vec3& d) const {
+  const Vec3 a = d.cwiseAbs();
+  const int k = a[0] >= a[1] ? (a[0] >= a[2] ? 0 : 2) : (a[1] >= a[2] ? 1 : 2);
+  if (!(a[k] > 0.0)) return 0;
+  const int n = cells_per_side_;
+  const auto grid = [&](double x) { return std::clamp(static_cast<int>((x / a[k] + 1.0) * 0.5 * n), 0, n - 1); };
+  const int face = 2 * k + (d[k] < 0.0 ? 1 : 0);
+  return (face * n + grid(d[(k + 1) % 3])) * n + grid(d[(k + 2) % 3]);
+}
+
+void ConvexHull::build_direction_cells() {
+  if (vertices_.size() <= kBruteForceSupportLimit) return;
+  // About one cell per 4 vertices keeps the climb from a cell's vertex to a
+  // couple of steps at any hull size; the cap bounds the table (6 x 128^2).
+  const double per_side = std::sqrt(static_cast<double>(vertices_.size()) / 24.0);
+  cells_per_side_ = std::clamp(static_cast<int>(std::ceil(per_side)), 1, 128);
+  const int n = cells_per_side_;
+  cell_vertex_.assign(static_cast<std::size_t>(6 * n * n), 0);
+  int previous = 0;
+  for (int face = 0; face < 6; ++face)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const int k = face / 2;
+        Vec3 d = Vec3::Zero();
+        d[k] = face % 2 ? -1.0 : 1.0;
+        d[(k + 1) % 3] = (2.0 * i + 1.0) / n - 1.0;
+        d[(k + 2) % 3] = (2.0 * j + 1.0) / n - 1.0;
+        previous = climb(d, previous);  // neighbouring cells have nearby answers
+        cell_vertex_[(face * n + i) * n + j] = previous;
+      }
 }
 
 int ConvexHull::support_index(const Vec3& d, int hint) const {
@@ -128,18 +177,13 @@ int ConvexHull::support_index(const Vec3& d, int hint) const {
     }
     return best;
   }
-  int current = (hint >= 0 && hint < static_cast<int>(vertices_.size())) ? hint : 0;
-  double current_value = d.dot(vertices_[current]);
-  for (;;) {
-    int next = current;
-    for (int k = neighbour_offsets_[current]; k < neighbour_offsets_[current + 1]; ++k) {
-      const int n = neighbours_[k];
-      const double value = d.dot(vertices_[n]);
-      if (value > current_value) current_value = value, next = n;
-    }
-    if (next == current) return current;
-    current = next;
-  }
+  // Start from whichever is higher in d: the cube map's vertex for d's cell,
+  // or the caller's hint (its previous answer, often right next to this one).
+  int start = cell_vertex_[cell_of(d)];
+  if (hint >= 0 && hint < static_cast<int>(vertices_.size()) && hint != start &&
+      d.dot(vertices_[hint]) > d.dot(vertices_[start]))
+    start = hint;
+  return climb(d, start);
 }
 
 }  // namespace mirsplan

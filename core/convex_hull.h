@@ -31,17 +31,26 @@ class ConvexHull {
   double volume() const { return volume_; }
 
   // Index of a vertex maximising d.x. Brute force for small hulls; for large
-  // ones, greedy ascent over the vertex graph from `hint` (exact: on a convex
-  // polytope a vertex no neighbour improves on is a global maximum).
-  int support_index(const Vec3& d, int hint = 0) const;
+  // ones, greedy ascent over the vertex graph (exact: on a convex polytope a
+  // vertex no neighbour improves on is a global maximum), started from a
+  // direction cube map's vertex or from `hint` (any index; -1 for none).
+  int support_index(const Vec3& d, int hint = -1) const;
   const Vec3& support(const Vec3& d) const { return vertices_[support_index(d)]; }
 
  private:
+  int climb(const Vec3& d, int start) const;
+  int cell_of(const Vec3& d) const;
+  void build_direction_cells();
+
   std::vector<Vec3> vertices_;
   std::vector<HullFacet> facets_;
   std::vector<int> neighbour_offsets_;
   std::vector<int> neighbours_;
   double volume_ = 0.0;
+  // Cube map of directions: 6 faces x n x n cells, each with the support
+  // vertex of its centre direction, where the climb starts.
+  int cells_per_side_ = 0;
+  std::vector<int> cell_vertex_;
 };
 
 class HullError : public std::runtime_error {

@@ -67,6 +67,34 @@ TEST(Scene, HillClimbingSupportMatchesABruteForceScan) {
   }
 }
 
+// Without a hint the climb starts from the direction cube map; directions on
+// cube edges and corners (ties between components) and zero components included.
+TEST(Scene, CubeMapStartedSupportMatchesABruteForceScan) {
+  Random random(12);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+    points.push_back(Vec3(40, 12, 7).cwiseProduct(d.normalized()));
+  }
+  const Scene scene = Scene::build(one_object({{points}}));
+  const ConvexHull& hull = scene.objects()[0].parts[0].hull;
+  ASSERT_GT(hull.vertices().size(), 5000u);
+  std::vector<Vec3> directions;
+  for (int t = 0; t < 500; ++t)
+    directions.emplace_back(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z) directions.emplace_back(x, y, z);
+  for (const Vec3& d : directions) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Vec3& v : hull.vertices()) best = std::max(best, d.dot(v));
+    EXPECT_EQ(d.dot(hull.vertices()[hull.support_index(d)]), best) << d.transpose();
+    EXPECT_EQ(d.dot(hull.support(d)), best) << d.transpose();
+    EXPECT_EQ(d.dot(hull.vertices()[hull.support_index(d, 12345)]), best) << d.transpose();
+  }
+}
+
 TEST(Scene, DegenerateInputNamesTheObjectAndPart) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
