@@ -136,13 +136,15 @@ int ConvexHull::climb(const Vec3& d, int current) const {
 // Cell of the cube map that direction d falls in: the face of its largest
 // component, then a KxK grid over the other two components divided by it.
 int ConvexHull::cell_of(const Vec3& d) const {
-  const Vec3 a = d.cwiseAbs();
-  const int k = a[0] >= a[1] ? (a[0] >= a[2] ? 0 : 2) : (a[1] >= a[2] ? 1 : 2);
-  if (!(a[k] > 0.0)) return 0;
+  const double ax = std::abs(d[0]), ay = std::abs(d[1]), az = std::abs(d[2]);
+  const int k = ax >= ay ? (ax >= az ? 0 : 2) : (ay >= az ? 1 : 2);
+  const double a = k == 0 ? ax : (k == 1 ? ay : az);
+  if (!(a > 0.0)) return 0;
   const int n = cells_per_side_;
-  const auto grid = [&](double x) { return std::clamp(static_cast<int>((x / a[k] + 1.0) * 0.5 * n), 0, n - 1); };
+  const double half = 0.5 * n, to_grid = half / a;
+  const auto grid = [&](double x) { return std::clamp(static_cast<int>(x * to_grid + half), 0, n - 1); };
   const int face = 2 * k + (d[k] < 0.0 ? 1 : 0);
-  return (face * n + grid(d[(k + 1) % 3])) * n + grid(d[(k + 2) % 3]);
+  return (face * n + grid(d[k == 2 ? 0 : k + 1])) * n + grid(d[k == 0 ? 2 : k - 1]);
 }
 
 void ConvexHull::build_direction_cells() {

@@ -69,7 +69,7 @@ class ExactEngine final : public PenetrationEngine {
     const HullSupport hull(part.hull);
     switch (probe.shape()) {
       case ProbeShape::prism:
-        return depth_by_epa(ProbeSupport{probe}, hull, scale, kPolytopeTolerance, kPolytopeIterations);
+        return depth_by_epa(PrismSupport{probe}, hull, scale, kPolytopeTolerance, kPolytopeIterations);
       case ProbeShape::cylinder:
         return depth_by_epa(ProbeSupport{probe}, hull, scale, kCurvedTolerance, kCurvedIterations);
       case ProbeShape::capsule:

@@ -1,5 +1,6 @@
 #include "core/epa_polytope.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,6 +9,8 @@ namespace mirsplan {
 bool EpaPolytope::reset(const Vec3 tetrahedron[4]) {
   vertices_.assign(tetrahedron, tetrahedron + 4);
   faces_.clear();
+  live_distance_.clear();
+  std::fill(new_face_from_.begin(), new_face_from_.end(), -1);  // an aborted expand may leave marks
   const Vec3 interior = 0.25 * (vertices_[0] + vertices_[1] + vertices_[2] + vertices_[3]);
   scale_ = 0.0;
   for (const Vec3& p : vertices_) scale_ = std::max(scale_, (p - interior).norm());
@@ -25,35 +28,29 @@ bool EpaPolytope::reset(const Vec3 tetrahedron[4]) {
       for (std::size_t j = 0; j < faces_.size(); ++j)
         for (int k = 0; k < 3; ++k)
           if (faces_[j].v[k] == a.v[(e + 1) % 3] && faces_[j].v[(k + 1) % 3] == a.v[e])
-            a.adjacent[e] = static_cast<int>(j);
+            a.adjacent[e] = static_cast<int>(j), a.adjacent_edge[e] = k;
   return true;
 }
 
 bool EpaPolytope::make_face(int a, int b, int c) {
-  EpaFace face{{a, b, c}, {-1, -1, -1}, Vec3::Zero(), 0.0, true};
+  EpaFace face{{a, b, c}, {-1, -1, -1}, {-1, -1, -1}, Vec3::Zero(), 0.0};
   const Vec3 n = (vertices_[b] - vertices_[a]).cross(vertices_[c] - vertices_[a]);
   const double length = n.norm();
   if (!(length > 0.0)) return false;
   face.normal = n / length;
   face.distance = face.normal.dot(vertices_[a]);
   faces_.push_back(face);
+  live_distance_.push_back(face.distance);
   return true;
 }
 
 int EpaPolytope::nearest_face() const {
   int best = -1;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < faces_.size(); ++i)
-    if (faces_[i].alive && faces_[i].distance < best_distance)
-      best_distance = faces_[i].distance, best = static_cast<int>(i);
+  double best_distance = kDead;
+  const int n = static_cast<int>(live_distance_.size());
+  for (int i = 0; i < n; ++i)
+    if (live_distance_[i] < best_distance) best_distance = live_distance_[i], best = i;
   return best;
-}
-
-// The edge of face f that runs from a to b, or -1.
-int EpaPolytope::edge_of(int f, int a, int b) const {
-  for (int k = 0; k < 3; ++k)
-    if (faces_[f].v[k] == a && faces_[f].v[(k + 1) % 3] == b) return k;
-  return -1;
 }
 
 // Depth-first over the faces visible from w, entered through `edge` of
@@ -65,19 +62,17 @@ bool EpaPolytope::walk_silhouette(int start_face, int start_edge, const Vec3& w)
   while (!stack_.empty()) {
     const auto [f, e] = stack_.back();
     stack_.pop_back();
-    EpaFace& face = faces_[f];
-    if (!face.alive) continue;
-    if (face.normal.dot(w - vertices_[face.v[0]]) <= eps) {
+    if (!alive(f)) continue;
+    const EpaFace& face = faces_[f];
+    if (face.normal.dot(w) - face.distance <= eps) {
       horizon_.emplace_back(f, e);
       continue;
     }
-    face.alive = false;
+    kill(f);
     for (int k = 2; k >= 1; --k) {
       const int edge = (e + k) % 3;
-      const int neighbour = face.adjacent[edge];
-      const int back = edge_of(neighbour, face.v[(edge + 1) % 3], face.v[edge]);
-      if (back < 0) return false;
-      stack_.emplace_back(neighbour, back);
+      if (face.adjacent[edge] < 0) return false;
+      stack_.emplace_back(face.adjacent[edge], face.adjacent_edge[edge]);
     }
   }
   return true;
@@ -87,36 +82,36 @@ bool EpaPolytope::expand(int seen, const Vec3& w) {
   const int wi = static_cast<int>(vertices_.size());
   vertices_.push_back(w);
   horizon_.clear();
-  EpaFace& start = faces_[seen];
-  start.alive = false;
-  const EpaFace seen_face = start;  // faces_ grows below; keep a copy
+  kill(seen);
   for (int e = 0; e < 3; ++e) {
-    const int neighbour = seen_face.adjacent[e];
-    const int back = edge_of(neighbour, seen_face.v[(e + 1) % 3], seen_face.v[e]);
-    if (back < 0 || !walk_silhouette(neighbour, back, w)) return false;
+    const EpaFace& s = faces_[seen];
+    if (!walk_silhouette(s.adjacent[e], s.adjacent_edge[e], w)) return false;
   }
   if (horizon_.size() < 3) return false;
+  if (new_face_from_.size() < vertices_.size()) new_face_from_.resize(2 * vertices_.size(), -1);
   // One new face per horizon edge: the edge reversed, closed by w.
   const int first = static_cast<int>(faces_.size());
   for (const auto& [f, e] : horizon_) {
     const int a = faces_[f].v[(e + 1) % 3], b = faces_[f].v[e];
     if (!make_face(a, b, wi)) return false;
-    faces_.back().adjacent[0] = f;
-    faces_[f].adjacent[e] = static_cast<int>(faces_.size()) - 1;
+    const int nf = static_cast<int>(faces_.size()) - 1;
+    faces_[nf].adjacent[0] = f, faces_[nf].adjacent_edge[0] = e;
+    faces_[f].adjacent[e] = nf, faces_[f].adjacent_edge[e] = 0;
+    if (new_face_from_[a] >= first) return false;  // pinched horizon: a starts two edges
+    new_face_from_[a] = nf;
   }
-  // Link the new faces to each other: edge (b, w) of one meets (w, a) of the next.
+  // Link the new faces to each other: edge (b, w) of one meets (w, b) of the
+  // one whose horizon edge starts at b.
   const int last = static_cast<int>(faces_.size());
-  for (int i = first; i < last; ++i) {
-    for (int j = first; j < last; ++j) {
-      if (faces_[j].v[0] != faces_[i].v[1]) continue;
-      if (faces_[i].adjacent[1] >= 0 || faces_[j].adjacent[2] >= 0) return false;  // pinched horizon
-      faces_[i].adjacent[1] = j;
-      faces_[j].adjacent[2] = i;
-    }
+  bool ok = true;
+  for (int i = first; i < last && ok; ++i) {
+    const int j = new_face_from_[faces_[i].v[1]];
+    if (j < first || faces_[j].adjacent[2] >= 0) ok = false;
+    else faces_[i].adjacent[1] = j, faces_[i].adjacent_edge[1] = 2, faces_[j].adjacent[2] = i,
+         faces_[j].adjacent_edge[2] = 1;
   }
-  for (int i = first; i < last; ++i)
-    if (faces_[i].adjacent[1] < 0 || faces_[i].adjacent[2] < 0) return false;
-  return true;
+  for (int i = first; i < last; ++i) new_face_from_[faces_[i].v[0]] = -1;
+  return ok;
 }
 
 }  // namespace mirsplan

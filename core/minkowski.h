@@ -32,6 +32,24 @@ struct ProbeSupport {
   Vec3 any_point() const { return probe.center(); }
 };
 
+// The prism only: the cap that d faces (by d . axis), then the best of that
+// cap's vertices, half the scan of all of them.
+struct PrismSupport {
+  const ProbePose& probe;
+  const Vec3& operator()(const Vec3& d) const {
+    const int n = probe.vertex_count() / 2;
+    const int cap = d.dot(probe.axis()) > 0.0 ? n : 0;
+    int best = cap;
+    double best_value = d.dot(probe.vertex(cap));
+    for (int k = cap + 1; k < cap + n; ++k) {
+      const double value = d.dot(probe.vertex(k));
+      if (value > best_value) best_value = value, best = k;
+    }
+    return probe.vertex(best);
+  }
+  Vec3 any_point() const { return probe.center(); }
+};
+
 // The probe's axis segment only: the capsule is this segment grown by its radius.
 struct ProbeAxisSupport {
   const ProbePose& probe;
