@@ -1019,9 +1019,16 @@ components:
       properties:
         method:
           type: string
-          enum: [nelder-mead]
-          default: nelder-mead
-          description: The paper's downhill simplex with restarts.
+          enum: [multistart, nelder-mead]
+          default: multistart
+          description: |
+            `multistart` (the default): ranks x0, the straight line, a curve
+            that waits at the entry point and `restarts` random curves by their
+            cost, descends from the best four with a projected-gradient method
+            on G's analytic gradient (in parallel on the server's workers),
+            then descends again from random moves around the best point while
+            that improves it (up to `restarts` rounds). `nelder-mead`: the
+            paper's downhill simplex with restarts, single-threaded.
         initial:
           type: string
           enum: [random, straight]
@@ -1044,18 +1051,21 @@ components:
           minimum: 0
           maximum: 1000
           default: 5
-          description: Simplex rebuilds after convergence, at most.
+          description: |
+            `nelder-mead`: simplex rebuilds after convergence, at most.
+            `multistart`: random starts ranked, and rounds of moves around the
+            best point, at most.
         tolerance:
           type: number
           exclusiveMinimum: 0
           default: 0.01
-          description: Simplex size (mm) that counts as converged.
+          description: Simplex size, or step length of a descent (mm), that counts as converged.
         time_limit_ms:
           type: number
           exclusiveMinimum: 0
           description: Wall-time budget (none by default); the server caps it at `--max-plan-seconds`.
       default:
-        method: nelder-mead
+        method: multistart
         initial: random
         seed: 1
         max_evaluations: 5000
@@ -1078,6 +1088,26 @@ components:
       maximum: 10000
       default: 100
       description: Sampled poses S, at u = i/(S-1).
+    SafetyMargin:
+      type: number
+      minimum: 0
+      default: 0
+      description: |
+        mm; 0 (the default) leaves the objective as the paper's G. Above 0,
+        the optimiser also minimises sum over samples and objects of
+        stiffness x (margin - clearance) for objects closer than the margin
+        (the margin itself for a penetrated object), so the path keeps its
+        distance instead of grazing. The result's `cost` is still G; the
+        minimised value is reported under `objective`.
+    LengthWeight:
+      type: number
+      minimum: 0
+      default: 0
+      description: |
+        Cost per mm of tip path; 0 (the default) leaves the objective as G.
+        Above 0, the optimiser also minimises this weight x the path's length
+        over the samples, which prefers the shorter of paths with equal
+        penetration. The result's `cost` is still G.
     PlanRequest:
       type: object
       description: |
@@ -1111,6 +1141,10 @@ components:
           $ref: '#/components/schemas/Optimizer'
         engine:
           $ref: '#/components/schemas/Engine'
+        safety_margin:
+          $ref: '#/components/schemas/SafetyMargin'
+        length_weight:
+          $ref: '#/components/schemas/LengthWeight'
       allOf:
         - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
     PlanCreateRequest:
@@ -1140,6 +1174,10 @@ components:
           $ref: '#/components/schemas/Optimizer'
         engine:
           $ref: '#/components/schemas/Engine'
+        safety_margin:
+          $ref: '#/components/schemas/SafetyMargin'
+        length_weight:
+          $ref: '#/components/schemas/LengthWeight'
       allOf:
         - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
     PlanRequestAsRun:
@@ -1166,6 +1204,10 @@ components:
           $ref: '#/components/schemas/OptimizerAsRun'
         engine:
           $ref: '#/components/schemas/Engine'
+        safety_margin:
+          $ref: '#/components/schemas/SafetyMargin'
+        length_weight:
+          $ref: '#/components/schemas/LengthWeight'
       allOf:
         - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
     ReferenceEngineNeedsPrism:
@@ -1287,7 +1329,7 @@ components:
         cost:
           type: number
           minimum: 0
-          description: G of the result, never above initial_cost.
+          description: G of the result, never above initial_cost unless `objective` is present.
         cost_per_step:
           type: number
           minimum: 0
@@ -1312,6 +1354,34 @@ components:
             allOf:
               - $ref: '#/components/schemas/TraceSample'
             required: [u]
+        objective:
+          type: object
+          description: |
+            Present only when `safety_margin` or `length_weight` is set: the
+            objective J that was minimised (G plus those terms). Then
+            `convergence` follows J, `value` is never above `initial_value`,
+            and `cost` (G) may be above `initial_cost`.
+          additionalProperties: false
+          required: [safety_margin, length_weight, initial_value, value, path_length]
+          properties:
+            safety_margin:
+              type: number
+              minimum: 0
+            length_weight:
+              type: number
+              minimum: 0
+            initial_value:
+              type: number
+              minimum: 0
+              description: J(x0).
+            value:
+              type: number
+              minimum: 0
+              description: J of the result.
+            path_length:
+              type: number
+              minimum: 0
+              description: The tip path's length over the samples (mm).
         convergence:
           type: array
           description: Every improvement of the best cost, thinned evenly to at most 256 points.

@@ -96,7 +96,8 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
   ErrorList errors;
   ObjectReader reader(
       doc, "", errors,
-      {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe", "optimizer", "engine"},
+      {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe", "optimizer", "engine",
+       "safety_margin", "length_weight"},
       extra_fields);
   PlanRequest request;
   std::optional<Vec3> entry, start, goal;
@@ -128,6 +129,14 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
     check_inside(goal, "/goal", request.bounding_box, box == nullptr, errors);
   }
 
+  // Optional terms of the objective beyond G (core/objective.h); 0 = off.
+  if (const json* v = reader.get("safety_margin")) {
+    if (auto m = read_number(*v, "/safety_margin", errors, at_least(0.0))) request.terms.safety_margin = *m;
+  }
+  if (const json* v = reader.get("length_weight")) {
+    if (auto w = read_number(*v, "/length_weight", errors, at_least(0.0))) request.terms.length_weight = *w;
+  }
+
   bool shape_known = true;
   if (const json* v = reader.get("probe")) shape_known = read_probe(*v, "/probe", errors, &request.probe);
   if (const json* v = reader.get("optimizer")) read_optimizer(*v, errors, &request.optimizer);
@@ -144,7 +153,7 @@ json plan_request_to_json(const PlanRequest& request) {
                     {"seed", o.seed},         {"max_evaluations", o.max_evaluations},
                     {"restarts", o.restarts}, {"tolerance", o.tolerance}};
   if (o.time_limit_ms) optimizer["time_limit_ms"] = *o.time_limit_ms;
-  return {
+  json doc = {
       {"entry_point", vec3_to_json(request.entry_point)},
       {"start", vec3_to_json(request.start)},
       {"goal", vec3_to_json(request.goal)},
@@ -155,6 +164,10 @@ json plan_request_to_json(const PlanRequest& request) {
       {"probe", probe_to_json(request.probe)},
       {"optimizer", std::move(optimizer)},
       {"engine", request.engine}};
+  // Written only when set, so a request without them reads back unchanged.
+  if (request.terms.safety_margin > 0.0) doc["safety_margin"] = request.terms.safety_margin;
+  if (request.terms.length_weight > 0.0) doc["length_weight"] = request.terms.length_weight;
+  return doc;
 }
 
 }  // namespace mirsplan::api

@@ -41,7 +41,7 @@ json plan_result_to_json(const PlanResult& result, const Scene& scene) {
   for (const ConvergencePoint& point : result.convergence) {
     convergence.push_back({{"evaluation", point.evaluation}, {"cost", point.cost}});
   }
-  return {{"status", result.status == PlanStatus::cancelled ? "cancelled" : "succeeded"},
+  json doc = {{"status", result.status == PlanStatus::cancelled ? "cancelled" : "succeeded"},
           {"timed_out", result.timed_out},
           {"control_points", vec3_list_to_json(result.control_points)},
           {"initial_cost", result.initial_cost},
@@ -54,6 +54,14 @@ json plan_result_to_json(const PlanResult& result, const Scene& scene) {
           {"max_penetration_by_object", by_object(result.max_penetration_by_object, scene)},
           {"trace", trace_to_json(result.trace, scene)},
           {"convergence", std::move(convergence)}};
+  // With optional terms, the minimised objective J differs from G: report it beside G.
+  if (result.terms.any())
+    doc["objective"] = {{"safety_margin", result.terms.safety_margin},
+                        {"length_weight", result.terms.length_weight},
+                        {"initial_value", result.initial_objective},
+                        {"value", result.objective},
+                        {"path_length", result.path_length}};
+  return doc;
 }
 
 json evaluate_result_to_json(const EvaluateResult& result, const Scene& scene) {

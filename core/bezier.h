@@ -27,6 +27,8 @@ class BezierSampler {
   int degree() const { return degree_; }
   int steps() const { return steps_; }
   double u(int i) const { return u_[i]; }
+  // B_k^d(u_i): how far sample i moves with control point k.
+  double weight(int i, int k) const { return weights_[i * (degree_ + 1) + k]; }
   // Tip positions for all samples into `tips` (resized once).
   void sample(const std::vector<Vec3>& control_points, std::vector<Vec3>* tips) const;
 

@@ -14,6 +14,7 @@ std::unique_ptr<PenetrationEngine> make_reference_engine();  // engine_reference
 
 // Cheap rejection shared by the engines: the probe's box against the part's
 // box, then the probe's axis segment against the part's bounding sphere.
-bool may_overlap(const ProbePose& probe, const Part& part);
+// With a margin, whether they may come closer than it.
+bool may_overlap(const ProbePose& probe, const Part& part, double margin = 0.0);
 
 }  // namespace mirsplan

@@ -2,27 +2,30 @@
 
 #include <limits>
 
+#include "core/multistart.h"
 #include "core/nelder_mead.h"
 
 namespace mirsplan {
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name) {
+  if (name == "multistart") return std::make_unique<Multistart>();
   if (name == "nelder-mead") return std::make_unique<NelderMead>();
   return nullptr;
 }
 
 const std::vector<std::string>& optimizer_names() {
-  static const std::vector<std::string> names = {"nelder-mead"};
+  static const std::vector<std::string> names = {"multistart", "nelder-mead"};
   return names;
 }
 
 EvaluationTracker::EvaluationTracker(const OptimizationProblem& problem,
                                      const OptimizerOptions& options,
-                                     const OptimizerControl& control)
+                                     const OptimizerControl& control,
+                                     std::chrono::steady_clock::time_point start)
     : problem_(problem),
       options_(options),
       control_(control),
-      start_(std::chrono::steady_clock::now()),
+      start_(start),
       best_cost_(std::numeric_limits<double>::infinity()),
       initial_cost_(std::numeric_limits<double>::quiet_NaN()),
       best_x_(problem.x0) {}
@@ -31,7 +34,7 @@ bool EvaluationTracker::should_stop() const {
   return cancelled_ || timed_out_ || evaluations_ >= options_.max_evaluations;
 }
 
-double EvaluationTracker::operator()(const double* x) {
+double EvaluationTracker::evaluate(const double* x, double* gradient) {
   // The budgets are checked before every evaluation, so a cancel or a time
   // limit takes effect within one cost evaluation.
   if (control_.cancel && control_.cancel->cancelled()) cancelled_ = true;
@@ -41,7 +44,7 @@ double EvaluationTracker::operator()(const double* x) {
   if (evaluations_ > 0 && options_.time_limit_ms && elapsed_ms >= *options_.time_limit_ms)
     timed_out_ = true;
   if (evaluations_ > 0 && should_stop()) return std::numeric_limits<double>::infinity();
-  const double f = problem_.objective(x);
+  const double f = gradient ? problem_.objective_with_gradient(x, gradient) : problem_.objective(x);
   if (++evaluations_ == 1) initial_cost_ = f;
   if (f < best_cost_) {
     best_cost_ = f;

@@ -11,18 +11,23 @@
 #include <vector>
 
 #include "core/cancellation.h"
+#include "core/parallel.h"
 
 namespace mirsplan {
 
 enum class InitialTrajectory { random, straight };
 
+// "multistart": projected-gradient descent from several starts in parallel
+// (the default). "nelder-mead": the paper's downhill simplex.
+constexpr const char* kDefaultMethod = "multistart";
+
 struct OptimizerOptions {
-  std::string method = "nelder-mead";
+  std::string method = kDefaultMethod;
   InitialTrajectory initial = InitialTrajectory::random;
   std::uint64_t seed = 1;
   long max_evaluations = 5000;
-  int restarts = 5;                    // simplex rebuilds after convergence, at most
-  double tolerance = 1e-2;             // simplex size (mm) that counts as converged
+  int restarts = 5;                    // nelder-mead: simplex rebuilds; multistart: extra random starts
+  double tolerance = 1e-2;             // step or simplex size (mm) that counts as converged
   std::optional<double> time_limit_ms;
 };
 
@@ -41,13 +46,20 @@ struct Progress {
 struct OptimizationProblem {
   int dimension = 0;
   std::function<double(const double*)> objective;
+  // The objective and its gradient (dimension numbers into the second
+  // argument), for the gradient methods; may be approximate.
+  std::function<double(const double*, double*)> objective_with_gradient;
   std::vector<double> lower, upper;  // the box, per coordinate
   std::vector<double> x0;            // starting point, inside the box
+  // Further starting points worth trying (inside the box), best guess first.
+  std::vector<std::vector<double>> seeds;
 };
 
 struct OptimizerControl {
-  std::function<void(const Progress&)> progress;  // called after every evaluation
+  // Called after every evaluation, never from two threads at once.
+  std::function<void(const Progress&)> progress;
   const CancellationToken* cancel = nullptr;
+  const TaskRunner* runner = nullptr;  // for parallel starts; none = serial
 };
 
 struct OptimizerResult {
@@ -78,17 +90,24 @@ const std::vector<std::string>& optimizer_names();
 // budgets (evaluations, time, cancellation) for any optimiser.
 class EvaluationTracker {
  public:
+  // `start` is when the time limit began to run (by default: now).
   EvaluationTracker(const OptimizationProblem& problem, const OptimizerOptions& options,
-                    const OptimizerControl& control);
+                    const OptimizerControl& control,
+                    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now());
   // Evaluates f(x); returns +inf without evaluating once a budget is spent.
-  double operator()(const double* x);
+  double operator()(const double* x) { return evaluate(x, nullptr); }
+  // Evaluates f(x) and its gradient (problem.objective_with_gradient).
+  double operator()(const double* x, double* gradient) { return evaluate(x, gradient); }
   bool should_stop() const;
   void note_restart() { ++restarts_; }
+  long evaluations() const { return evaluations_; }
   OptimizerResult result() const;
   double best_cost() const { return best_cost_; }
   const std::vector<double>& best_x() const { return best_x_; }
 
  private:
+  double evaluate(const double* x, double* gradient);
+
   const OptimizationProblem& problem_;
   const OptimizerOptions& options_;
   const OptimizerControl& control_;

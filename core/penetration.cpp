@@ -19,13 +19,13 @@ const std::vector<std::string>& engine_names() {
   return names;
 }
 
-bool may_overlap(const ProbePose& probe, const Part& part) {
-  if (!probe.bounds().overlaps(part.bounds)) return false;
+bool may_overlap(const ProbePose& probe, const Part& part, double margin) {
+  if (!probe.bounds().grown(margin).overlaps(part.bounds)) return false;
   // Distance from the part's centre to the probe's axis segment.
   const Vec3 offset = part.center - probe.entry();
   const double t = std::clamp(offset.dot(probe.axis()), 0.0, probe.length());
   const double distance = (offset - t * probe.axis()).norm();
-  return distance <= part.radius + probe.radius();
+  return distance <= part.radius + probe.radius() + margin;
 }
 
 }  // namespace mirsplan

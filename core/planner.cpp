@@ -24,12 +24,23 @@ std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShap
 }
 
 // The interior control points P_1..P_{d-1} are the 3(d-1) variables (item 5).
-std::vector<Vec3> control_points_from(const PlanRequest& r, const double* x) {
-  std::vector<Vec3> points(r.degree + 1);
-  points.front() = r.start;
-  points.back() = r.goal;
-  for (int i = 1; i < r.degree; ++i) points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
-  return points;
+std::vector<double> as_variables(const std::vector<Vec3>& interior, const Box& box) {
+  std::vector<double> x;
+  for (const Vec3& p : interior)
+    for (int k = 0; k < 3; ++k) x.push_back(std::clamp(p[k], box.min[k], box.max[k]));
+  return x;
+}
+
+// Starts worth trying besides x0: the straight line, and the curve that
+// waits near the entry point (a short probe crosses little tissue) before it
+// goes to the goal.
+std::vector<std::vector<double>> seeds(const PlanRequest& r) {
+  std::vector<Vec3> straight, waiting;
+  for (int i = 1; i < r.degree; ++i) {
+    straight.push_back(r.start + (static_cast<double>(i) / r.degree) * (r.goal - r.start));
+    waiting.push_back(r.entry_point);
+  }
+  return {as_variables(straight, r.bounding_box), as_variables(waiting, r.bounding_box)};
 }
 
 std::vector<double> initial_point(const PlanRequest& r) {
@@ -96,38 +107,44 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
 
   const CostFunction cost(scene, request.probe, request.entry_point, *engine);
   const BezierSampler sampler(request.degree, request.steps);
-  std::vector<Vec3> control_points = control_points_from(request, initial_point(request).data());
-  std::vector<Vec3> tips;
+  const TrajectoryObjective objective(cost, sampler, request.start, request.goal, request.terms);
 
   OptimizationProblem problem;
-  problem.dimension = 3 * (request.degree - 1);
+  problem.dimension = objective.dimension();
   for (int i = 1; i < request.degree; ++i)
     for (int k = 0; k < 3; ++k) {
       problem.lower.push_back(request.bounding_box.min[k]);
       problem.upper.push_back(request.bounding_box.max[k]);
     }
   problem.x0 = initial_point(request);
-  problem.objective = [&](const double* x) {  // G (paper eq. 8), reusing its buffers
-    for (int i = 1; i < request.degree; ++i)
-      control_points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
-    sampler.sample(control_points, &tips);
-    return cost.trajectory_cost(tips);
-  };
-  OptimizerControl control{callbacks.progress, callbacks.cancel};
+  problem.seeds = seeds(request);
+  problem.objective = [&](const double* x) { return objective(x, nullptr); };
+  problem.objective_with_gradient = [&](const double* x, double* gradient) { return objective(x, gradient); };
+  OptimizerControl control{callbacks.progress, callbacks.cancel, callbacks.runner};
   const OptimizerResult best = optimizer->minimize(problem, request.optimizer, control);
 
   PlanResult result;
   result.status = best.cancelled ? PlanStatus::cancelled : PlanStatus::succeeded;
   result.timed_out = best.timed_out;
-  result.control_points = control_points_from(request, best.x.data());
-  result.initial_cost = best.initial_cost;
+  result.control_points = objective.control_points(best.x.data());
+  result.terms = request.terms;
+  result.initial_objective = best.initial_cost;
+  result.objective = best.cost;
   result.evaluations = best.evaluations;
   result.restarts = best.restarts;
+  std::vector<Vec3> tips;
   sampler.sample(result.control_points, &tips);
   std::vector<double> u(request.steps);
   for (int i = 0; i < request.steps; ++i) u[i] = sampler.u(i);
   fill_trace(cost, tips, &u, &result.trace, &result.max_penetration_by_object, &result.cost);
-  result.cost = best.cost;  // identical to the trace's sum; the optimiser's value is the record
+  result.path_length = path_length(tips);
+  if (request.terms.any()) {
+    // The record is G itself; J is reported beside it.
+    result.initial_cost = objective.cost(problem.x0.data());
+  } else {
+    result.initial_cost = best.initial_cost;
+    result.cost = best.cost;  // identical to the trace's sum; the optimiser's value is the record
+  }
   result.cost_per_step = result.cost / request.steps;
   result.feasible = is_feasible(scene, result.max_penetration_by_object);
   result.convergence = thinned(best.convergence);

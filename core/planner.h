@@ -10,6 +10,7 @@
 #include "core/cancellation.h"
 #include "core/cost.h"
 #include "core/geometry.h"
+#include "core/objective.h"
 #include "core/optimizer.h"
 #include "core/probe.h"
 #include "core/scene.h"
@@ -26,6 +27,7 @@ struct PlanRequest {
   ProbeSpec probe;
   OptimizerOptions optimizer;
   std::string engine = kDefaultEngine;
+  ObjectiveTerms terms;  // optional terms beyond G; none by default
 };
 
 enum class PlanStatus { succeeded, cancelled };
@@ -37,6 +39,11 @@ struct PlanResult {
   double initial_cost = 0.0;         // G(x0)
   double cost = 0.0;                 // G of the result
   double cost_per_step = 0.0;        // G/S
+  // The minimised objective J when request.terms adds to G (else J = G).
+  ObjectiveTerms terms;
+  double initial_objective = 0.0;
+  double objective = 0.0;
+  double path_length = 0.0;          // mm, along the samples
   long evaluations = 0;
   int restarts = 0;
   double elapsed_ms = 0.0;
@@ -68,8 +75,9 @@ struct EvaluateResult {
 };
 
 struct PlanCallbacks {
-  std::function<void(const Progress&)> progress;
+  std::function<void(const Progress&)> progress;  // never called from two threads at once
   const CancellationToken* cancel = nullptr;
+  const TaskRunner* runner = nullptr;  // threads for one plan; none = the calling thread only
 };
 
 // Throws std::invalid_argument for an unknown engine or method, or an engine

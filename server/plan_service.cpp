@@ -36,7 +36,8 @@ void PlanService::recover_interrupted() {
 }
 
 void PlanService::start() {
-  for (int i = 0; i < options_.workers; ++i) threads_.emplace_back([this] { worker_loop(); });
+  pool_ = std::make_unique<TaskPool>(options_.workers);
+  dispatcher_ = std::thread([this] { dispatch_loop(); });
 }
 
 void PlanService::persist(LivePlan& plan) {
@@ -146,38 +147,58 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
   plan->ended.notify_all();
 }
 
-void PlanService::worker_loop() {
+void PlanService::dispatch_loop() {
   ++running_workers_;
-  while (const auto id = queue_.pop()) {
+  for (;;) {
+    {
+      std::unique_lock lock(slots_mutex_);
+      slot_free_.wait(lock, [this] { return in_flight_ < options_.workers || stopping_; });
+    }
+    const auto id = queue_.pop();  // nullopt once the queue is closed
+    if (!id) break;
+    {
+      std::lock_guard lock(slots_mutex_);
+      ++in_flight_;
+    }
     // Busy from the pop on, so a shutdown in this gap still grants the grace.
     ++busy_;
-    if (const auto plan = live(*id)) {
-      try {
-        run(plan);
-      } catch (const std::exception& e) {
-        // A store failure must not take the process (and every plan) down.
-        log_error("plan " + *id + ": " + e.what());
-        {
-          std::lock_guard lock(plan->mutex);
-          if (!plan->finished()) {
-            plan->resource.status = "failed";
-            plan->resource.finished_at = now_rfc3339();
-            plan->resource.error = api::PlanError{"internal", e.what()};
-          }
-        }
-        finish(plan);
-      }
-    }
-    --busy_;
+    pool_->post([this, id = *id] { work(id); });
   }
   --running_workers_;
+}
+
+void PlanService::work(const std::string& id) {
+  if (const auto plan = live(id)) {
+    try {
+      run(plan);
+    } catch (const std::exception& e) {
+      // A store failure must not take the process (and every plan) down.
+      log_error("plan " + id + ": " + e.what());
+      {
+        std::lock_guard lock(plan->mutex);
+        if (!plan->finished()) {
+          plan->resource.status = "failed";
+          plan->resource.finished_at = now_rfc3339();
+          plan->resource.error = api::PlanError{"internal", e.what()};
+        }
+      }
+      finish(plan);
+    }
+  }
+  --busy_;
+  {
+    std::lock_guard lock(slots_mutex_);
+    --in_flight_;
+  }
+  slot_free_.notify_one();
 }
 
 void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   {
     std::unique_lock lock(plan->mutex);
     if (plan->resource.status != "queued") return;
-    if (plan->cancel.cancelled()) {  // DELETE came between the pop and here
+    // DELETE came between the pop and here, or the server is stopping.
+    if (plan->cancel.cancelled() || stopping_) {
       plan->resource.status = "cancelled";
       plan->resource.finished_at = now_rfc3339();
       lock.unlock();
@@ -198,6 +219,7 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   long counted = 0;
   PlanCallbacks callbacks;
   callbacks.cancel = &plan->cancel;
+  callbacks.runner = pool_.get();  // idle workers take this plan's parallel starts
   callbacks.progress = [&](const Progress& p) {
     evaluations_ += static_cast<std::uint64_t>(p.evaluations - counted);
     counted = p.evaluations;
@@ -238,10 +260,10 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
 
 void PlanService::shutdown(std::chrono::duration<double> grace) {
   if (stopping_.exchange(true)) {
-    for (auto& t : threads_)
-      if (t.joinable()) t.join();
+    join_workers();
     return;
   }
+  slot_free_.notify_all();
   // Plans still waiting will not run: they end cancelled, with no result.
   for (const std::string& id : queue_.close()) {
     if (const auto plan = live(id)) {
@@ -263,8 +285,13 @@ void PlanService::shutdown(std::chrono::duration<double> grace) {
     std::lock_guard lock(live_mutex_);
     for (const auto& [id, plan] : live_) plan->cancel.cancel();
   }
-  for (auto& t : threads_)
-    if (t.joinable()) t.join();
+  join_workers();
+}
+
+void PlanService::join_workers() {
+  std::lock_guard lock(join_mutex_);
+  if (dispatcher_.joinable()) dispatcher_.join();
+  pool_.reset();  // runs what was handed to it (cancelled by now), then joins
 }
 
 }  // namespace mirsplan::server

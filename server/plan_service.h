@@ -19,6 +19,7 @@
 #include "server/job_queue.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
+#include "server/task_pool.h"
 
 namespace mirsplan::server {
 
@@ -81,7 +82,9 @@ class PlanService {
   std::uint64_t cost_evaluations() const { return evaluations_; }
 
  private:
-  void worker_loop();
+  void dispatch_loop();
+  void work(const std::string& id);
+  void join_workers();
   void run(const std::shared_ptr<LivePlan>& plan);
   void persist(LivePlan& plan);  // under plan.mutex
   void finish(const std::shared_ptr<LivePlan>& plan);
@@ -92,7 +95,15 @@ class PlanService {
   PlanServiceOptions options_;
   std::mutex live_mutex_;
   std::map<std::string, std::shared_ptr<LivePlan>> live_;
-  std::vector<std::thread> threads_;
+  // The workers: one pool runs the plans and the tasks each plan splits off.
+  // The dispatcher takes a job off the queue only when fewer than `workers`
+  // plans are in flight, so a queued plan stays cancellable in the queue.
+  std::unique_ptr<TaskPool> pool_;
+  std::thread dispatcher_;
+  std::mutex slots_mutex_;
+  std::condition_variable slot_free_;
+  int in_flight_ = 0;  // under slots_mutex_
+  std::mutex join_mutex_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> running_workers_{0};
   std::atomic<int> busy_{0};

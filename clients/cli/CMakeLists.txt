@@ -6,4 +6,4 @@ add_library(mirsplan_pd_baseline STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pd_baseline.
 target_link_libraries(mirsplan_pd_baseline PUBLIC mirsplan_core PRIVATE ccd)
 
 add_executable(mirsplan ${MIRSPLAN_CLI_SOURCES})
-target_link_libraries(mirsplan PRIVATE mirsplan_api mirsplan_core mirsplan_pd_baseline ccd)
+target_link_libraries(mirsplan PRIVATE mirsplan_server mirsplan_api mirsplan_core mirsplan_pd_baseline ccd)

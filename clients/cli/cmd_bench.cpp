@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <thread>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
 #include "core/planner.h"
+#include "server/task_pool.h"
 
 namespace mirsplan::cli {
 namespace {
@@ -19,13 +21,14 @@ struct Row {
   double initial_cost, cost, evaluations, time_ms;
 };
 
-Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int seeds) {
+Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int seeds,
+             const PlanCallbacks& callbacks) {
   request.degree = degree;
   request.steps = steps;
   std::vector<double> initial, cost, evaluations, time;
   for (int seed = 1; seed <= seeds; ++seed) {
     request.optimizer.seed = static_cast<std::uint64_t>(seed);
-    const PlanResult r = plan(scene, request);
+    const PlanResult r = plan(scene, request, callbacks);
     initial.push_back(r.initial_cost);
     cost.push_back(r.cost);
     evaluations.push_back(static_cast<double>(r.evaluations));
@@ -38,17 +41,19 @@ Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int
 int table1(Arguments& args) {
   std::optional<std::string> scene_path, request_path;
   int seeds = 1;
-  std::optional<std::string> method;
+  std::optional<std::string> method, compare;
   bool as_json = false;
   try {
     scene_path = args.value("scene");
     request_path = args.value("request");
     seeds = static_cast<int>(args.integer("seeds", 1, 1, 1000));
     method = args.value("method");
+    compare = args.value("compare");
     as_json = args.flag("json");
     args.finish();
     if (scene_path.has_value() != request_path.has_value())
       throw UsageError("--scene and --request go together");
+    if (method && compare) throw UsageError("--method and --compare exclude each other");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
     return 2;
@@ -56,6 +61,7 @@ int table1(Arguments& args) {
   try {
     // Default: the shipped example.
     Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    if (compare) return compare_methods(workload, *compare, seeds, as_json);
     PlanRequest& request = workload.request;
     const std::string& label = workload.label;
     if (method) {
@@ -65,8 +71,11 @@ int table1(Arguments& args) {
       }
       request.optimizer.method = *method;
     }
-    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s\n", label.c_str(), seeds,
-                 request.optimizer.method.c_str(), request.engine.c_str());
+    const server::TaskPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    PlanCallbacks callbacks;
+    callbacks.runner = &pool;
+    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n", label.c_str(),
+                 seeds, request.optimizer.method.c_str(), request.engine.c_str(), pool.concurrency());
     if (!as_json)
       std::printf("%4s %6s %6s %-12s %12s %12s %9s %9s %9s %10s\n", "num", "degree", "steps",
                   "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
@@ -74,7 +83,7 @@ int table1(Arguments& args) {
     int num = 0;
     for (int steps : {50, 100, 150}) {
       for (int degree = 3; degree <= 7; ++degree) {
-        const Row row = run_cell(workload.scene, request, degree, steps, seeds);
+        const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
         ++num;
         if (as_json) {
           rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
@@ -108,7 +117,7 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "table1") return table1(args);
   if (!words.empty() && words[0] == "pd") return bench_pd(args);
   std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
-                       "[--seeds N] [--method M] [--json]\n"
+                       "[--seeds N] [--method M | --compare A,B] [--json]\n"
                        "       mirsplan bench pd [--scene S.json --request R.json] "
                        "[--trajectories N] [--repeats K] [--json]\n");
   return 2;

@@ -1,14 +1,17 @@
 // mirsplan plan: optimise a trajectory for a scene and a plan request.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <thread>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/summary.h"
 #include "core/planner.h"
+#include "server/task_pool.h"
 
 namespace mirsplan::cli {
 namespace {
@@ -47,7 +50,9 @@ int run_plan(Arguments& args) {
       std::fprintf(stderr, "planning: %zu objects, %zu parts, degree %d, %d steps, %s, engine %s\n",
                    scene.objects().size(), scene.part_count(), request.degree, request.steps,
                    request.optimizer.method.c_str(), request.engine.c_str());
-    const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt});
+    // The plan's parallel starts use every core.
+    const server::TaskPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt, &pool});
     std::signal(SIGINT, SIG_DFL);
     g_interrupt = nullptr;
     emit_document(out, api::plan_result_to_json(result, scene));

@@ -38,5 +38,9 @@ int run_scene_gen(Arguments& args);
 int run_bench(Arguments& args);
 // mirsplan bench pd (cmd_bench_pd.cpp), dispatched by run_bench.
 int bench_pd(Arguments& args);
+struct Workload;
+// mirsplan bench table1 --compare A,B (cmd_bench_compare.cpp): Table I for
+// two methods side by side, with the ratios B/A.
+int compare_methods(const Workload& workload, const std::string& methods, int seeds, bool as_json);
 
 }  // namespace mirsplan::cli

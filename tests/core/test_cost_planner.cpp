@@ -4,6 +4,7 @@
 #include "core/planner.h"
 #include "core/synthetic_scene.h"
 #include "tests/support/test_paths.h"
+#include "tests/support/thread_runner.h"
 
 namespace mirsplan {
 namespace {
@@ -116,7 +117,8 @@ TEST(Evaluate, ControlPointsAreSampledAtSteps) {
   EXPECT_NEAR(e.cost, sum, 1e-12);
 }
 
-class SyntheticPlan : public ::testing::Test {
+// Every planner contract, for each optimiser.
+class SyntheticPlan : public ::testing::TestWithParam<const char*> {
  protected:
   static void SetUpTestSuite() {
     abdomen_ = new SyntheticAbdomen(make_synthetic_abdomen({}));
@@ -129,6 +131,7 @@ class SyntheticPlan : public ::testing::Test {
   PlanRequest request(long evaluations) const {
     PlanRequest r = abdomen_->request;
     r.steps = 30;
+    r.optimizer.method = GetParam();
     r.optimizer.max_evaluations = evaluations;
     return r;
   }
@@ -138,7 +141,7 @@ class SyntheticPlan : public ::testing::Test {
 SyntheticAbdomen* SyntheticPlan::abdomen_ = nullptr;
 Scene* SyntheticPlan::scene_ = nullptr;
 
-TEST_F(SyntheticPlan, ResultIsConsistentAndBetterThanTheStart) {
+TEST_P(SyntheticPlan, ResultIsConsistentAndBetterThanTheStart) {
   const PlanRequest r = request(400);
   const PlanResult p = plan(*scene_, r);
   EXPECT_EQ(p.status, PlanStatus::succeeded);
@@ -146,7 +149,11 @@ TEST_F(SyntheticPlan, ResultIsConsistentAndBetterThanTheStart) {
   EXPECT_EQ(p.control_points.front(), r.start);
   EXPECT_EQ(p.control_points.back(), r.goal);
   EXPECT_LT(p.cost, p.initial_cost);
-  EXPECT_EQ(p.evaluations, 400);
+  EXPECT_LE(p.evaluations, 400);
+  // Nelder–Mead uses the whole budget here; multistart stops once its descents settle.
+  if (r.optimizer.method == "nelder-mead") {
+    EXPECT_EQ(p.evaluations, 400);
+  }
   EXPECT_DOUBLE_EQ(p.cost_per_step, p.cost / 30);
   ASSERT_EQ(p.trace.size(), 30u);
   double sum = 0;
@@ -166,7 +173,7 @@ TEST_F(SyntheticPlan, ResultIsConsistentAndBetterThanTheStart) {
   EXPECT_EQ(p.convergence.back().cost, p.cost);
 }
 
-TEST_F(SyntheticPlan, EveryControlPointStaysInTheBox) {
+TEST_P(SyntheticPlan, EveryControlPointStaysInTheBox) {
   for (std::uint64_t seed : {1, 2, 3}) {
     PlanRequest r = request(300);
     r.optimizer.seed = seed;
@@ -179,7 +186,7 @@ TEST_F(SyntheticPlan, EveryControlPointStaysInTheBox) {
   }
 }
 
-TEST_F(SyntheticPlan, SameSeedSameResultBitForBit) {
+TEST_P(SyntheticPlan, SameSeedSameResultBitForBit) {
   const PlanResult a = plan(*scene_, request(250));
   const PlanResult b = plan(*scene_, request(250));
   EXPECT_EQ(a.control_points, b.control_points);
@@ -190,7 +197,7 @@ TEST_F(SyntheticPlan, SameSeedSameResultBitForBit) {
   EXPECT_NE(plan(*scene_, other).initial_cost, a.initial_cost);
 }
 
-TEST_F(SyntheticPlan, StraightInitialTrajectoryStartsOnTheSegment) {
+TEST_P(SyntheticPlan, StraightInitialTrajectoryStartsOnTheSegment) {
   PlanRequest r = request(1);
   r.optimizer.initial = InitialTrajectory::straight;
   const PlanResult p = plan(*scene_, r);
@@ -201,7 +208,7 @@ TEST_F(SyntheticPlan, StraightInitialTrajectoryStartsOnTheSegment) {
   EXPECT_EQ(p.cost, p.initial_cost);
 }
 
-TEST_F(SyntheticPlan, DegreeOneHasNothingToOptimise) {
+TEST_P(SyntheticPlan, DegreeOneHasNothingToOptimise) {
   PlanRequest r = request(100);
   r.degree = 1;
   const PlanResult p = plan(*scene_, r);
@@ -210,7 +217,7 @@ TEST_F(SyntheticPlan, DegreeOneHasNothingToOptimise) {
   EXPECT_EQ(p.control_points.size(), 2u);
 }
 
-TEST_F(SyntheticPlan, CancellationReturnsBestSoFarMarkedCancelled) {
+TEST_P(SyntheticPlan, CancellationReturnsBestSoFarMarkedCancelled) {
   CancellationToken cancel;
   long seen = 0;
   PlanCallbacks callbacks;
@@ -227,13 +234,40 @@ TEST_F(SyntheticPlan, CancellationReturnsBestSoFarMarkedCancelled) {
   EXPECT_EQ(p.trace.size(), 30u);
 }
 
-TEST_F(SyntheticPlan, UnknownEngineOrMethodIsRejected) {
+TEST_P(SyntheticPlan, UnknownEngineOrMethodIsRejected) {
   PlanRequest r = request(10);
   r.engine = "fast";
   EXPECT_THROW(plan(*scene_, r), std::invalid_argument);
   r = request(10);
   r.optimizer.method = "simplex";
   EXPECT_THROW(plan(*scene_, r), std::invalid_argument);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, SyntheticPlan, ::testing::Values("multistart", "nelder-mead"));
+
+TEST(SyntheticPlanThreads, MultistartGivesTheSameResultOnAnyThreadCount) {
+  const SyntheticAbdomen abdomen = make_synthetic_abdomen({});
+  const Scene scene = Scene::build(abdomen.scene);
+  PlanRequest r = abdomen.request;
+  r.steps = 30;
+  r.optimizer.method = "multistart";
+  r.optimizer.max_evaluations = 600;
+  const PlanResult serial = plan(scene, r);
+  const test::ThreadRunner threads(3);
+  PlanCallbacks callbacks;
+  callbacks.runner = &threads;
+  long last = 0;
+  bool monotone = true;
+  callbacks.progress = [&](const Progress& p) {
+    monotone = monotone && p.evaluations >= last;
+    last = p.evaluations;
+  };
+  const PlanResult parallel = plan(scene, r, callbacks);
+  EXPECT_EQ(parallel.control_points, serial.control_points);
+  EXPECT_EQ(parallel.cost, serial.cost);
+  EXPECT_EQ(parallel.evaluations, serial.evaluations);
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, parallel.evaluations);
 }
 
 // The real abdomen (HuBMAP VH male) from ../shared, both of its requests.

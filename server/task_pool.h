@@ -1,0 +1,41 @@
+// The server's worker pool: a fixed set of threads that run plan jobs and the
+// tasks a running plan splits off (its parallel starts), so the pool is the
+// only source of threads for planning. A plan waiting for its tasks runs
+// them itself when no thread is free, so a busy pool never deadlocks.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/parallel.h"
+
+namespace mirsplan::server {
+
+class TaskPool final : public TaskRunner {
+ public:
+  explicit TaskPool(int threads);
+  ~TaskPool() override;  // finishes the queued jobs, then joins
+  TaskPool(const TaskPool&) = delete;
+  TaskPool& operator=(const TaskPool&) = delete;
+
+  int concurrency() const override { return static_cast<int>(threads_.size()); }
+  // Runs task(0..count-1) on free pool threads and on the calling thread.
+  void run(int count, const std::function<void(int)>& task) const override;
+  // Queues a job for the next free thread.
+  void post(std::function<void()> job) const;
+
+ private:
+  void loop() const;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable ready_;
+  mutable std::deque<std::function<void()>> jobs_;
+  mutable bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace mirsplan::server
