@@ -179,13 +179,20 @@ int ConvexHull::support_index(const Vec3& d, int hint) const {
     }
     return best;
   }
-  // Start from whichever is higher in d: the cube map's vertex for d's cell,
-  // or the caller's hint (its previous answer, often right next to this one).
-  int start = cell_vertex_[cell_of(d)];
-  if (hint >= 0 && hint < static_cast<int>(vertices_.size()) && hint != start &&
-      d.dot(vertices_[hint]) > d.dot(vertices_[start]))
-    start = hint;
-  return climb(d, start);
+  // The caller's hint (its previous answer) is often the answer again: one
+  // look at its neighbours settles that. Otherwise start from whichever is
+  // higher in d: the best neighbour found, or the cube map's vertex for d's cell.
+  if (hint < 0 || hint >= static_cast<int>(vertices_.size())) return climb(d, cell_vertex_[cell_of(d)]);
+  double hint_value = d.dot(vertices_[hint]);
+  int next = hint;
+  for (int k = neighbour_offsets_[hint]; k < neighbour_offsets_[hint + 1]; ++k) {
+    const int n = neighbours_[k];
+    const double value = d.dot(vertices_[n]);
+    if (value > hint_value) hint_value = value, next = n;
+  }
+  if (next == hint) return hint;
+  const int cell = cell_vertex_[cell_of(d)];
+  return climb(d, d.dot(vertices_[cell]) > hint_value ? cell : next);
 }
 
 }  // namespace mirsplan

@@ -2,6 +2,7 @@
 // expansion. libccd's GJK is not used here because EPA needs GJK's final
 // simplex, which ccdGJKIntersect does not hand back.
 #include <cmath>
+#include <limits>
 
 #include "core/engines.h"
 #include "core/epa.h"
@@ -22,13 +23,13 @@ double problem_scale(const ProbePose& probe, const Part& part) {
 
 template <class ProbeSide>
 PenetrationResult depth_by_epa(const ProbeSide& probe_side, const HullSupport& hull, double scale,
-                               double tolerance, int iterations) {
+                               double tolerance, int iterations, double floor) {
   const auto difference = minkowski_difference(probe_side, hull);
   PenetrationResult result;
   const GjkResult g = gjk(difference, GjkMode::intersection, scale);
   if (!g.intersecting) return result;
   thread_local EpaPolytope polytope;
-  const EpaResult e = epa(difference, g.simplex, scale, tolerance, iterations, polytope);
+  const EpaResult e = epa(difference, g.simplex, scale, tolerance, iterations, polytope, floor);
   result.intersecting = true;
   result.depth = e.ok ? e.depth : 0.0;
   // Moving the probe by -depth * n puts the origin on D's boundary.
@@ -39,7 +40,7 @@ PenetrationResult depth_by_epa(const ProbeSide& probe_side, const HullSupport& h
 // The capsule is its axis segment grown by the radius r, so with d the
 // segment's distance to the hull: PD = r - d when d > 0, and PD = r + (the
 // segment's own depth) when the segment enters the hull. Exact either way.
-PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double scale) {
+PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double scale, double floor) {
   const ProbeAxisSupport axis{probe};
   const HullSupport hull(part.hull);
   const auto difference = minkowski_difference(axis, hull);
@@ -53,7 +54,7 @@ PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double
     result.normal = g.closest / g.distance;
     return result;
   }
-  result = depth_by_epa(axis, hull, scale, kPolytopeTolerance, kPolytopeIterations);
+  result = depth_by_epa(axis, hull, scale, kPolytopeTolerance, kPolytopeIterations, floor - probe.radius());
   result.intersecting = true;
   result.depth += probe.radius();
   return result;
@@ -64,16 +65,20 @@ class ExactEngine final : public PenetrationEngine {
   const char* name() const override { return "exact"; }
   bool exact() const override { return true; }
   PenetrationResult penetration_depth(const ProbePose& probe, const Part& part) const override {
+    return penetration_depth_above(probe, part, -std::numeric_limits<double>::infinity());
+  }
+  PenetrationResult penetration_depth_above(const ProbePose& probe, const Part& part,
+                                            double floor) const override {
     if (!may_overlap(probe, part)) return {};
     const double scale = problem_scale(probe, part);
     const HullSupport hull(part.hull);
     switch (probe.shape()) {
       case ProbeShape::prism:
-        return depth_by_epa(PrismSupport{probe}, hull, scale, kPolytopeTolerance, kPolytopeIterations);
+        return depth_by_epa(PrismSupport{probe}, hull, scale, kPolytopeTolerance, kPolytopeIterations, floor);
       case ProbeShape::cylinder:
-        return depth_by_epa(ProbeSupport{probe}, hull, scale, kCurvedTolerance, kCurvedIterations);
+        return depth_by_epa(ProbeSupport{probe}, hull, scale, kCurvedTolerance, kCurvedIterations, floor);
       case ProbeShape::capsule:
-        return capsule_depth(probe, part, scale);
+        return capsule_depth(probe, part, scale, floor);
     }
     return {};
   }

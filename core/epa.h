@@ -62,10 +62,12 @@ bool complete_tetrahedron(const Support& support, Simplex s, double scale, Vec3 
 }  // namespace detail
 
 // `simplex` is GJK's final simplex around the origin; `tolerance` (mm) the
-// allowed gap between the face found and D's support in its direction.
+// allowed gap between the face found and D's support in its direction. Once a
+// support value proves depth < `floor` - 1e-9 mm, it stops and returns that value.
 template <class Support>
 EpaResult epa(const Support& support, const Simplex& simplex, double scale, double tolerance,
-              int max_iterations, EpaPolytope& polytope) {
+              int max_iterations, EpaPolytope& polytope,
+              double floor = -std::numeric_limits<double>::infinity()) {
   EpaResult result;
   Vec3 tetrahedron[4];
   if (!detail::complete_tetrahedron(support, simplex, scale, tetrahedron)) return result;
@@ -80,6 +82,14 @@ EpaResult epa(const Support& support, const Simplex& simplex, double scale, doub
     const Vec3 w = support(face.normal);
     const double reach = face.normal.dot(w);
     if (reach < upper) upper = reach, upper_normal = face.normal;
+    // The margin keeps the stop clear of rounding: a part stopped here is
+    // truly shallower than `floor`, whatever order the parts come in.
+    if (upper < floor - 1e-9) {
+      result.ok = true;
+      result.depth = std::max(0.0, upper);
+      result.normal = upper_normal;
+      return result;
+    }
     // The depth lies between the nearest face (the polytope is inside D) and
     // the least support value seen (PD = min over n of h_D(n)).
     if (upper - face.distance <= tolerance) {

@@ -28,6 +28,15 @@ class PenetrationEngine {
   // True when the depth is the exact minimum translation distance (to rounding).
   virtual bool exact() const = 0;
   virtual PenetrationResult penetration_depth(const ProbePose& probe, const Part& part) const = 0;
+  // The same when the depth is at least `floor` (mm); otherwise the engine may
+  // stop as soon as it has proved depth < floor, and return some depth < floor.
+  // For the deepest of several parts: a part that cannot beat the deepest so
+  // far needs no exact depth.
+  virtual PenetrationResult penetration_depth_above(const ProbePose& probe, const Part& part,
+                                                    double floor) const {
+    (void)floor;
+    return penetration_depth(probe, part);
+  }
 };
 
 // Engine names: "exact" (default; own GJK + EPA with horizon expansion),

@@ -261,10 +261,22 @@ TEST(SyntheticAbdomen, CoordinatesAreRoundedToHundredthsOfAMillimetre) {
         for (int k = 0; k < 3; ++k) ASSERT_NEAR(p[k] * 100.0, std::round(p[k] * 100.0), 1e-6);
 }
 
+// The bench's largest scaling row: 300,000 points per organ, all kept.
+TEST(SyntheticAbdomen, BuildsThreeHundredThousandPointsPerOrgan) {
+  const SyntheticAbdomen abdomen = make(5, 2, 300000);
+  for (const ObjectSpec& o : abdomen.scene.objects) {
+    std::size_t n = 0;
+    for (const PartSpec& part : o.parts) n += part.points.size();
+    EXPECT_EQ(n, 300000u) << o.name;
+  }
+  ASSERT_NO_THROW(Scene::build(abdomen.scene));
+}
+
 TEST(SyntheticAbdomen, RejectsOutOfRangeOptions) {
   EXPECT_THROW(make(1, 1, 3000), std::invalid_argument);
   EXPECT_THROW(make(1, 1001, 3000), std::invalid_argument);
   EXPECT_THROW(make(1, 10, 49), std::invalid_argument);
+  EXPECT_THROW(make(1, 10, 1000001), std::invalid_argument);
 }
 
 }  // namespace
