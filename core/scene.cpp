@@ -56,6 +56,12 @@ Scene Scene::build(const SceneSpec& spec) {
     scene.objects_.push_back(std::move(object));
   }
   if (scene.objects_.empty()) throw SceneError(-1, -1, "a scene needs at least one object");
+  std::vector<Box> boxes;
+  std::vector<PartRef> refs;
+  for (std::size_t o = 0; o < scene.objects_.size(); ++o)
+    for (std::size_t p = 0; p < scene.objects_[o].parts.size(); ++p)
+      boxes.push_back(scene.objects_[o].parts[p].bounds), refs.push_back({int(o), int(p)});
+  scene.broad_phase_ = BroadPhase(boxes, refs);
   return scene;
 }
 

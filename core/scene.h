@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/broad_phase.h"
 #include "core/convex_hull.h"
 #include "core/geometry.h"
 
@@ -70,11 +71,15 @@ class Scene {
   const std::vector<Object>& objects() const { return objects_; }
   const Box& bounds() const { return bounds_; }
   std::size_t part_count() const;
+  // Every part's box in one hierarchy: parts_overlapping(box) visits only
+  // the parts whose boxes overlap `box`, without a pass over all objects.
+  const BroadPhase& broad_phase() const { return broad_phase_; }
 
  private:
   std::string name_;
   std::vector<Object> objects_;
   Box bounds_ = Box::empty();
+  BroadPhase broad_phase_;
 };
 
 }  // namespace mirsplan

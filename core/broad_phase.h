@@ -1,0 +1,68 @@
+// Broad phase over the scene's parts: a bounding-volume hierarchy of their
+// axis-aligned boxes, built once with the scene, so that a query box (the
+// probe's) visits only the subtrees it overlaps: a scene of thousands of parts
+// costs little more than the few near the probe.
+#pragma once
+
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace mirsplan {
+
+struct PartRef {
+  int object;
+  int part;
+};
+
+class BroadPhase {
+ public:
+  BroadPhase() = default;
+  BroadPhase(const std::vector<Box>& boxes, const std::vector<PartRef>& refs);
+
+  // Calls visit(ref) for every part whose box overlaps `query` (touching
+  // counts, as in Box::overlaps), in the order of the tree's leaves.
+  template <class Visit>
+  void visit_overlapping(const Box& query, Visit&& visit) const;
+  // The same, into `out` (cleared first), sorted by (object, part).
+  void overlapping(const Box& query, std::vector<PartRef>* out) const;
+  std::size_t size() const { return refs_.size(); }
+
+ private:
+  struct Node {
+    Box box;
+    int first;  // leaf: first index into refs_; inner: left child
+    int count;  // leaf: number of refs; inner: 0
+    int right;  // inner: right child
+  };
+  int build(std::vector<int>& order, int begin, int end, const std::vector<Box>& boxes);
+  static bool overlaps(const Box& a, const Box& b) {
+    return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
+           b.min.y() <= a.max.y() && a.min.z() <= b.max.z() && b.min.z() <= a.max.z();
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<PartRef> refs_;   // leaf order
+  std::vector<Box> boxes_;      // leaf order
+};
+
+template <class Visit>
+void BroadPhase::visit_overlapping(const Box& query, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!overlaps(node.box, query)) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i)
+        if (overlaps(boxes_[i], query)) visit(refs_[i]);
+      continue;
+    }
+    stack[top++] = node.right;
+    stack[top++] = node.first;
+  }
+}
+
+}  // namespace mirsplan
