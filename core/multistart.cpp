@@ -86,9 +86,10 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
   auto round = [&](const std::vector<std::vector<double>>& from) {
     const long left = options.max_evaluations - result.evaluations;
     if (left <= 0 || result.cancelled || result.timed_out) return false;
-    const int n = static_cast<int>(from.size());
+    // Fewer descents than points when the budget cannot give each one evaluation.
+    const int n = static_cast<int>(std::min<long>(static_cast<long>(from.size()), left));
     OptimizerOptions share = options;
-    share.max_evaluations = std::max(1L, left / n);
+    share.max_evaluations = left / n;
     ProgressMerger merger(control, n, result.evaluations, result.restarts, result.cost);
     std::vector<OptimizerResult> found(n);
     runner.run(n, [&](int i) {

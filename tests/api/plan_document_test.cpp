@@ -53,6 +53,8 @@ void expect_same_request(const PlanRequest& a, const PlanRequest& b) {
   EXPECT_EQ(a.optimizer.tolerance, b.optimizer.tolerance);
   EXPECT_EQ(a.optimizer.time_limit_ms, b.optimizer.time_limit_ms);
   EXPECT_EQ(a.engine, b.engine);
+  EXPECT_EQ(a.terms.safety_margin, b.terms.safety_margin);
+  EXPECT_EQ(a.terms.length_weight, b.terms.length_weight);
 }
 
 TEST_F(PlanDocument, MinimalRequestGetsTheCoreDefaults) {
@@ -172,7 +174,8 @@ TEST_F(PlanDocument, SidesOnlyForAPrism) {
 }
 
 TEST_F(PlanDocument, OptimizerRules) {
-  EXPECT_TRUE(has_error(errors_with("/optimizer/method", "simplex"), "/optimizer/method", "\"nelder-mead\""));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/method", "simplex"), "/optimizer/method",
+                        "\"multistart\", \"nelder-mead\""));
   EXPECT_TRUE(has_error(errors_with("/optimizer/initial", "curved"), "/optimizer/initial",
                         "\"random\", \"straight\""));
   EXPECT_TRUE(has_error(errors_with("/optimizer/seed", -1), "/optimizer/seed", "non-negative integer"));
@@ -194,6 +197,27 @@ TEST_F(PlanDocument, OptimizerRules) {
       has_error(errors_with("/optimizer/time_limit_ms", 0), "/optimizer/time_limit_ms", "greater than 0"));
   EXPECT_TRUE(
       has_error(errors_with("/optimizer/time_limit_ms", -5), "/optimizer/time_limit_ms", "greater than 0"));
+}
+
+TEST_F(PlanDocument, OptionalObjectiveTermsAreOffByDefaultAndNonNegative) {
+  const PlanRequest plain = parse_plan_request(minimal_request(), scene);
+  EXPECT_EQ(plain.terms.safety_margin, 0.0);
+  EXPECT_EQ(plain.terms.length_weight, 0.0);
+  EXPECT_FALSE(plan_request_to_json(plain).contains("safety_margin"));
+  EXPECT_FALSE(plan_request_to_json(plain).contains("length_weight"));
+  json doc = minimal_request();
+  doc["safety_margin"] = 2.5;
+  doc["length_weight"] = 0.125;
+  const PlanRequest r = parse_plan_request(doc, scene);
+  EXPECT_EQ(r.terms.safety_margin, 2.5);
+  EXPECT_EQ(r.terms.length_weight, 0.125);
+  const json out = plan_request_to_json(r);
+  EXPECT_EQ(out["safety_margin"], 2.5);
+  EXPECT_EQ(out["length_weight"], 0.125);
+  expect_same_request(parse_plan_request(out, scene), r);
+  EXPECT_TRUE(has_error(errors_with("/safety_margin", -0.5), "/safety_margin", "at least 0"));
+  EXPECT_TRUE(has_error(errors_with("/length_weight", "1"), "/length_weight", "must be a number"));
+  EXPECT_TRUE(has_error(errors_with("/length_weight", -1), "/length_weight", "at least 0"));
 }
 
 TEST_F(PlanDocument, SeedTakesTheWholeUnsignedRange) {

@@ -66,7 +66,8 @@ TEST_F(Cli, PlanWritesTheResultDocumentAndASummary) {
   EXPECT_NE(r.err.find("plan succeeded: G = "), std::string::npos) << r.err;
   const api::json result = api::parse_json_text(test::read_file(path("result.json")));
   EXPECT_EQ(result["status"], "succeeded");
-  EXPECT_EQ(result["evaluations"], 150);
+  EXPECT_LE(result["evaluations"].get<long>(), 150);
+  EXPECT_GT(result["evaluations"].get<long>(), 8);  // past the ranking of the starts
   EXPECT_EQ(result["control_points"].size(), 6u);
   EXPECT_EQ(result["trace"].size(), 20u);
   EXPECT_LE(result["cost"].get<double>(), result["initial_cost"].get<double>());
@@ -173,8 +174,8 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
     for (int degree = 3; degree <= 7; ++degree, ++i) {
       EXPECT_EQ(rows[i]["degree"], degree);
       EXPECT_EQ(rows[i]["steps"], steps);
-      EXPECT_EQ(rows[i]["method"], "nelder-mead");
-      EXPECT_EQ(rows[i]["evaluations"].get<double>(), 30.0);
+      EXPECT_EQ(rows[i]["method"], "multistart");  // the default
+      EXPECT_LE(rows[i]["evaluations"].get<double>(), 30.0);
       EXPECT_LE(rows[i]["cost"].get<double>(), rows[i]["initial_cost"].get<double>());
       EXPECT_GE(rows[i]["time_ms"].get<double>(), 0.0);
     }

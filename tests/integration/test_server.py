@@ -90,6 +90,7 @@ def long_request(base=None, time_limit_ms=60000):
     request["degree"] = 15
     request["steps"] = 1000
     request["optimizer"] = {
+        "method": "nelder-mead",
         "max_evaluations": 1000000,
         "time_limit_ms": time_limit_ms,
         "restarts": 1000,
@@ -653,7 +654,7 @@ class ServiceTest(ServerTestCase):
         self.assertEqual(run["degree"], 5)
         self.assertEqual(run["steps"], 100)
         self.assertEqual(run["probe"], {"shape": "prism", "sides": 10, "radius": 2.5})
-        self.assertEqual(run["optimizer"], {"method": "nelder-mead", "initial": "random", "seed": 1,
+        self.assertEqual(run["optimizer"], {"method": "multistart", "initial": "random", "seed": 1,
                                             "max_evaluations": 5000, "restarts": 5, "tolerance": 0.01})
         self.assertEqual(run["engine"], "exact")
         b = self.abdomen["bounds"]
@@ -661,6 +662,28 @@ class ServiceTest(ServerTestCase):
             self.assertAlmostEqual(run["bounding_box"]["min"][k], b["min"][k] - 10.0, places=9)
             self.assertAlmostEqual(run["bounding_box"]["max"][k], b["max"][k] + 10.0, places=9)
         self.assert_result_document(plan["result"], run)
+
+    def test_plan_with_optional_terms_reports_g_and_the_objective(self):
+        request = small_request(steps=25, max_evaluations=300, safety_margin=3.0, length_weight=0.1)
+        _, plan = self.submit(self.abdomen_id, request, wait=60, expect=200)
+        self.assertEqual(plan["status"], "succeeded")
+        self.assertEqual(plan["request"]["safety_margin"], 3.0)
+        self.assertEqual(plan["request"]["length_weight"], 0.1)
+        result = plan["result"]
+        objective = result["objective"]
+        self.assertEqual(objective["safety_margin"], 3.0)
+        self.assertEqual(objective["length_weight"], 0.1)
+        self.assertLessEqual(objective["value"], objective["initial_value"])
+        # cost stays G: the sum of the trace; J adds the margin term and 0.1 x the length.
+        self.assertAlmostEqual(sum(s["pd"] for s in result["trace"]), result["cost"], delta=1e-6 * (1 + result["cost"]))
+        self.assertGreaterEqual(objective["value"], result["cost"] + 0.1 * objective["path_length"] - 1e-9)
+        tips = [s["tip"] for s in result["trace"]]
+        length = sum(math.dist(a, b) for a, b in zip(tips, tips[1:]))
+        self.assertAlmostEqual(objective["path_length"], length, delta=1e-9 * length)
+        # Without the terms there is no objective block.
+        _, plain = self.submit(self.abdomen_id, small_request(steps=25, max_evaluations=100), wait=60, expect=200)
+        self.assertNotIn("objective", plain["result"])
+        self.assertNotIn("safety_margin", plain["request"])
 
     def test_plan_same_seed_same_result(self):
         request = small_request(steps=25, max_evaluations=150)
@@ -708,6 +731,8 @@ class ServiceTest(ServerTestCase):
             (dict(good, scene_id=self.abdomen_id, optimizer={"method": "simulated-annealing"}), "/optimizer/method", True),
             (dict(good, scene_id=self.abdomen_id, optimizer={"max_evaluations": 0}), "/optimizer/max_evaluations", True),
             (dict(good, scene_id=self.abdomen_id, bounding_box={"min": [0, 0, 0]}), "/bounding_box/max", True),
+            (dict(good, scene_id=self.abdomen_id, safety_margin=-1), "/safety_margin", True),
+            (dict(good, scene_id=self.abdomen_id, length_weight="0.5"), "/length_weight", True),
             ({"scene_id": self.abdomen_id}, "/entry_point", True),
         ]
         for body, pointer, schema_rejects in cases:
