@@ -149,10 +149,10 @@ int ConvexHull::cell_of(const Vec3& d) const {
 
 void ConvexHull::build_direction_cells() {
   if (vertices_.size() <= kBruteForceSupportLimit) return;
-  // About one cell per 4 vertices keeps the climb from a cell's vertex to a
-  // couple of steps at any hull size; the cap bounds the table (6 x 128^2).
-  const double per_side = std::sqrt(static_cast<double>(vertices_.size()) / 24.0);
-  cells_per_side_ = std::clamp(static_cast<int>(std::ceil(per_side)), 1, 128);
+  // About one cell per vertex keeps the climb from a cell's vertex to a
+  // step or two at any hull size; the cap bounds the table (6 x 256^2).
+  const double per_side = std::sqrt(static_cast<double>(vertices_.size()) / 6.0);
+  cells_per_side_ = std::clamp(static_cast<int>(std::ceil(per_side)), 1, 256);
   const int n = cells_per_side_;
   cell_vertex_.assign(static_cast<std::size_t>(6 * n * n), 0);
   int previous = 0;

@@ -8,6 +8,7 @@
 #include "core/epa.h"
 #include "core/gjk.h"
 #include "core/minkowski.h"
+#include "core/separation_cache.h"
 
 namespace mirsplan {
 namespace {
@@ -26,8 +27,21 @@ PenetrationResult depth_by_epa(const ProbeSide& probe_side, const HullSupport& h
                                double tolerance, int iterations, double floor) {
   const auto difference = minkowski_difference(probe_side, hull);
   PenetrationResult result;
+  // One cache per probe side (prism, cylinder, capsule axis), keyed by hull.
+  thread_local SeparationCache separations;
+  const void* key = &hull.hull();
+  if (const Vec3* v = separations.find(key)) {
+    // D lies beyond the plane v.x = v.w > 0 (with a margin far above GJK's
+    // touching tolerance): disjoint, PD = 0, exactly what GJK would find.
+    if (v->dot(difference(-*v)) > 1e-9 * scale) return result;
+  }
   const GjkResult g = gjk(difference, GjkMode::intersection, scale);
-  if (!g.intersecting) return result;
+  if (!g.intersecting) {
+    const double n = g.separating.norm();
+    if (n > 0.0) separations.store(key, g.separating / n);
+    return result;
+  }
+  separations.forget(key);
   thread_local EpaPolytope polytope;
   const EpaResult e = epa(difference, g.simplex, scale, tolerance, iterations, polytope, floor);
   result.intersecting = true;

@@ -14,6 +14,7 @@ struct GjkResult {
   bool intersecting = false;
   double distance = 0.0;  // origin to D when not intersecting (exact only in distance mode)
   Vec3 closest = Vec3::Zero();  // the point of D nearest the origin (distance mode)
+  Vec3 separating = Vec3::Zero();  // when separated: D lies on the side of the plane v.x = c > 0 this points to
   Simplex simplex;        // contains the origin (or touches it) when intersecting
 };
 
@@ -44,11 +45,13 @@ GjkResult gjk(const Support& support, GjkMode mode, double scale) {
     if (mode == GjkMode::intersection && vw > 0.0) {
       // -v separates: the origin lies beyond D's support plane in that direction.
       result.distance = vw / std::sqrt(vv);
+      result.separating = v;
       return result;
     }
     if (vv - vw <= 1e-12 * vv) {  // no progress: v is the closest point
       result.distance = std::sqrt(vv);
       result.closest = v;
+      result.separating = v;
       return result;
     }
     s.push(w);

@@ -19,6 +19,7 @@ class HullSupport {
     return hull_.vertices()[hint_];
   }
   Vec3 any_point() const { return hull_.vertices()[0]; }
+  const ConvexHull& hull() const { return hull_; }
 
  private:
   const ConvexHull& hull_;
