@@ -4,6 +4,7 @@
 #include <mutex>
 #include <numeric>
 
+#include "core/nelder_mead.h"
 #include "core/projected_gradient.h"
 #include "core/random.h"
 
@@ -55,6 +56,30 @@ class ProgressMerger {
   double best_;
 };
 
+// The descents slow down in the kinks of G near a minimum (where the deepest
+// part or the contact face switches); a small downhill simplex, which needs
+// no gradient, finishes there in a few dozen evaluations per dimension.
+void polish(const OptimizationProblem& problem, const OptimizerOptions& options,
+            const OptimizerControl& control, std::chrono::steady_clock::time_point started,
+            OptimizerResult* result) {
+  const long left = options.max_evaluations - result->evaluations;
+  if (left <= 1 || result->cancelled || result->timed_out) return;
+  OptimizerOptions share = options;
+  share.max_evaluations = std::min<long>(left, Multistart::kPolishEvaluations * problem.dimension);
+  ProgressMerger merger(control, 1, result->evaluations, result->restarts, result->cost);
+  const OptimizerControl own{merger.for_descent(0), control.cancel, nullptr};
+  EvaluationTracker tracker(problem, share, own, started);
+  const double f = tracker(result->x.data());
+  downhill_simplex(problem, tracker, result->x, f, Multistart::kPolishStep, options.tolerance, 0);
+  const OptimizerResult r = tracker.result();
+  for (const ConvergencePoint& c : r.convergence)
+    if (c.cost < result->cost) result->convergence.push_back({result->evaluations + c.evaluation, c.cost});
+  if (r.cost < result->cost) result->cost = r.cost, result->x = r.x;
+  result->evaluations += r.evaluations;
+  result->cancelled = result->cancelled || r.cancelled;
+  result->timed_out = result->timed_out || r.timed_out;
+}
+
 }  // namespace
 
 OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
@@ -72,11 +97,13 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
   OptimizerResult result = ranking.result();
   if (ranking.should_stop()) return result;
 
-  std::vector<int> order(starts.size());
-  std::iota(order.begin(), order.end(), 0);
+  // x0 is the caller's own start and always descended from; the other
+  // descents start from the best-ranked of the rest.
+  std::vector<int> order(starts.size() - 1);
+  std::iota(order.begin(), order.end(), 1);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs[a] < costs[b]; });
-  std::vector<std::vector<double>> best_starts;
-  for (int i = 0; i < std::min<int>(kDescents, static_cast<int>(order.size())); ++i)
+  std::vector<std::vector<double>> best_starts{starts[0]};
+  for (int i = 0; i + 1 < std::min<int>(kDescents, static_cast<int>(starts.size())); ++i)
     best_starts.push_back(starts[order[i]]);
 
   const SerialRunner serial;
@@ -134,6 +161,7 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     ++result.restarts;
     if (!round(moved)) break;
   }
+  polish(problem, options, control, started, &result);
   return result;
 }
 
