@@ -22,13 +22,12 @@ bool EpaPolytope::reset(const Vec3 tetrahedron[4]) {
   const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   for (const auto& t : f)
     if (!make_face(t[0], t[1], t[2])) return false;
-  // Adjacency by matching each directed edge with its reverse.
-  for (auto& a : faces_)
-    for (int e = 0; e < 3; ++e)
-      for (std::size_t j = 0; j < faces_.size(); ++j)
-        for (int k = 0; k < 3; ++k)
-          if (faces_[j].v[k] == a.v[(e + 1) % 3] && faces_[j].v[(k + 1) % 3] == a.v[e])
-            a.adjacent[e] = static_cast<int>(j), a.adjacent_edge[e] = k;
+  // The tetrahedron's adjacency, worked out once from those four faces:
+  // edge e of face i meets edge kEdge[i][e] of face kFace[i][e].
+  static constexpr int kFace[4][3] = {{2, 3, 1}, {0, 3, 2}, {1, 3, 0}, {0, 2, 1}};
+  static constexpr int kEdge[4][3] = {{2, 0, 0}, {2, 2, 0}, {2, 1, 0}, {1, 1, 1}};
+  for (int i = 0; i < 4; ++i)
+    for (int e = 0; e < 3; ++e) faces_[i].adjacent[e] = kFace[i][e], faces_[i].adjacent_edge[e] = kEdge[i][e];
   return true;
 }
 
@@ -37,7 +36,7 @@ bool EpaPolytope::make_face(int a, int b, int c) {
   const Vec3 n = (vertices_[b] - vertices_[a]).cross(vertices_[c] - vertices_[a]);
   const double length = n.norm();
   if (!(length > 0.0)) return false;
-  face.normal = n / length;
+  face.normal = n * (1.0 / length);
   face.distance = face.normal.dot(vertices_[a]);
   faces_.push_back(face);
   live_distance_.push_back(face.distance);
