@@ -44,7 +44,9 @@ TEST(BroadPhase, FindsExactlyTheOverlappingBoxes) {
       ASSERT_EQ(pairs(got), pairs(expected)) << "n " << n << " query " << q;
       found += static_cast<int>(got.size());
     }
-    if (n == 1000) EXPECT_GT(found, 300);
+    if (n == 1000) {
+      EXPECT_GT(found, 300);
+    }
   }
 }
 
