@@ -77,12 +77,12 @@ void BM_G_PlainLibccd(benchmark::State& state) {
 }
 BENCHMARK(BM_G_PlainLibccd)->Unit(benchmark::kMillisecond);
 
-// Points per organ (10 organs); 300,000 is over the generator's limit.
+// Points per organ (10 organs).
 void BM_G_DefaultEngine_Points(benchmark::State& state) {
   const Fixture& first = fixture(10, 3000);
   run_exact(state, fixture(10, static_cast<int>(state.range(0)), &first), first);
 }
-BENCHMARK(BM_G_DefaultEngine_Points)->Arg(3000)->Arg(30000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_G_DefaultEngine_Points)->Arg(3000)->Arg(30000)->Arg(300000)->Unit(benchmark::kMillisecond);
 
 // Organs of 100 points each, spread through a larger box; same request and curves.
 void BM_G_DefaultEngine_Organs(benchmark::State& state) {
