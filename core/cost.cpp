@@ -25,9 +25,13 @@ CostFunction::CostFunction(const Scene& scene, const ProbeSpec& probe, const Vec
 
 CostFunction::Contact CostFunction::deepest_contact(const ProbePose& pose, const Object& object) const {
   Contact deepest;
-  if (!pose.bounds().overlaps(object.bounds)) return deepest;
+  // Inline box test: with hundreds of objects this runs once per object per pose.
+  const Box& probe = pose.bounds();
+  for (int k = 0; k < 3; ++k)
+    if (probe.min[k] > object.bounds.max[k] || object.bounds.min[k] > probe.max[k]) return deepest;
   for (const Part& part : object.parts) {
-    const PenetrationResult r = engine_.penetration_depth(pose, part);
+    // A part that cannot beat the deepest so far may stop once that is proved.
+    const PenetrationResult r = engine_.penetration_depth_above(pose, part, deepest.depth);
     if (r.depth > deepest.depth) deepest = {r.depth, r.normal, &part};
   }
   return deepest;
