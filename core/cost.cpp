@@ -23,28 +23,69 @@ CostFunction::CostFunction(const Scene& scene, const ProbeSpec& probe, const Vec
                            const PenetrationEngine& engine)
     : scene_(scene), probe_(probe), entry_point_(entry_point), engine_(engine) {}
 
-CostFunction::Contact CostFunction::deepest_contact(const ProbePose& pose, const Object& object) const {
-  Contact deepest;
-  // Inline box test: with hundreds of objects this runs once per object per pose.
-  const Box& probe = pose.bounds();
-  for (int k = 0; k < 3; ++k)
-    if (probe.min[k] > object.bounds.max[k] || object.bounds.min[k] > probe.max[k]) return deepest;
-  for (const Part& part : object.parts) {
-    // A part that cannot beat the deepest so far may stop once that is proved.
-    const PenetrationResult r = engine_.penetration_depth_above(pose, part, deepest.depth);
-    if (r.depth > deepest.depth) deepest = {r.depth, r.normal, &part};
+namespace {
+
+// Per-thread scratch: every entry is zero between calls, so a call clears
+// only what it listed, not one entry per object of the scene.
+class ScratchContacts {
+ public:
+  explicit ScratchContacts(std::size_t objects) : c_(storage()) {
+    if (c_.by_object.size() != objects) c_.by_object.assign(objects, {});
   }
-  return deepest;
+  ~ScratchContacts() {
+    for (int o : c_.listed) c_.by_object[o] = {};
+    c_.listed.clear();
+  }
+  CostFunction::Contacts& get() { return c_; }
+
+ private:
+  static CostFunction::Contacts& storage() {
+    thread_local CostFunction::Contacts contacts;
+    return contacts;
+  }
+  CostFunction::Contacts& c_;
+};
+
+CostFunction::Contact& listed(CostFunction::Contacts& c, int object) {
+  CostFunction::Contact& contact = c.by_object[object];
+  if (!contact.listed) contact.listed = true, c.listed.push_back(object);
+  return contact;
+}
+
+}  // namespace
+
+void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Contacts& c) const {
+  const auto& objects = scene_.objects();
+  scene_.broad_phase().visit_overlapping(pose.bounds(), [&](const PartRef& ref) {
+    Contact& contact = listed(c, ref.object);
+    const Part& part = objects[ref.object].parts[ref.part];
+    // A part that cannot beat the deepest so far may stop once that is proved.
+    const PenetrationResult r = engine_.penetration_depth_above(pose, part, contact.depth);
+    if (r.depth > contact.depth) contact.depth = r.depth, contact.normal = r.normal, contact.part = &part;
+  });
+  if (safety_margin > 0.0) {
+    scene_.broad_phase().visit_overlapping(pose.bounds().grown(safety_margin), [&](const PartRef& ref) {
+      Contact& contact = listed(c, ref.object);
+      if (contact.part) return;  // penetrated: the margin term is the whole margin
+      const Part& part = objects[ref.object].parts[ref.part];
+      const auto near = clearance_below(pose, part, contact.near ? contact.clearance : safety_margin);
+      if (near) contact.clearance = near->distance, contact.direction = near->direction, contact.near = &part;
+    });
+  }
+  std::sort(c.listed.begin(), c.listed.end());  // sums in object order, as over all objects
 }
 
 double CostFunction::pose_cost(const Vec3& tip, double* pd_by_object) const {
   const ProbePose pose(probe_, entry_point_, tip);
-  double total = 0.0;
   const auto& objects = scene_.objects();
-  for (std::size_t o = 0; o < objects.size(); ++o) {
-    const double deepest = deepest_contact(pose, objects[o]).depth;  // PD_o
-    if (pd_by_object) pd_by_object[o] = deepest;
-    total += objects[o].stiffness * deepest;  // paper eq. 3
+  ScratchContacts scratch(objects.size());
+  Contacts& c = scratch.get();
+  find_contacts(pose, 0.0, c);
+  if (pd_by_object) std::fill(pd_by_object, pd_by_object + objects.size(), 0.0);
+  double total = 0.0;
+  for (int o : c.listed) {
+    if (pd_by_object) pd_by_object[o] = c.by_object[o].depth;  // PD_o
+    total += objects[o].stiffness * c.by_object[o].depth;       // paper eq. 3
   }
   return total;
 }
@@ -56,27 +97,22 @@ PoseTerms CostFunction::pose_terms(const Vec3& tip, double safety_margin) const 
     terms.pd = pose_cost(tip);
     return terms;
   }
-  for (const Object& object : scene_.objects()) {
-    const Contact contact = deepest_contact(pose, object);
+  const auto& objects = scene_.objects();
+  ScratchContacts scratch(objects.size());
+  Contacts& c = scratch.get();
+  find_contacts(pose, safety_margin, c);
+  for (int o : c.listed) {
+    const Contact& contact = c.by_object[o];
+    const double e = objects[o].stiffness;
     if (contact.part) {
-      terms.pd += object.stiffness * contact.depth;
-      terms.margin += object.stiffness * safety_margin;
-      terms.gradient += object.stiffness * contact_gradient(pose, *contact.part, contact.normal, contact.depth);
-      continue;
+      terms.pd += e * contact.depth;
+      terms.margin += e * safety_margin;
+      terms.gradient += e * contact_gradient(pose, *contact.part, contact.normal, contact.depth);
+    } else if (contact.near) {  // not penetrated, but nearer than the margin
+      terms.margin += e * (safety_margin - contact.clearance);
+      if (contact.clearance > 0.0)  // d(m - c)/dT: the signed depth here is -c
+        terms.gradient += e * contact_gradient(pose, *contact.near, contact.direction, -contact.clearance);
     }
-    if (safety_margin <= 0.0) continue;
-    // Not penetrated: the nearest part within the margin sets the term.
-    std::optional<Clearance> nearest;
-    const Part* nearest_part = nullptr;
-    for (const Part& part : object.parts) {
-      const auto c = clearance_below(pose, part, nearest ? nearest->distance : safety_margin);
-      if (c) nearest = c, nearest_part = &part;
-    }
-    if (!nearest) continue;
-    terms.margin += object.stiffness * (safety_margin - nearest->distance);
-    if (nearest->distance > 0.0)  // d(m - c)/dT: the signed depth here is -c
-      terms.gradient += object.stiffness *
-                        contact_gradient(pose, *nearest_part, nearest->direction, -nearest->distance);
   }
   return terms;
 }

@@ -45,14 +45,29 @@ class CostFunction {
   const Scene& scene() const { return scene_; }
   const Vec3& entry_point() const { return entry_point_; }
 
- private:
-  // The deepest part of object o against the pose (nullptr part when none is penetrated).
+ public:
+  // What one pose touches, per object: the deepest part penetrated and, for
+  // the margin term, the nearest part within the margin. Only the objects the
+  // broad phase reached are listed (ascending), so a scene of thousands of
+  // organs costs what the few near the probe cost.
   struct Contact {
-    double depth = 0.0;
+    double depth = 0.0;  // PD_o
     Vec3 normal = Vec3::Zero();
-    const Part* part = nullptr;
+    const Part* part = nullptr;  // the deepest part, when penetrated
+    double clearance = 0.0;      // to `near`, when not penetrated
+    Vec3 direction = Vec3::Zero();
+    const Part* near = nullptr;
+    bool listed = false;
   };
-  Contact deepest_contact(const ProbePose& pose, const Object& object) const;
+  struct Contacts {
+    std::vector<Contact> by_object;  // all zero outside the listed ones
+    std::vector<int> listed;         // objects reached, ascending
+  };
+
+ private:
+  // Fills `contacts` (left all zero by the previous call) for the pose; with a
+  // margin > 0, also the nearest part within it of every object not penetrated.
+  void find_contacts(const ProbePose& pose, double safety_margin, Contacts& contacts) const;
 
   const Scene& scene_;
   ProbeSpec probe_;
