@@ -1026,7 +1026,7 @@ components:
             that waits at the entry point and `restarts` random curves by their
             cost, descends from the best four with a projected-gradient method
             on G's analytic gradient (in parallel on the server's workers),
-            then descends again from random moves around the best point while
+            then descends again from two random moves around the best point while
             that improves it (up to `restarts` rounds). `nelder-mead`: the
             paper's downhill simplex with restarts, single-threaded.
         initial:

@@ -4,7 +4,6 @@
 #include <mutex>
 #include <numeric>
 
-#include "core/nelder_mead.h"
 #include "core/projected_gradient.h"
 #include "core/random.h"
 
@@ -55,30 +54,6 @@ class ProgressMerger {
   int restarts_;
   double best_;
 };
-
-// The descents slow down in the kinks of G near a minimum (where the deepest
-// part or the contact face switches); a small downhill simplex, which needs
-// no gradient, finishes there in a few dozen evaluations per dimension.
-void polish(const OptimizationProblem& problem, const OptimizerOptions& options,
-            const OptimizerControl& control, std::chrono::steady_clock::time_point started,
-            OptimizerResult* result) {
-  const long left = options.max_evaluations - result->evaluations;
-  if (left <= 1 || result->cancelled || result->timed_out) return;
-  OptimizerOptions share = options;
-  share.max_evaluations = std::min<long>(left, Multistart::kPolishEvaluations * problem.dimension);
-  ProgressMerger merger(control, 1, result->evaluations, result->restarts, result->cost);
-  const OptimizerControl own{merger.for_descent(0), control.cancel, nullptr};
-  EvaluationTracker tracker(problem, share, own, started);
-  const double f = tracker(result->x.data());
-  downhill_simplex(problem, tracker, result->x, f, Multistart::kPolishStep, options.tolerance, 0);
-  const OptimizerResult r = tracker.result();
-  for (const ConvergencePoint& c : r.convergence)
-    if (c.cost < result->cost) result->convergence.push_back({result->evaluations + c.evaluation, c.cost});
-  if (r.cost < result->cost) result->cost = r.cost, result->x = r.x;
-  result->evaluations += r.evaluations;
-  result->cancelled = result->cancelled || r.cancelled;
-  result->timed_out = result->timed_out || r.timed_out;
-}
 
 }  // namespace
 
@@ -161,7 +136,6 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     ++result.restarts;
     if (!round(moved)) break;
   }
-  polish(problem, options, control, started, &result);
   return result;
 }
 

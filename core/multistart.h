@@ -4,8 +4,7 @@
 // straight line, and random points in the box) by their cost, then runs the
 // projected-gradient descent from the best few, in parallel when the caller
 // hands in a runner; then hops: descents from random moves around the best
-// point, for up to `restarts` rounds while they improve it; last, a small
-// downhill simplex around the best point. Each descent has
+// point, for up to `restarts` rounds while they improve it. Each descent has
 // a fixed share of the evaluation budget and its own random stream, so the
 // result does not depend on the number of threads.
 #pragma once
@@ -21,11 +20,9 @@ class Multistart final : public Optimizer {
                            const OptimizerControl& control) const override;
 
   static constexpr int kDescents = 4;          // first round: from the best-ranked starts
-  static constexpr int kHops = 4;              // later rounds: moves around the best point
+  static constexpr int kHops = 2;              // later rounds: moves around the best point
   static constexpr double kHopFraction = 0.1;  // of the box's side, at most, per coordinate
   static constexpr double kProgress = 1e-3;    // a round must lower the best by this fraction
-  static constexpr double kPolishStep = 0.02;  // the final simplex: this fraction of the box
-  static constexpr int kPolishEvaluations = 10; // per dimension, at most
 };
 
 }  // namespace mirsplan

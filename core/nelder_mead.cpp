@@ -17,8 +17,7 @@ struct Vertex {
 
 class Search {
  public:
-  Search(const OptimizationProblem& p, EvaluationTracker& f, double step_fraction)
-      : p_(p), f_(f), n_(p.dimension), step_fraction_(step_fraction) {}
+  Search(const OptimizationProblem& p, EvaluationTracker& f) : p_(p), f_(f), n_(p.dimension) {}
 
   void clamp(std::vector<double>& x) const {
     for (int j = 0; j < n_; ++j) x[j] = std::clamp(x[j], p_.lower[j], p_.upper[j]);
@@ -28,7 +27,7 @@ class Search {
   void build_simplex(const std::vector<double>& x0, double f0) {
     simplex_.assign(1, Vertex{x0, f0});
     for (int j = 0; j < n_ && !f_.should_stop(); ++j) {
-      const double lambda = step_fraction_ * (p_.upper[j] - p_.lower[j]);
+      const double lambda = NelderMead::kStepFraction * (p_.upper[j] - p_.lower[j]);
       Vertex v{x0, 0.0};
       v.x[j] += (x0[j] + lambda <= p_.upper[j]) ? lambda : -lambda;
       clamp(v.x);
@@ -96,46 +95,39 @@ class Search {
   const OptimizationProblem& p_;
   EvaluationTracker& f_;
   int n_;
-  double step_fraction_;
   std::vector<Vertex> simplex_;
 };
 
 }  // namespace
 
-void downhill_simplex(const OptimizationProblem& problem, EvaluationTracker& tracker,
-                      const std::vector<double>& x0, double f0, double step_fraction, double tolerance,
-                      int max_restarts) {
-  if (problem.dimension == 0) return;
-  Search search(problem, tracker, step_fraction);
+OptimizerResult NelderMead::minimize(const OptimizationProblem& problem,
+                                     const OptimizerOptions& options,
+                                     const OptimizerControl& control) const {
+  EvaluationTracker tracker(problem, options, control);
+  Search search(problem, tracker);
+  std::vector<double> x0 = problem.x0;
+  search.clamp(x0);
+  const double f0 = tracker(x0.data());
+  if (problem.dimension == 0) return tracker.result();
   search.build_simplex(x0, f0);
   double best_at_restart = f0;
   int restarts = 0;
   while (!tracker.should_stop()) {
     search.sort();
-    if (search.size() > tolerance) {
+    if (search.size() > options.tolerance) {
       search.step();
       continue;
     }
     // Converged: rebuild around the best point while restarts still pay off.
     const double best = search.best().f;
     const bool improved = restarts == 0 || best < best_at_restart - 1e-12 * (1.0 + std::abs(best));
-    if (!improved || restarts >= max_restarts) break;
+    if (!improved || restarts >= options.restarts) break;
     best_at_restart = best;
     ++restarts;
     tracker.note_restart();
     const Vertex centre = search.best();
     search.build_simplex(centre.x, centre.f);
   }
-}
-
-OptimizerResult NelderMead::minimize(const OptimizationProblem& problem,
-                                     const OptimizerOptions& options,
-                                     const OptimizerControl& control) const {
-  EvaluationTracker tracker(problem, options, control);
-  std::vector<double> x0 = problem.x0;
-  for (int j = 0; j < problem.dimension; ++j) x0[j] = std::clamp(x0[j], problem.lower[j], problem.upper[j]);
-  const double f0 = tracker(x0.data());
-  downhill_simplex(problem, tracker, x0, f0, kStepFraction, options.tolerance, options.restarts);
   return tracker.result();
 }
 

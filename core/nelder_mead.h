@@ -19,11 +19,4 @@ class NelderMead final : public Optimizer {
   static constexpr double kStepFraction = 0.2;
 };
 
-// The search on its own, for other optimisers to reuse: from x0, whose cost
-// f0 the tracker has already counted, with initial steps λ_j =
-// step_fraction × the box's side j, restarting up to max_restarts times.
-void downhill_simplex(const OptimizationProblem& problem, EvaluationTracker& tracker,
-                      const std::vector<double>& x0, double f0, double step_fraction, double tolerance,
-                      int max_restarts);
-
 }  // namespace mirsplan
