@@ -1023,8 +1023,9 @@ components:
           default: multistart
           description: |
             `multistart` (the default): ranks x0, the straight line, a curve
-            that waits at the entry point and `restarts` random curves by their
-            cost, descends from the best four with a projected-gradient method
+            that waits at the entry point and 2 x `restarts` random curves by
+            their cost, descends from x0 and the best of the others (four
+            descents, or one per two dimensions when more) with a projected-gradient method
             on G's analytic gradient (in parallel on the server's workers),
             then descends again from two random moves around the best point while
             that improves it (up to `restarts` rounds). `nelder-mead`: the
@@ -1053,8 +1054,8 @@ components:
           default: 5
           description: |
             `nelder-mead`: simplex rebuilds after convergence, at most.
-            `multistart`: random starts ranked, and rounds of moves around the
-            best point, at most.
+            `multistart`: half the number of random starts ranked, and the
+            number of rounds of moves around the best point, at most.
         tolerance:
           type: number
           exclusiveMinimum: 0

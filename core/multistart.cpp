@@ -16,7 +16,7 @@ std::vector<std::vector<double>> candidate_starts(const OptimizationProblem& p, 
   // Random points drawn from their own stream, so x0 (drawn by the planner
   // from the same seed) is not repeated.
   Random random(o.seed ^ 0x9E3779B97F4A7C15ull);
-  for (int r = 0; r < o.restarts; ++r) {
+  for (int r = 0; r < Multistart::kRandomStartsPerRestart * o.restarts; ++r) {
     std::vector<double> x(p.dimension);
     for (int j = 0; j < p.dimension; ++j) x[j] = random.uniform(p.lower[j], p.upper[j]);
     starts.push_back(std::move(x));
@@ -78,7 +78,8 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
   std::iota(order.begin(), order.end(), 1);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs[a] < costs[b]; });
   std::vector<std::vector<double>> best_starts{starts[0]};
-  for (int i = 0; i + 1 < std::min<int>(kDescents, static_cast<int>(starts.size())); ++i)
+  const int descents = std::max(kDescents, problem.dimension / kDimensionsPerDescent);
+  for (int i = 0; i + 1 < std::min<int>(descents, static_cast<int>(starts.size())); ++i)
     best_starts.push_back(starts[order[i]]);
 
   const SerialRunner serial;

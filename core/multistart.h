@@ -19,7 +19,9 @@ class Multistart final : public Optimizer {
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
                            const OptimizerControl& control) const override;
 
-  static constexpr int kDescents = 4;          // first round: from the best-ranked starts
+  static constexpr int kDescents = 4;  // first round, at least: x0 and the best-ranked starts
+  static constexpr int kDimensionsPerDescent = 2;  // more in higher dimensions: one per two
+  static constexpr int kRandomStartsPerRestart = 2;  // random starts ranked: 2 x options.restarts
   static constexpr int kHops = 2;              // later rounds: moves around the best point
   static constexpr double kHopFraction = 0.1;  // of the box's side, at most, per coordinate
   static constexpr double kProgress = 1e-3;    // a round must lower the best by this fraction

@@ -23,8 +23,6 @@ using Mat3 = Eigen::Matrix3d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinOrgans = 2;
 constexpr int kMaxOrgans = 1000;
-constexpr int kMinPoints = 50;
-constexpr int kMaxPoints = 1000000;  // the bench's scaling row runs 300,000
 constexpr int kMinLobePoints = 10;      // well above the 4 a hull needs
 constexpr double kWallAboveOrgans = 16; // mm: start (15 mm in) stays above every organ
 constexpr double kTrocarDepth = 15;     // start = entry + 15 mm towards the goal
@@ -405,7 +403,7 @@ double top_of(const std::vector<Organ>& organs) {
 SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) {
   if (options.organs < kMinOrgans || options.organs > kMaxOrgans)
     throw std::invalid_argument("organs must be in [2, 1000]");
-  if (options.points < kMinPoints || options.points > kMaxPoints)
+  if (options.points < kMinOrganPoints || options.points > kMaxOrganPoints)
     throw std::invalid_argument("points must be in [50, 1000000]");
 
   // One stream per organ slot: organ i is the same whatever K is.

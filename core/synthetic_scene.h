@@ -10,10 +10,14 @@
 
 namespace mirsplan {
 
+// Points per organ that the generator accepts (the bench scales up to 300,000).
+constexpr int kMinOrganPoints = 50;
+constexpr int kMaxOrganPoints = 1000000;
+
 struct SyntheticAbdomenOptions {
   std::uint64_t seed = 1;
   int organs = 10;     // >= 2
-  int points = 3000;   // surface points per organ, >= 50
+  int points = 3000;   // surface points per organ, kMinOrganPoints..kMaxOrganPoints
 };
 
 struct SyntheticAbdomen {

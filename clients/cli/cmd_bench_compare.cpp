@@ -65,10 +65,10 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
   std::fprintf(stderr, "G >= PD(start) + PD(goal) = %.3f for any method (the ends are pinned)\n", floor);
   if (!as_json)
     std::printf("%4s %6s %6s %12s %12s %7s %9s %9s %7s %7s %7s %s\n", "num", "degree", "steps",
-                "G_A", "G_B", "G_B/A", "ms_A", "ms_B", "ms_B/A", "evals_A", "evals_B", "goals");
+                "G_A", "G_B", "G_B/A", "ms_A", "ms_B", "ms_B/A", "evals_A", "evals_B", "G_goal ms_goal");
   int unreachable = 0;
   api::json rows = api::json::array();
-  int num = 0, met = 0;
+  int num = 0, met = 0, cost_met = 0, time_met = 0;
   double worst_cost = 0.0, worst_time = 0.0;
   for (int steps : {50, 100, 150}) {
     for (int degree = 3; degree <= 7; ++degree) {
@@ -88,7 +88,10 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
       const double cost[2] = {median(side[0].cost), median(side[1].cost)};
       const double time[2] = {median(side[0].time), median(side[1].time)};
       const double cost_ratio = cost[1] / cost[0], time_ratio = time[1] / time[0];
-      const bool ok = cost_ratio <= kCostGoal && time_ratio <= kTimeGoal;
+      const bool cost_ok = cost_ratio <= kCostGoal, time_ok = time_ratio <= kTimeGoal;
+      const bool ok = cost_ok && time_ok;
+      cost_met += cost_ok;
+      time_met += time_ok;
       // No method can go below the floor: then the G goal is out of reach.
       const bool reachable = kCostGoal * cost[0] >= floor;
       unreachable += !reachable;
@@ -103,10 +106,10 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
                         {"cost_ratio", cost_ratio}, {"time_ratio", time_ratio}, {"goals_met", ok},
                         {"cost_goal_reachable", reachable}, {"cost_floor", floor}});
       } else {
-        std::printf("%4d %6d %6d %12.3f %12.3f %7.3f %9.0f %9.0f %7.3f %7.0f %7.0f %s\n", num, degree,
+        std::printf("%4d %6d %6d %12.3f %12.3f %7.3f %9.0f %9.0f %7.3f %7.0f %7.0f %s %s\n", num, degree,
                     steps, cost[0], cost[1], cost_ratio, time[0], time[1], time_ratio,
                     median(side[0].evaluations), median(side[1].evaluations),
-                    ok ? "met" : reachable ? "MISSED" : "MISSED (G goal below floor)");
+                    cost_ok ? "met   " : reachable ? "missed" : "floor ", time_ok ? "met" : "missed");
         std::fflush(stdout);
       }
     }
@@ -114,9 +117,10 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
   if (as_json) {
     std::cout << rows.dump(1) << "\n";
   } else {
-    std::printf("goals (G_B/A <= %.1f and ms_B/A <= %.1f) met in %d of %d cells; worst G_B/A %.3f, "
-                "worst ms_B/A %.3f; in %d cells %.1f x G_A is below the floor %.3f\n", kCostGoal, kTimeGoal,
-                met, num, worst_cost, worst_time, unreachable, kCostGoal, floor);
+    std::printf("G goal (G_B/A <= %.1f) met in %d of %d cells, out of reach (%.1f x G_A below the floor) "
+                "in %d; worst G_B/A %.3f\n", kCostGoal, cost_met, num, kCostGoal, unreachable, worst_cost);
+    std::printf("time goal (ms_B/A <= %.1f) met in %d of %d cells; worst ms_B/A %.3f; both in %d\n",
+                kTimeGoal, time_met, num, worst_time, met);
   }
   return 0;
 }

@@ -14,7 +14,7 @@ int run_scene_gen(Arguments& args) {
   try {
     options.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 2147483647L));
     options.organs = static_cast<int>(args.integer("organs", options.organs, 2, 1000));
-    options.points = static_cast<int>(args.integer("points", options.points, 50, 100000));
+    options.points = static_cast<int>(args.integer("points", options.points, kMinOrganPoints, kMaxOrganPoints));
     scene_out = args.value("scene-out").value_or("scene.json");
     request_out = args.value("request-out").value_or("request.json");
     args.finish();

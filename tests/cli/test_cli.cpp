@@ -181,6 +181,32 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
     }
 }
 
+TEST_F(Cli, BenchTable1ComparesTwoMethodsSideBySide) {
+  small_scene();
+  api::json request = api::parse_json_text(test::read_file(path("r.json")));
+  request["optimizer"]["max_evaluations"] = 40;
+  write("r40.json", request.dump());
+  const CommandRun r = run("bench table1 --scene s.json --request r40.json --compare nelder-mead,DEFAULT --seeds 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json rows = api::parse_json_text(r.out);
+  ASSERT_EQ(rows.size(), 15u);
+  for (const api::json& row : rows) {
+    EXPECT_EQ(row["methods"], api::json({"nelder-mead", "multistart"}));
+    const double a = row["cost"][0], b = row["cost"][1];
+    EXPECT_DOUBLE_EQ(row["cost_ratio"].get<double>(), b / a);
+    EXPECT_DOUBLE_EQ(row["time_ratio"].get<double>(), row["time_ms"][1].get<double>() / row["time_ms"][0].get<double>());
+    EXPECT_EQ(row["evaluations"][0].get<double>(), 40.0);  // Nelder–Mead uses its whole budget here
+    EXPECT_LE(row["evaluations"][1].get<double>(), 40.0);
+    // The floor is a true lower bound: both medians sit on or above it.
+    EXPECT_GE(a, row["cost_floor"].get<double>() - 1e-9);
+    EXPECT_GE(b, row["cost_floor"].get<double>() - 1e-9);
+    EXPECT_EQ(row["cost_goal_reachable"], 0.7 * a >= row["cost_floor"].get<double>());
+  }
+  EXPECT_EQ(run("bench table1 --compare nelder-mead").exit_code, 2);
+  EXPECT_EQ(run("bench table1 --compare nelder-mead,simplex").exit_code, 2);
+  EXPECT_EQ(run("bench table1 --compare nelder-mead,DEFAULT --method nelder-mead").exit_code, 2);
+}
+
 TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
   small_scene();
   const CommandRun r = run("bench pd --scene s.json --request r.json --trajectories 2 --repeats 1 --json");
