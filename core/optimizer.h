@@ -109,8 +109,8 @@ class EvaluationTracker {
   double evaluate(const double* x, double* gradient);
 
   const OptimizationProblem& problem_;
-  const OptimizerOptions& options_;
-  const OptimizerControl& control_;
+  const OptimizerOptions options_;  // copies: a tracker may outlive the caller's temporaries
+  const OptimizerControl control_;
   std::chrono::steady_clock::time_point start_;
   long evaluations_ = 0;
   int restarts_ = 0;
