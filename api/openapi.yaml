@@ -1412,7 +1412,10 @@ components:
           minimum: 0
         best_cost:
           type: [number, 'null']
-          description: null until the first evaluation.
+          description: |
+            null until the first evaluation. The best value of the minimised
+            objective: G, or J when `safety_margin` or `length_weight` is set
+            (the final progress of a finished plan is its G).
         restarts:
           type: integer
           minimum: 0

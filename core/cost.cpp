@@ -8,11 +8,16 @@ namespace mirsplan {
 namespace {
 
 // d(depth)/dT for a contact of signed depth `depth` (negative: a clearance)
-// whose separating direction is n: the part touches at its support point b in
-// direction n, so the probe's contact point is b - depth n, at axial fraction s.
+// whose separating direction is n: a contact point at axial fraction s moves
+// by s dT, so the gradient is -s n. When n pushes mostly along the axis, the
+// contact is at an end of the probe (a tip inside an organ): the probe's own
+// support point in -n. Otherwise the probe is pushed sideways; the part
+// touches at its support point b in n, so the probe's contact point is
+// b - depth n, which varies smoothly along the shaft.
 Vec3 contact_gradient(const ProbePose& pose, const Part& part, const Vec3& n, double depth) {
-  const Vec3 b = part.hull.support(n);
-  const Vec3 witness = b - depth * n;
+  constexpr double kAxialPush = 0.5;  // |cos| of the angle between n and the axis
+  const Vec3 witness = std::abs(n.dot(pose.axis())) > kAxialPush ? pose.support(-n)
+                                                                 : Vec3(part.hull.support(n) - depth * n);
   const double s = std::clamp((witness - pose.entry()).dot(pose.axis()) / pose.length(), 0.0, 1.0);
   return -s * n;
 }

@@ -25,8 +25,9 @@ struct TraceSample {
 struct PoseTerms {
   double pd = 0.0;      // PD(T), paper eq. 3
   double margin = 0.0;  // sum_o e_o (m - clearance_o)+, m for a penetrated object
-  // d(pd + margin)/dT. A contact point at fraction s of the way from E to T
-  // moves by s dT, so a contact with separating normal n gives -s e_o n.
+  // d(pd + margin)/dT, approximate. A contact point at fraction s of the way
+  // from E to T moves by s dT, so a contact with separating normal n gives
+  // -s e_o n; s is estimated from the features in contact (cost.cpp).
   Vec3 gradient = Vec3::Zero();
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <stdexcept>
 #include <numeric>
 
 #include "core/projected_gradient.h"
@@ -59,6 +60,8 @@ class ProgressMerger {
 
 OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
                                      const OptimizerControl& control) const {
+  if (!problem.objective_with_gradient)
+    throw std::invalid_argument("multistart needs the objective's gradient (objective_with_gradient)");
   const auto started = std::chrono::steady_clock::now();
   // Ranking: one evaluation per start, x0 first (so its cost is the initial one).
   EvaluationTracker ranking(problem, options, control, started);

@@ -5,8 +5,9 @@
 // projected-gradient descent from the best few, in parallel when the caller
 // hands in a runner; then hops: descents from random moves around the best
 // point, for up to `restarts` rounds while they improve it. Each descent has
-// a fixed share of the evaluation budget and its own random stream, so the
-// result does not depend on the number of threads.
+// a fixed share of the evaluation budget, the random points come from the
+// seed in a fixed order and the descents merge in order, so the result does
+// not depend on the number of threads (a time limit aside).
 #pragma once
 
 #include "core/optimizer.h"

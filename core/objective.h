@@ -28,7 +28,8 @@ class TrajectoryObjective {
   int dimension() const { return 3 * (sampler_.degree() - 1); }
   // J(x), and dJ/dx into `gradient` (dimension() numbers) when it is not null.
   // The gradient is the chain rule through the Bézier weights of each pose's
-  // contact gradient: exact for a fixed contact, approximate where contacts switch.
+  // contact gradient (CostFunction::pose_terms), itself an estimate: close for
+  // a smooth contact, approximate at edges and where contacts switch.
   double operator()(const double* x, double* gradient) const;
   // G(x) alone (J without the optional terms).
   double cost(const double* x) const;

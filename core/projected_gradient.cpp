@@ -53,7 +53,8 @@ void projected_gradient_descent(const OptimizationProblem& p, EvaluationTracker&
     double lambda = 1.0, ft = 0.0;
     bool accepted = false;
     while (!f.should_stop() && lambda * dmax >= tolerance) {
-      for (int j = 0; j < n; ++j) trial[j] = x[j] + lambda * d[j];
+      // Clamped again: x + λd is inside the box in exact arithmetic, not always in rounding.
+      for (int j = 0; j < n; ++j) trial[j] = std::clamp(x[j] + lambda * d[j], p.lower[j], p.upper[j]);
       ft = f(trial.data(), trial_g.data());
       if (ft <= reference + kArmijo * lambda * slope) {
         accepted = true;

@@ -160,7 +160,8 @@ void PlanService::dispatch_loop() {
       std::lock_guard lock(slots_mutex_);
       ++in_flight_;
     }
-    // Busy from the pop on, so a shutdown in this gap still grants the grace.
+    // Busy from the pop on, so that shutdown waits for it: run() ends it
+    // cancelled when it starts after the stop.
     ++busy_;
     pool_->post([this, id = *id] { work(id); });
   }
@@ -168,6 +169,18 @@ void PlanService::dispatch_loop() {
 }
 
 void PlanService::work(const std::string& id) {
+  // Frees the slot however the job ends, a failing store included.
+  struct Release {
+    PlanService& service;
+    ~Release() {
+      --service.busy_;
+      {
+        std::lock_guard lock(service.slots_mutex_);
+        --service.in_flight_;
+      }
+      service.slot_free_.notify_one();
+    }
+  } release{*this};
   if (const auto plan = live(id)) {
     try {
       run(plan);
@@ -185,12 +198,6 @@ void PlanService::work(const std::string& id) {
       finish(plan);
     }
   }
-  --busy_;
-  {
-    std::lock_guard lock(slots_mutex_);
-    --in_flight_;
-  }
-  slot_free_.notify_one();
 }
 
 void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
@@ -263,6 +270,10 @@ void PlanService::shutdown(std::chrono::duration<double> grace) {
     join_workers();
     return;
   }
+  {
+    // Under the dispatcher's mutex, so it cannot miss the wake-up between its test and its wait.
+    std::lock_guard lock(slots_mutex_);
+  }
   slot_free_.notify_all();
   // Plans still waiting will not run: they end cancelled, with no result.
   for (const std::string& id : queue_.close()) {
@@ -291,7 +302,7 @@ void PlanService::shutdown(std::chrono::duration<double> grace) {
 void PlanService::join_workers() {
   std::lock_guard lock(join_mutex_);
   if (dispatcher_.joinable()) dispatcher_.join();
-  pool_.reset();  // runs what was handed to it (cancelled by now), then joins
+  if (pool_) pool_->join();  // runs what was handed to it (cancelled by now), then joins
 }
 
 }  // namespace mirsplan::server

@@ -33,13 +33,16 @@ TaskPool::TaskPool(int threads) {
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { loop(); });
 }
 
-TaskPool::~TaskPool() {
+TaskPool::~TaskPool() { join(); }
+
+void TaskPool::join() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
   }
   ready_.notify_all();
-  for (auto& t : threads_) t.join();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
 }
 
 void TaskPool::post(std::function<void()> job) const {

@@ -18,12 +18,15 @@ namespace mirsplan::server {
 class TaskPool final : public TaskRunner {
  public:
   explicit TaskPool(int threads);
-  ~TaskPool() override;  // finishes the queued jobs, then joins
+  ~TaskPool() override;  // join()
+  // Finishes the queued jobs, then joins the threads; later posts run nowhere.
+  void join();
   TaskPool(const TaskPool&) = delete;
   TaskPool& operator=(const TaskPool&) = delete;
 
   int concurrency() const override { return static_cast<int>(threads_.size()); }
   // Runs task(0..count-1) on free pool threads and on the calling thread.
+  // Tasks must not throw.
   void run(int count, const std::function<void(int)>& task) const override;
   // Queues a job for the next free thread.
   void post(std::function<void()> job) const;

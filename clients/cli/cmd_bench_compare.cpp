@@ -2,6 +2,7 @@
 // the same scene, start, goal, entry point and seeds, run alternately in one
 // process so that both see the same machine; medians over seeds and the
 // ratios B/A of final G and wall time.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -77,7 +78,8 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
       request.steps = steps;
       Side side[2];
       for (int seed = 1; seed <= seeds; ++seed)
-        for (int m = 0; m < 2; ++m) {
+        for (int k = 0; k < 2; ++k) {
+          const int m = (seed + k) % 2 == 1 ? 0 : 1;  // A first on odd seeds, B first on even ones
           request.optimizer.method = methods[m];
           request.optimizer.seed = static_cast<std::uint64_t>(seed);
           const PlanResult r = plan(workload.scene, request, callbacks);
@@ -87,7 +89,9 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
         }
       const double cost[2] = {median(side[0].cost), median(side[1].cost)};
       const double time[2] = {median(side[0].time), median(side[1].time)};
-      const double cost_ratio = cost[1] / cost[0], time_ratio = time[1] / time[0];
+      // Both at zero (a free path) is a tie, not a NaN.
+      const double cost_ratio = cost[0] > 0.0 ? cost[1] / cost[0] : (cost[1] > 0.0 ? INFINITY : 1.0);
+      const double time_ratio = time[1] / time[0];
       const bool cost_ok = cost_ratio <= kCostGoal, time_ok = time_ratio <= kTimeGoal;
       const bool ok = cost_ok && time_ok;
       cost_met += cost_ok;

@@ -96,6 +96,26 @@ TEST(Objective, GradientMatchesFiniteDifferencesThroughASphere) {
   }
 }
 
+// A tip poking into a large face, at a slant: the contact is the tip's end,
+// s = 1, wherever the face's vertices lie along the shaft.
+TEST(Objective, PoseGradientOfATipInsideALargeFace) {
+  const Scene scene = one_part_scene(box_points(Vec3(-10, -10, -10), Vec3(10, 10, 10)), 1.0);
+  const auto engine = make_engine("exact");
+  ProbeSpec prism;
+  prism.radius = 1.0;
+  const CostFunction cost(scene, prism, Vec3(-30, 0, 50), *engine);
+  const Vec3 tip(5, 0, 8);
+  const PoseTerms terms = cost.pose_terms(tip, 0.0);
+  ASSERT_GT(terms.pd, 0.5);
+  for (int k = 0; k < 3; ++k) {
+    const double h = 1e-5;
+    const double difference =
+        (cost.pose_cost(tip + h * Vec3::Unit(k)) - cost.pose_cost(tip - h * Vec3::Unit(k))) / (2 * h);
+    EXPECT_NEAR(terms.gradient[k], difference, 0.03) << "axis " << k;
+  }
+  EXPECT_NEAR(terms.gradient.z(), -1.0, 0.03);  // lifting the tip lifts the contact one for one
+}
+
 TEST(Objective, SafetyMarginCountsClearanceBelowIt) {
   // Box [-10,10]^3; a vertical capsule of radius 1 at x = 15: clearance 4.
   const Scene scene = one_part_scene(box_points(Vec3(-10, -10, -10), Vec3(10, 10, 10)), 3.0);
