@@ -9,15 +9,14 @@ namespace {
 
 // d(depth)/dT for a contact of signed depth `depth` (negative: a clearance)
 // whose separating direction is n: a contact point at axial fraction s moves
-// by s dT, so the gradient is -s n. When n pushes mostly along the axis, the
-// contact is at an end of the probe (a tip inside an organ): the probe's own
-// support point in -n. Otherwise the probe is pushed sideways; the part
-// touches at its support point b in n, so the probe's contact point is
-// b - depth n, which varies smoothly along the shaft.
+// by s dT, so the gradient is -s n. The part touches at its support point b
+// in n, so the probe's contact point is b - depth n. On a hull of dense
+// surface points b is nearly unique; on a large flat face it is one of the
+// face's vertices. (Taking the probe's own support in -n for pushes along the
+// axis was measured: it made the kidney approach's plans worse in 5 of 15
+// cells, so the smooth estimate stays.)
 Vec3 contact_gradient(const ProbePose& pose, const Part& part, const Vec3& n, double depth) {
-  constexpr double kAxialPush = 0.5;  // |cos| of the angle between n and the axis
-  const Vec3 witness = std::abs(n.dot(pose.axis())) > kAxialPush ? pose.support(-n)
-                                                                 : Vec3(part.hull.support(n) - depth * n);
+  const Vec3 witness = part.hull.support(n) - depth * n;
   const double s = std::clamp((witness - pose.entry()).dot(pose.axis()) / pose.length(), 0.0, 1.0);
   return -s * n;
 }
