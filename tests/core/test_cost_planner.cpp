@@ -3,18 +3,14 @@
 #include "api/documents.h"
 #include "core/planner.h"
 #include "core/synthetic_scene.h"
+#include "tests/support/point_clouds.h"
 #include "tests/support/test_paths.h"
 #include "tests/support/thread_runner.h"
 
 namespace mirsplan {
 namespace {
 
-std::vector<Vec3> box_points(const Vec3& lo, const Vec3& hi) {
-  std::vector<Vec3> p;
-  for (int i = 0; i < 8; ++i)
-    p.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  return p;
-}
+using test::box_points;
 
 // "soft": two parts, [-10,10]^3 and [-10,10]^2 x [-10,5]; "stiff": [90,110]x[-10,10]^2.
 Scene two_object_scene(std::optional<double> soft_limit = std::nullopt) {

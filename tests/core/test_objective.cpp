@@ -15,12 +15,7 @@
 namespace mirsplan {
 namespace {
 
-std::vector<Vec3> box_points(const Vec3& lo, const Vec3& hi) {
-  std::vector<Vec3> p;
-  for (int i = 0; i < 8; ++i)
-    p.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  return p;
-}
+using test::box_points;
 
 Scene one_part_scene(std::vector<Vec3> points, double stiffness) {
   SceneSpec spec;

@@ -20,4 +20,12 @@ inline std::vector<Vec3> fibonacci_sphere(int n, double radius, const Vec3& cent
   return points;
 }
 
+// The 8 corners of the box [lo, hi].
+inline std::vector<Vec3> box_points(const Vec3& lo, const Vec3& hi) {
+  std::vector<Vec3> p;
+  for (int i = 0; i < 8; ++i)
+    p.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  return p;
+}
+
 }  // namespace mirsplan::test
