@@ -27,10 +27,6 @@ std::vector<std::vector<double>> candidate_starts(const OptimizationProblem& p, 
   return starts;
 }
 
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
-}
-
 // Serialises the progress of parallel descents into one stream of totals.
 class ProgressMerger {
  public:
@@ -101,7 +97,7 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     runner.run(n, [&](int i) {
       // A cancel or the time limit may have come while earlier descents ran.
       if (control.cancel && control.cancel->cancelled()) return void(found[i].cancelled = true);
-      if (options.time_limit_ms && elapsed_ms(started) >= *options.time_limit_ms)
+      if (options.time_limit_ms && elapsed_ms_since(started) >= *options.time_limit_ms)
         return void(found[i].timed_out = true);
       OptimizerControl own{merger.for_descent(i), control.cancel, nullptr};
       EvaluationTracker tracker(problem, share, own, started);

@@ -18,6 +18,10 @@ const std::vector<std::string>& optimizer_names() {
   return names;
 }
 
+double elapsed_ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 EvaluationTracker::EvaluationTracker(const OptimizationProblem& problem,
                                      const OptimizerOptions& options,
                                      const OptimizerControl& control,
@@ -38,8 +42,7 @@ double EvaluationTracker::evaluate(const double* x, double* gradient) {
   // The budgets are checked before every evaluation, so a cancel or a time
   // limit takes effect within one cost evaluation.
   if (control_.cancel && control_.cancel->cancelled()) cancelled_ = true;
-  const double elapsed_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed_ms = elapsed_ms_since(start_);
   // The first evaluation (x0) always runs, so there is a best-so-far to return.
   if (evaluations_ > 0 && options_.time_limit_ms && elapsed_ms >= *options_.time_limit_ms)
     timed_out_ = true;

@@ -84,6 +84,9 @@ class Optimizer {
 };
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name);  // nullptr if unknown
+
+// Milliseconds of steady-clock time since `start`, for the time limits.
+double elapsed_ms_since(std::chrono::steady_clock::time_point start);
 const std::vector<std::string>& optimizer_names();
 
 // Counts evaluations, keeps the best point, the convergence history and the

@@ -10,10 +10,6 @@
 namespace mirsplan {
 namespace {
 
-double elapsed_ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShape shape) {
   auto engine = make_engine(name);
   if (!engine) throw std::invalid_argument("unknown engine '" + name + "'");
