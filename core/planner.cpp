@@ -27,13 +27,18 @@ std::vector<double> as_variables(const std::vector<Vec3>& interior, const Box& b
   return x;
 }
 
+// Control point P_i of the straight line, as a degree-d curve: start + i/d (goal - start).
+Vec3 straight_point(const PlanRequest& r, int i) {
+  return r.start + (static_cast<double>(i) / r.degree) * (r.goal - r.start);
+}
+
 // Starts worth trying besides x0: the straight line, and the curve that
 // waits near the entry point (a short probe crosses little tissue) before it
 // goes to the goal.
 std::vector<std::vector<double>> seeds(const PlanRequest& r) {
   std::vector<Vec3> straight, waiting;
   for (int i = 1; i < r.degree; ++i) {
-    straight.push_back(r.start + (static_cast<double>(i) / r.degree) * (r.goal - r.start));
+    straight.push_back(straight_point(r, i));
     waiting.push_back(r.entry_point);
   }
   return {as_variables(straight, r.bounding_box), as_variables(waiting, r.bounding_box)};
@@ -43,8 +48,7 @@ std::vector<double> initial_point(const PlanRequest& r) {
   std::vector<double> x(3 * (r.degree - 1));
   Random random(r.optimizer.seed);
   for (int i = 1; i < r.degree; ++i) {
-    // The straight line, as a degree-d curve: P_i = start + i/d (goal - start).
-    const Vec3 straight = r.start + (static_cast<double>(i) / r.degree) * (r.goal - r.start);
+    const Vec3 straight = straight_point(r, i);
     for (int k = 0; k < 3; ++k) {
       double& value = x[3 * (i - 1) + k];
       value = r.optimizer.initial == InitialTrajectory::straight

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
-#include <thread>
+
+#include "server/task_pool.h"
 
 namespace mirsplan::server {
 namespace {
@@ -129,7 +130,7 @@ std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std:
       return std::nullopt;
     }
   }
-  if (config.workers == 0) config.workers = std::max(1u, std::thread::hardware_concurrency());
+  if (config.workers == 0) config.workers = hardware_threads();
   return config;
 }
 

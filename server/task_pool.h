@@ -15,6 +15,9 @@
 
 namespace mirsplan::server {
 
+// The machine's hardware threads, at least 1: the default pool size.
+int hardware_threads();
+
 class TaskPool final : public TaskRunner {
  public:
   explicit TaskPool(int threads);

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <thread>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/statistics.h"
@@ -71,7 +70,7 @@ int table1(Arguments& args) {
       }
       request.optimizer.method = *method;
     }
-    const server::TaskPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const server::TaskPool pool(server::hardware_threads());
     PlanCallbacks callbacks;
     callbacks.runner = &pool;
     std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n", label.c_str(),

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
@@ -56,7 +55,7 @@ int compare_methods(const Workload& workload, const std::string& list, int seeds
     std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
     return 2;
   }
-  const server::TaskPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const server::TaskPool pool(server::hardware_threads());
   PlanCallbacks callbacks;
   callbacks.runner = &pool;
   std::fprintf(stderr, "Table I on %s: A = %s, B = %s, %d seed(s), engine %s, %d thread(s)\n",

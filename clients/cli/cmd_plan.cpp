@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
-#include <thread>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
@@ -51,7 +50,7 @@ int run_plan(Arguments& args) {
                    scene.objects().size(), scene.part_count(), request.degree, request.steps,
                    request.optimizer.method.c_str(), request.engine.c_str());
     // The plan's parallel starts use every core.
-    const server::TaskPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const server::TaskPool pool(server::hardware_threads());
     const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt, &pool});
     std::signal(SIGINT, SIG_DFL);
     g_interrupt = nullptr;
