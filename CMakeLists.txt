@@ -14,6 +14,7 @@ add_compile_options(-Wall -Wextra)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ccd REQUIRED)
 find_package(Qhull REQUIRED)
+find_package(NLopt 2.7 REQUIRED)  # libnlopt-dev ships NLoptConfig.cmake
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -2,19 +2,24 @@
 
 #include <limits>
 
+#include "core/cmaes.h"
 #include "core/multistart.h"
 #include "core/nelder_mead.h"
+#include "core/nlopt_optimizer.h"
 
 namespace mirsplan {
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name) {
   if (name == "multistart") return std::make_unique<Multistart>();
   if (name == "nelder-mead") return std::make_unique<NelderMead>();
+  if (name == "cmaes") return std::make_unique<Cmaes>();
+  if (auto nlopt = NloptOptimizer::make(name)) return nlopt;
   return nullptr;
 }
 
 const std::vector<std::string>& optimizer_names() {
-  static const std::vector<std::string> names = {"multistart", "nelder-mead"};
+  static const std::vector<std::string> names = {"multistart", "nelder-mead", "cmaes", "nlopt:mlsl",
+                                                  "nlopt:crs2-lm", "nlopt:isres", "nlopt:esch"};
   return names;
 }
 

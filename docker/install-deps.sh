@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libccd-dev libqhull-dev nlohmann-json3-dev
+  libeigen3-dev libccd-dev libqhull-dev libnlopt-dev nlohmann-json3-dev
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev
 )
 # The test suites: GoogleTest, Google Benchmark, and the HTTP integration
