@@ -85,7 +85,7 @@ Opt make_opt(NloptOptimizer::Algorithm algorithm, const OptimizationProblem& pro
   Opt opt(nlopt_create(method(algorithm).nlopt, n), nlopt_destroy);
   if (!opt) throw std::bad_alloc();
   if (algorithm == NloptOptimizer::Algorithm::mlsl) {
-    Opt local(nlopt_create(NLOPT_LD_LBFGS, n), nlopt_destroy);
+    Opt local(nlopt_create(NLOPT_LD_MMA, n), nlopt_destroy);
     if (!local) throw std::bad_alloc();
     check(nlopt_set_xtol_abs1(local.get(), options.tolerance), "the local tolerance");
     check(nlopt_set_ftol_rel(local.get(), NloptOptimizer::kLocalRelativeTolerance), "the local tolerance");
@@ -124,8 +124,8 @@ OptimizerResult NloptOptimizer::minimize(const OptimizationProblem& problem, con
   std::lock_guard<std::mutex> turn(nlopt_turn());
   nlopt_srand(options.seed);
   Run run{problem, tracker, nullptr, x0, f0, x0, nullptr};
-  // A run ends early when a local search fails (MLSL stops at an L-BFGS
-  // round-off error on G's kinks): then another run starts from the best point.
+  // A run that fails before the budget ends (MLSL gives up when a local
+  // search fails) is followed by another from the best point.
   while (!tracker.should_stop()) {
     const long before = tracker.evaluations();
     Opt opt = make_opt(algorithm_, problem, options, options.max_evaluations - before, run);

@@ -1,7 +1,8 @@
 // NLopt's global methods (libnlopt, S. G. Johnson) behind the Optimizer
 // interface, as the alternatives a user would reach for:
 //   "nlopt:mlsl"    multi-level single-linkage (Kan & Timmer 1987) on a Sobol
-//                   sequence, with L-BFGS local searches on G's gradient;
+//                   sequence, with local searches on G's gradient by MMA (Svanberg
+//                   2002; L-BFGS often failed on G's kinks, which ends MLSL);
 //   "nlopt:crs2-lm" controlled random search with local mutation (Kaelo & Ali 2006);
 //   "nlopt:isres"   improved stochastic ranking evolution strategy (Runarsson & Yao 2005);
 //   "nlopt:esch"    the evolutionary algorithm of da Silva Santos et al. (2010).
