@@ -1019,7 +1019,7 @@ components:
       properties:
         method:
           type: string
-          enum: [multistart, nelder-mead]
+          enum: [multistart, nelder-mead, cmaes, nlopt:mlsl, nlopt:crs2-lm, nlopt:isres, nlopt:esch]
           default: multistart
           description: |
             `multistart` (the default): ranks x0, the straight line, a curve
@@ -1030,6 +1030,12 @@ components:
             then descends again from two random moves around the best point while
             that improves it (up to `restarts` rounds). `nelder-mead`: the
             paper's downhill simplex with restarts, single-threaded.
+            Alternatives to compare with, single-threaded, spending the whole
+            `max_evaluations`: `cmaes` (IPOP-CMA-ES: restarts from random points
+            with a doubled population; samples clamped into the box) and NLopt's
+            global methods `nlopt:mlsl` (Sobol sampling, MMA local searches on
+            the gradient), `nlopt:crs2-lm`, `nlopt:isres` and `nlopt:esch`
+            (NLopt plans in one process take turns).
         initial:
           type: string
           enum: [random, straight]
@@ -1056,6 +1062,7 @@ components:
             `nelder-mead`: simplex rebuilds after convergence, at most.
             `multistart`: half the number of random starts ranked, and the
             number of rounds of moves around the best point, at most.
+            Not used by `cmaes` and the `nlopt:` methods.
         tolerance:
           type: number
           exclusiveMinimum: 0
