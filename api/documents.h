@@ -42,7 +42,13 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
                                        const std::vector<std::string>& extra_fields = {});
 json evaluate_request_to_json(const EvaluateRequest& request);
 
+// In every trace sample, pd_by_object lists only the objects with pd > 0.
 json plan_result_to_json(const PlanResult& result, const Scene& scene);
-json evaluate_result_to_json(const EvaluateResult& result, const Scene& scene);
+// The evaluate answer as JSON text, exactly json::dump(indent) of the document
+// (indent < 0: compact), written without building it: traces run to 100,000
+// samples. `with_trace` is the request's "trace"; without it the answer has
+// no "trace" key.
+std::string evaluate_result_text(const EvaluateResult& result, const Scene& scene, bool with_trace,
+                                 int indent = -1);
 
 }  // namespace mirsplan::api

@@ -42,7 +42,7 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
                                        const std::vector<std::string>& extra_fields) {
   (void)scene;  // nothing in the request depends on the scene yet; kept for symmetry with plans
   ErrorList errors;
-  ObjectReader reader(doc, "", errors, {"entry_point", "probe", "engine", "control_points", "steps", "tips"},
+  ObjectReader reader(doc, "", errors, {"entry_point", "probe", "engine", "control_points", "steps", "tips", "trace"},
                       extra_fields);
   EvaluateRequest request;
   if (const json* v = reader.require("entry_point")) {
@@ -71,6 +71,14 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
     }
   }
 
+  if (const json* v = reader.get("trace")) {
+    if (v->is_boolean()) {
+      request.trace = v->get<bool>();
+    } else {
+      errors.add("/trace", "must be true or false");
+    }
+  }
+
   bool shape_known = true;
   if (const json* v = reader.get("probe")) shape_known = read_probe(*v, "/probe", errors, &request.probe);
   read_engine(reader.get("engine"), "/engine", errors, shape_known ? &request.probe.shape : nullptr,
@@ -83,7 +91,8 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
 json evaluate_request_to_json(const EvaluateRequest& request) {
   json doc = {{"entry_point", vec3_to_json(request.entry_point)},
               {"probe", probe_to_json(request.probe)},
-              {"engine", request.engine}};
+              {"engine", request.engine},
+              {"trace", request.trace}};
   if (request.use_tips) {
     doc["tips"] = vec3_list_to_json(request.tips);
   } else {

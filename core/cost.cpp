@@ -127,12 +127,4 @@ double CostFunction::trajectory_cost(const std::vector<Vec3>& tips) const {
   return g;
 }
 
-TraceSample CostFunction::trace_sample(const Vec3& tip) const {
-  TraceSample sample;
-  sample.tip = tip;
-  sample.pd_by_object.assign(scene_.objects().size(), 0.0);
-  sample.pd = pose_cost(tip, sample.pd_by_object.data());
-  return sample;
-}
-
 }  // namespace mirsplan

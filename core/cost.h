@@ -42,7 +42,6 @@ class CostFunction {
   PoseTerms pose_terms(const Vec3& tip, double safety_margin) const;
   // G over the given tip positions.
   double trajectory_cost(const std::vector<Vec3>& tips) const;
-  TraceSample trace_sample(const Vec3& tip) const;
   const Scene& scene() const { return scene_; }
   const Vec3& entry_point() const { return entry_point_; }
 

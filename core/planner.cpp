@@ -70,19 +70,28 @@ std::vector<ConvergencePoint> thinned(const std::vector<ConvergencePoint>& histo
   return out;
 }
 
-// Trace, per-object maxima and feasibility of a list of tips.
+// Trace, per-object maxima and feasibility of a list of tips; without a
+// `trace` only the totals are kept (one buffer of depths, no samples).
 void fill_trace(const CostFunction& cost, const std::vector<Vec3>& tips, const std::vector<double>* u,
                 std::vector<TraceSample>* trace, std::vector<double>* max_by_object, double* total) {
   const std::size_t objects = cost.scene().objects().size();
   max_by_object->assign(objects, 0.0);
-  trace->clear();
+  if (trace) {
+    trace->clear();
+    trace->reserve(tips.size());
+  }
   *total = 0.0;
+  std::vector<double> depths(objects, 0.0);
   for (std::size_t i = 0; i < tips.size(); ++i) {
-    TraceSample s = cost.trace_sample(tips[i]);
+    const double pd = cost.pose_cost(tips[i], depths.data());
+    for (std::size_t o = 0; o < objects; ++o) (*max_by_object)[o] = std::max((*max_by_object)[o], depths[o]);
+    *total += pd;
+    if (!trace) continue;
+    TraceSample s;
     if (u) s.u = (*u)[i];
-    for (std::size_t o = 0; o < objects; ++o)
-      (*max_by_object)[o] = std::max((*max_by_object)[o], s.pd_by_object[o]);
-    *total += s.pd;
+    s.tip = tips[i];
+    s.pd = pd;
+    s.pd_by_object = depths;
     trace->push_back(std::move(s));
   }
 }
@@ -165,7 +174,7 @@ EvaluateResult evaluate(const Scene& scene, const EvaluateRequest& request) {
     sampler.sample(request.control_points, &tips);
     for (int i = 0; i < request.steps; ++i) u.push_back(sampler.u(i));
   }
-  fill_trace(cost, tips, request.use_tips ? nullptr : &u, &result.trace,
+  fill_trace(cost, tips, request.use_tips ? nullptr : &u, request.trace ? &result.trace : nullptr,
              &result.max_penetration_by_object, &result.cost);
   result.cost_per_step = tips.empty() ? 0.0 : result.cost / tips.size();
   result.feasible = is_feasible(scene, result.max_penetration_by_object);

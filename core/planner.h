@@ -64,6 +64,7 @@ struct EvaluateRequest {
   int steps = 100;
   std::vector<Vec3> tips;            // or explicit tip positions
   bool use_tips = false;
+  bool trace = true;  // false: only the totals, no per-pose samples are kept
 };
 
 struct EvaluateResult {

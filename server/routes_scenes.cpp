@@ -77,7 +77,7 @@ void evaluate_on_scene(Services& s, const httplib::Request& req, httplib::Respon
   if (!doc) return;
   try {
     const EvaluateRequest request = api::parse_evaluate_request(*doc, *scene);
-    send_json(res, 200, api::evaluate_result_to_json(evaluate(*scene, request), *scene));
+    send_json(res, 200, api::evaluate_result_text(evaluate(*scene, request), *scene, request.trace));
   } catch (const api::ValidationError& e) {
     send_validation_problem(res, e);
   }

@@ -27,9 +27,11 @@ int run_evaluate(Arguments& args) {
     const EvaluateRequest request = validated("evaluate request '" + request_path + "'",
                                               [&] { return api::parse_evaluate_request(doc, scene); });
     const EvaluateResult result = evaluate(scene, request);
-    emit_document(out, api::evaluate_result_to_json(result, scene));
+    // Indented like every document the CLI writes (dump(1)).
+    emit_text(out, api::evaluate_result_text(result, scene, request.trace, 1));
+    const std::size_t poses = request.use_tips ? request.tips.size() : static_cast<std::size_t>(request.steps);
     std::fprintf(stderr, "G = %.3f, G/S = %.4f over %zu poses, feasible: %s\n", result.cost,
-                 result.cost_per_step, result.trace.size(), result.feasible ? "yes" : "no");
+                 result.cost_per_step, poses, result.feasible ? "yes" : "no");
     print_depths(stderr, result.max_penetration_by_object, scene);
     return 0;
   } catch (const InputError&) {

@@ -35,8 +35,10 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-void emit_document(const std::string& path, const api::json& doc) {
-  const std::string text = doc.dump(1) + "\n";
+void emit_document(const std::string& path, const api::json& doc) { emit_text(path, doc.dump(1)); }
+
+void emit_text(const std::string& path, std::string text) {
+  text += '\n';
   if (path.empty()) {
     std::cout << text << std::flush;
   } else {

@@ -17,6 +17,8 @@ void write_file_atomically(const std::string& path, const std::string& text);
 
 // Writes a document to --out, or to stdout when `path` is empty.
 void emit_document(const std::string& path, const api::json& doc);
+// The same for a document already written as text (a newline is added).
+void emit_text(const std::string& path, std::string text);
 
 // Prints "mirsplan: <what> is invalid:" and every error, for exit code 2.
 void print_validation_errors(const std::string& what, const api::ValidationError& e);

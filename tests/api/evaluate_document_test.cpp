@@ -53,6 +53,22 @@ TEST_F(EvaluateDocument, DefaultsComeFromTheCoreStruct) {
   EXPECT_EQ(r.probe.shape, defaults.probe.shape);
   EXPECT_EQ(r.probe.sides, defaults.probe.sides);
   EXPECT_EQ(r.probe.radius, defaults.probe.radius);
+  EXPECT_TRUE(r.trace);
+  EXPECT_EQ(r.trace, defaults.trace);
+}
+
+TEST_F(EvaluateDocument, TraceIsABoolean) {
+  json doc = with_tips();
+  doc["trace"] = false;
+  EXPECT_FALSE(parse_evaluate_request(doc, scene).trace);
+  doc["trace"] = true;
+  EXPECT_TRUE(parse_evaluate_request(doc, scene).trace);
+  for (const json& bad : {json(0), json("false"), json(nullptr), json::array()}) {
+    doc["trace"] = bad;
+    const auto errors = errors_for(doc);
+    EXPECT_TRUE(has_error(errors, "/trace", "must be true or false")) << bad.dump();
+    EXPECT_EQ(errors.size(), 1u);
+  }
 }
 
 TEST_F(EvaluateDocument, TipsForm) {
@@ -153,13 +169,19 @@ TEST_F(EvaluateDocument, ToJsonRoundTripsBothForms) {
   EXPECT_EQ(back.entry_point, r.entry_point);
   EXPECT_EQ(back.engine, r.engine);
 
-  const EvaluateRequest t = parse_evaluate_request(with_tips(), scene);
+  EXPECT_TRUE(back.trace);
+
+  json no_trace = with_tips();
+  no_trace["trace"] = false;
+  const EvaluateRequest t = parse_evaluate_request(no_trace, scene);
   const json tips_out = evaluate_request_to_json(t);
+  EXPECT_EQ(tips_out["trace"], false);
   EXPECT_FALSE(tips_out.contains("control_points"));
   EXPECT_FALSE(tips_out.contains("steps"));
   const EvaluateRequest tips_back = parse_evaluate_request(tips_out, scene);
   EXPECT_TRUE(tips_back.use_tips);
   EXPECT_EQ(tips_back.tips, t.tips);
+  EXPECT_FALSE(tips_back.trace);
 }
 
 }  // namespace

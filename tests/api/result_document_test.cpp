@@ -85,7 +85,9 @@ TEST(PlanResultToJson, WritesTheValues) {
   EXPECT_EQ(doc["trace"][1]["u"], 1.0);
   EXPECT_EQ(doc["trace"][0]["tip"], json::parse("[1,2,3]"));
   EXPECT_EQ(doc["trace"][0]["pd"], 3.1);
-  EXPECT_EQ(doc["trace"][0]["pd_by_object"]["liver"], 1.2);
+  // Only the objects the pose penetrates; the end pose touches none.
+  EXPECT_EQ(doc["trace"][0]["pd_by_object"], json::parse(R"({"liver": 1.2})"));
+  EXPECT_EQ(doc["trace"][1]["pd_by_object"], json::object());
   EXPECT_EQ(doc["convergence"],
             json::parse(R"([{"evaluation": 1, "cost": 290.7}, {"evaluation": 40, "cost": 12.5}])"));
   // Numbers survive the text form exactly.
@@ -104,24 +106,79 @@ TEST(PlanResultToJson, PerObjectValuesMustMatchTheScene) {
   EXPECT_THROW(plan_result_to_json(r, cube_scene()), std::invalid_argument);
 }
 
-TEST(EvaluateResultToJson, HasExactlyTheDocumentedFieldsAndNoUForTips) {
+EvaluateResult hand_made_answer() {
   EvaluateResult r;
   r.cost = 4.0;
   r.cost_per_step = 2.0;
   r.feasible = true;
-  r.max_penetration_by_object = {0.5, 0.25};
-  r.trace = {sample(std::nullopt, Vec3(0, 0, 1), 2.0, {0.5, 0.0}),
-             sample(std::nullopt, Vec3(0, 0, 2), 2.0, {0.0, 0.25})};
-  const json doc = evaluate_result_to_json(r, cube_scene());
+  r.max_penetration_by_object = {0.5, 0.0};
+  r.trace = {sample(std::nullopt, Vec3(0, 0, 1), 1.0, {0.5, 0.0}),
+             sample(std::nullopt, Vec3(0, 0, 2.5), 3.0, {0.0, 0.0})};
+  return r;
+}
+
+TEST(EvaluateResultText, HasExactlyTheDocumentedFieldsAndNoUForTips) {
+  const json doc = parse_json_text(evaluate_result_text(hand_made_answer(), cube_scene(), true));
   EXPECT_EQ(keys(doc), (std::set<std::string>{"cost", "cost_per_step", "feasible",
                                               "max_penetration_by_object", "trace"}));
   EXPECT_EQ(doc["cost"], 4.0);
   EXPECT_EQ(doc["cost_per_step"], 2.0);
   EXPECT_EQ(doc["feasible"], true);
-  EXPECT_EQ(doc["max_penetration_by_object"], json::parse(R"({"liver": 0.5, "kidney": 0.25})"));
+  // The maxima stay complete: kidney's 0 is listed.
+  EXPECT_EQ(doc["max_penetration_by_object"], json::parse(R"({"liver": 0.5, "kidney": 0.0})"));
+  ASSERT_EQ(doc["trace"].size(), 2u);
   EXPECT_EQ(keys(doc["trace"][1]), (std::set<std::string>{"tip", "pd", "pd_by_object"}));
-  EXPECT_EQ(doc["trace"][1]["tip"], json::parse("[0,0,2]"));
-  EXPECT_EQ(doc["trace"][1]["pd_by_object"]["kidney"], 0.25);
+  EXPECT_EQ(doc["trace"][1]["tip"], json::parse("[0,0,2.5]"));
+  EXPECT_EQ(doc["trace"][1]["pd"], 3.0);
+}
+
+TEST(EvaluateResultText, TraceListsOnlyPenetratedObjectsWithExactValues) {
+  EvaluateResult r = hand_made_answer();
+  // Depths whose shortest text is long, and one just above 0.
+  r.trace[0].pd_by_object = {0.1 + 0.2, 5e-324};
+  r.trace[1].pd_by_object = {0.0, 1.0 / 3.0};
+  const json doc = parse_json_text(evaluate_result_text(r, cube_scene(), true));
+  const json& first = doc["trace"][0]["pd_by_object"];
+  EXPECT_EQ(keys(first), (std::set<std::string>{"kidney", "liver"}));
+  EXPECT_EQ(first["liver"].get<double>(), 0.1 + 0.2);  // bit for bit
+  EXPECT_EQ(first["kidney"].get<double>(), 5e-324);
+  EXPECT_EQ(doc["trace"][1]["pd_by_object"], json::parse(R"({"kidney": 0.3333333333333333})"));
+  EXPECT_EQ(doc["trace"][1]["pd_by_object"]["kidney"].get<double>(), 1.0 / 3.0);
+}
+
+TEST(EvaluateResultText, IsWhatDumpWritesCompactAndIndented) {
+  EvaluateResult r = hand_made_answer();
+  r.trace[0].u = 0.0;
+  r.trace[1].u = 1.0;
+  r.trace[1].tip = Vec3(-0.0, 1e-7, 123456789012345678.0);
+  r.trace[1].pd_by_object = {0.0, 2.0};
+  r.trace.push_back(sample(0.5, Vec3(1, 2, 3), 0.0, {0.0, 0.0}));  // "pd_by_object": {}
+  r.feasible = false;
+  for (int indent : {-1, 0, 1, 4}) {
+    const std::string text = evaluate_result_text(r, cube_scene(), true, indent);
+    // Re-dumping the parsed text reproduces it only if the writer formats as nlohmann does.
+    EXPECT_EQ(parse_json_text(text).dump(indent), text) << "indent " << indent;
+    const std::string totals = evaluate_result_text(r, cube_scene(), false, indent);
+    EXPECT_EQ(parse_json_text(totals).dump(indent), totals) << "indent " << indent;
+  }
+  EXPECT_EQ(evaluate_result_text(r, cube_scene(), false),
+            R"({"cost":4.0,"cost_per_step":2.0,"feasible":false,)"
+            R"("max_penetration_by_object":{"kidney":0.0,"liver":0.5}})");
+}
+
+TEST(EvaluateResultText, WithoutTraceHasNoTraceKey) {
+  EvaluateResult r = hand_made_answer();
+  r.trace.clear();  // what the core returns for "trace": false
+  const json doc = parse_json_text(evaluate_result_text(r, cube_scene(), false));
+  EXPECT_EQ(keys(doc), (std::set<std::string>{"cost", "cost_per_step", "feasible",
+                                              "max_penetration_by_object"}));
+  EXPECT_EQ(doc["max_penetration_by_object"], json::parse(R"({"liver": 0.5, "kidney": 0.0})"));
+}
+
+TEST(EvaluateResultText, PerObjectValuesMustMatchTheScene) {
+  EvaluateResult r = hand_made_answer();
+  r.trace[1].pd_by_object = {1.0};
+  EXPECT_THROW(evaluate_result_text(r, cube_scene(), true), std::invalid_argument);
 }
 
 }  // namespace

@@ -146,6 +146,24 @@ TEST_F(Cli, EvaluatePrintsCostAndTrace) {
   double sum = 0;
   for (const auto& s : answer["trace"]) sum += s["pd"].get<double>();
   EXPECT_NEAR(answer["cost"].get<double>(), sum, 1e-9);
+  // The writer indents as every other CLI document (dump(1)).
+  EXPECT_EQ(r.out, answer.dump(1) + "\n");
+
+  evaluate["trace"] = false;
+  write("totals.json", evaluate.dump());
+  const CommandRun totals = run("evaluate --scene s.json --request totals.json --out a.json");
+  ASSERT_EQ(totals.exit_code, 0) << totals.err;
+  const api::json short_answer = api::parse_json_text(test::read_file(path("a.json")));
+  EXPECT_FALSE(short_answer.contains("trace"));
+  EXPECT_EQ(short_answer["cost"], answer["cost"]);
+  EXPECT_EQ(short_answer["max_penetration_by_object"], answer["max_penetration_by_object"]);
+  EXPECT_NE(totals.err.find("over 7 poses"), std::string::npos) << totals.err;
+
+  evaluate["trace"] = "no";
+  write("bad.json", evaluate.dump());
+  const CommandRun bad = run("evaluate --scene s.json --request bad.json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("/trace: must be true or false"), std::string::npos) << bad.err;
 }
 
 TEST_F(Cli, SceneGenIsDeterministicAndTheShippedExampleIsItsDefault) {

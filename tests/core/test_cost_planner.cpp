@@ -113,6 +113,25 @@ TEST(Evaluate, ControlPointsAreSampledAtSteps) {
   EXPECT_NEAR(e.cost, sum, 1e-12);
 }
 
+TEST(Evaluate, WithoutTraceGivesTheSameTotalsAndNoSamples) {
+  const Scene scene = two_object_scene(2.0);
+  EvaluateRequest r;
+  r.entry_point = Vec3(0, 0, 60);
+  r.probe = thin_prism();
+  r.control_points = {Vec3(0, 0, 30), Vec3(0, 0, 20), Vec3(0, 0, 7)};
+  r.steps = 11;
+  const EvaluateResult full = evaluate(scene, r);
+  r.trace = false;
+  const EvaluateResult totals = evaluate(scene, r);
+  EXPECT_TRUE(totals.trace.empty());
+  EXPECT_EQ(totals.cost, full.cost);  // bit for bit: the same sum in the same order
+  EXPECT_EQ(totals.cost_per_step, full.cost_per_step);
+  EXPECT_EQ(totals.max_penetration_by_object, full.max_penetration_by_object);
+  EXPECT_NEAR(totals.max_penetration_by_object[0], 3.0, 1e-9);  // the tip ends 3 mm into "soft"
+  EXPECT_FALSE(totals.feasible);
+  EXPECT_EQ(totals.feasible, full.feasible);
+}
+
 // Every planner contract, for each optimiser.
 class SyntheticPlan : public ::testing::TestWithParam<const char*> {
  protected:
