@@ -1037,10 +1037,32 @@ components:
             the gradient), `nlopt:crs2-lm`, `nlopt:isres` and `nlopt:esch`
             (NLopt plans in one process take turns).
         initial:
-          type: string
-          enum: [random, straight]
+          description: |
+            The first curve x0: `random` (seeded, uniform in the box),
+            `straight`, or a warm start `{"control_points": [...]}`, all
+            degree+1 points of a curve such as a previous plan's, to re-plan
+            after a small change. The first point must equal `start` and the
+            last `goal` (within 1e-9 mm per coordinate; the plan then uses
+            `start` and `goal` exactly), every interior point must lie inside
+            the bounding box, and the count must be degree+1; otherwise a 422
+            at `/optimizer/initial/control_points` (wrong count or type) or at
+            the point, e.g. `/optimizer/initial/control_points/2`. The
+            straight line and the other fixed starts are still tried, and
+            the optimiser may search mostly near a warm x0.
           default: random
-          description: The first curve, `random` (seeded, uniform in the box) or `straight`.
+          oneOf:
+            - type: string
+              enum: [random, straight]
+            - type: object
+              additionalProperties: false
+              required: [control_points]
+              properties:
+                control_points:
+                  type: array
+                  minItems: 2
+                  maxItems: 16
+                  items:
+                    $ref: '#/components/schemas/Vec3'
         seed:
           type: integer
           minimum: 0
@@ -1080,7 +1102,11 @@ components:
         restarts: 5
         tolerance: 0.01
     OptimizerAsRun:
-      description: The optimiser with every default explicit (`time_limit_ms` only when given).
+      description: |
+        The optimiser with every default explicit (`time_limit_ms` only when
+        given). A warm start's `initial` is written back as
+        `{"control_points": [...]}`, its first and last point exactly
+        `start` and `goal`.
       allOf:
         - $ref: '#/components/schemas/Optimizer'
       required: [method, initial, seed, max_evaluations, restarts, tolerance]

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "api/documents.h"
+#include "api/json_pointer.h"
 #include "api/json_reader.h"
 #include "api/json_writer.h"
 #include "api/message_text.h"
@@ -40,7 +41,32 @@ bool read_box(const json& value, ErrorList& errors, Box* box) {
   return ordered;
 }
 
-void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* options) {
+// The first and last point of a warm start may differ from start and goal by
+// this much (mm, per coordinate), so that a client which prints a previous
+// result's points with a digit less still matches; the plan uses start and goal.
+constexpr double kEndpointTolerance = 1e-9;
+
+// `initial` is a name or {"control_points": [...]}; the points are returned in
+// *warm_points, to be checked once degree, start, goal and box are known.
+void read_initial(const json& value, const std::string& pointer, ErrorList& errors, OptimizerOptions* options,
+                  const json** warm_points) {
+  if (value.is_object()) {
+    ObjectReader reader(value, pointer, errors, {"control_points"});
+    *warm_points = reader.require("control_points");
+    return;
+  }
+  if (!value.is_string()) {
+    errors.add(pointer, "must be \"random\", \"straight\" or {\"control_points\": [[x, y, z], ...]}");
+    return;
+  }
+  const std::vector<std::string> names = {initial_name(InitialTrajectory::random),
+                                          initial_name(InitialTrajectory::straight)};
+  if (auto name = read_choice(value, pointer, errors, names, "initial trajectory")) {
+    options->initial = *name == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
+  }
+}
+
+void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* options, const json** warm_points) {
   ObjectReader reader(
       value, "/optimizer", errors,
       {"method", "initial", "seed", "max_evaluations", "restarts", "tolerance", "time_limit_ms"});
@@ -50,11 +76,7 @@ void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* opti
     }
   }
   if (const json* v = reader.get("initial")) {
-    const std::vector<std::string> names = {initial_name(InitialTrajectory::random),
-                                            initial_name(InitialTrajectory::straight)};
-    if (auto name = read_choice(*v, reader.pointer_to("initial"), errors, names, "initial trajectory")) {
-      options->initial = *name == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
-    }
+    read_initial(*v, reader.pointer_to("initial"), errors, options, warm_points);
   }
   if (const json* v = reader.get("seed")) {
     if (auto seed = read_unsigned(*v, reader.pointer_to("seed"), errors)) options->seed = *seed;
@@ -89,6 +111,51 @@ void check_inside(const std::optional<Vec3>& p, const std::string& pointer, cons
                           format_vec3(box.max));
 }
 
+// What the warm start's points are checked against; a field that failed to
+// parse is absent, so its own error is not repeated here.
+struct WarmStartContext {
+  std::optional<int> degree;
+  std::optional<Vec3> start, goal;
+  std::optional<Box> box;
+  bool default_box = false;
+};
+
+// All degree+1 points, the first at start and the last at goal (replaced by
+// them exactly), the interior ones inside the box; empty on any error.
+std::vector<Vec3> read_warm_start(const json& value, const WarmStartContext& c, ErrorList& errors) {
+  const std::string pointer = "/optimizer/initial/control_points";
+  if (!read_array(value, pointer, errors)) return {};
+  const std::size_t count = value.size();
+  if (count > static_cast<std::size_t>(kMaxDegree) + 1 ||
+      (c.degree && count != static_cast<std::size_t>(*c.degree) + 1)) {
+    errors.add(pointer, std::to_string(count) + " control points, must be degree + 1 = " +
+                            (c.degree ? std::to_string(*c.degree + 1) : std::string("2 to 16")));
+    return {};
+  }
+  std::vector<Vec3> points;
+  const std::size_t errors_before = errors.count();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (auto p = read_vec3(value[i], child_pointer(pointer, i), errors)) points.push_back(*p);
+  }
+  if (!c.degree || points.size() != count) return {};
+  const auto check_end = [&](std::size_t i, const std::optional<Vec3>& expected, const char* name) {
+    if (expected && (points[i] - *expected).cwiseAbs().maxCoeff() > kEndpointTolerance) {
+      errors.add(child_pointer(pointer, i), format_vec3(points[i]) + " must equal " + name + " " +
+                                                format_vec3(*expected) + " (within 1e-9 mm)");
+    }
+  };
+  check_end(0, c.start, "start");
+  check_end(count - 1, c.goal, "goal");
+  if (c.box) {
+    for (std::size_t i = 1; i + 1 < count; ++i)
+      check_inside(points[i], child_pointer(pointer, i), *c.box, c.default_box, errors);
+  }
+  if (errors.count() != errors_before || !c.start || !c.goal) return {};
+  points.front() = *c.start;
+  points.back() = *c.goal;
+  return points;
+}
+
 }  // namespace
 
 PlanRequest parse_plan_request(const json& doc, const Scene& scene,
@@ -108,9 +175,12 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
   if (start) request.start = *start;
   if (goal) request.goal = *goal;
 
+  WarmStartContext warm_context;
+  warm_context.degree = request.degree;
   if (const json* v = reader.get("degree")) {
-    if (auto d = read_integer(*v, "/degree", errors, kMinDegree, kMaxDegree))
-      request.degree = static_cast<int>(*d);
+    auto d = read_integer(*v, "/degree", errors, kMinDegree, kMaxDegree);
+    if (d) request.degree = static_cast<int>(*d);
+    warm_context.degree = d ? std::optional<int>(request.degree) : std::nullopt;
   }
   if (const json* v = reader.get("steps")) {
     if (auto s = read_integer(*v, "/steps", errors, kMinSteps, kMaxSteps))
@@ -127,7 +197,11 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
   if (box_valid) {
     check_inside(start, "/start", request.bounding_box, box == nullptr, errors);
     check_inside(goal, "/goal", request.bounding_box, box == nullptr, errors);
+    warm_context.box = request.bounding_box;
   }
+  warm_context.start = start;
+  warm_context.goal = goal;
+  warm_context.default_box = box == nullptr;
 
   // Optional terms of the objective beyond G (core/objective.h); 0 = off.
   if (const json* v = reader.get("safety_margin")) {
@@ -139,7 +213,9 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
 
   bool shape_known = true;
   if (const json* v = reader.get("probe")) shape_known = read_probe(*v, "/probe", errors, &request.probe);
-  if (const json* v = reader.get("optimizer")) read_optimizer(*v, errors, &request.optimizer);
+  const json* warm_points = nullptr;
+  if (const json* v = reader.get("optimizer")) read_optimizer(*v, errors, &request.optimizer, &warm_points);
+  if (warm_points) request.initial_control_points = read_warm_start(*warm_points, warm_context, errors);
   read_engine(reader.get("engine"), "/engine", errors, shape_known ? &request.probe.shape : nullptr,
               &request.engine);
 
@@ -152,6 +228,8 @@ json plan_request_to_json(const PlanRequest& request) {
   json optimizer = {{"method", o.method},     {"initial", initial_name(o.initial)},
                     {"seed", o.seed},         {"max_evaluations", o.max_evaluations},
                     {"restarts", o.restarts}, {"tolerance", o.tolerance}};
+  if (!request.initial_control_points.empty())
+    optimizer["initial"] = {{"control_points", vec3_list_to_json(request.initial_control_points)}};
   if (o.time_limit_ms) optimizer["time_limit_ms"] = *o.time_limit_ms;
   json doc = {
       {"entry_point", vec3_to_json(request.entry_point)},

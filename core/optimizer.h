@@ -29,6 +29,9 @@ struct OptimizerOptions {
   int restarts = 5;                    // nelder-mead: simplex rebuilds; multistart: random starts / 2, hop rounds
   double tolerance = 1e-2;             // step or simplex size (mm) that counts as converged
   std::optional<double> time_limit_ms;
+  // x0 is a previous plan's curve (a warm re-plan; set by the planner): a
+  // method may then search mostly near x0 instead of exploring the box.
+  bool warm_start = false;
 };
 
 struct ConvergencePoint {

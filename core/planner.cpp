@@ -45,6 +45,9 @@ std::vector<std::vector<double>> seeds(const PlanRequest& r) {
 }
 
 std::vector<double> initial_point(const PlanRequest& r) {
+  if (!r.initial_control_points.empty())  // a warm start: its interior points
+    return as_variables({r.initial_control_points.begin() + 1, r.initial_control_points.end() - 1},
+                        r.bounding_box);
   std::vector<double> x(3 * (r.degree - 1));
   Random random(r.optimizer.seed);
   for (int i = 1; i < r.degree; ++i) {
@@ -113,6 +116,10 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
   if (!optimizer) throw std::invalid_argument("unknown optimizer method '" + request.optimizer.method + "'");
   if (request.degree < kMinDegree || request.degree > kMaxDegree || request.steps < 2)
     throw std::invalid_argument("degree or steps out of range");
+  const std::vector<Vec3>& warm = request.initial_control_points;
+  if (!warm.empty() && (warm.size() != static_cast<std::size_t>(request.degree) + 1 ||
+                        warm.front() != request.start || warm.back() != request.goal))
+    throw std::invalid_argument("initial_control_points needs degree+1 points from start to goal");
 
   const CostFunction cost(scene, request.probe, request.entry_point, *engine);
   const BezierSampler sampler(request.degree, request.steps);
@@ -130,7 +137,9 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
   problem.objective = [&](const double* x) { return objective(x, nullptr); };
   problem.objective_with_gradient = [&](const double* x, double* gradient) { return objective(x, gradient); };
   OptimizerControl control{callbacks.progress, callbacks.cancel, callbacks.runner};
-  const OptimizerResult best = optimizer->minimize(problem, request.optimizer, control);
+  OptimizerOptions options = request.optimizer;
+  options.warm_start = !warm.empty();
+  const OptimizerResult best = optimizer->minimize(problem, options, control);
 
   PlanResult result;
   result.status = best.cancelled ? PlanStatus::cancelled : PlanStatus::succeeded;

@@ -26,6 +26,12 @@ struct PlanRequest {
   Box bounding_box;  // the api fills the default (scene bounds + margin)
   ProbeSpec probe;
   OptimizerOptions optimizer;
+  // A warm start: all degree+1 control points of the first curve, e.g. a
+  // previous plan's; the first and last must equal start and goal exactly,
+  // interior ones outside the box are clamped into it. Empty: the first
+  // curve is optimizer.initial. Either way the straight line and the other
+  // fixed curves are tried as further starts.
+  std::vector<Vec3> initial_control_points;
   std::string engine = kDefaultEngine;
   ObjectiveTerms terms;  // optional terms beyond G; none by default
 };
@@ -81,8 +87,9 @@ struct PlanCallbacks {
   const TaskRunner* runner = nullptr;  // threads for one plan; none = the calling thread only
 };
 
-// Throws std::invalid_argument for an unknown engine or method, or an engine
-// that does not support the probe shape (the api validates these first).
+// Throws std::invalid_argument for an unknown engine or method, an engine
+// that does not support the probe shape, or initial_control_points of the
+// wrong count or ends (the api validates these first).
 PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallbacks& callbacks = {});
 EvaluateResult evaluate(const Scene& scene, const EvaluateRequest& request);
 

@@ -747,6 +747,56 @@ class ServiceTest(ServerTestCase):
         resp, doc = self.call("POST", "/v1/plans", body=body, expect=422)
         self.assertEqual({"/degre", "/steps"}, {e["pointer"] for e in doc["errors"]} & {"/degre", "/steps"})
 
+    def test_plan_warm_replan_from_the_last_result(self):
+        request = small_request(steps=30, max_evaluations=300)
+        _, first = self.submit(self.abdomen_id, request, wait=60, expect=200)
+        self.assertEqual(first["status"], "succeeded")
+        # The goal moves 5 mm; the client re-plans from its last curve, ending at the new goal.
+        goal = [first["request"]["goal"][0] + 3.0, first["request"]["goal"][1] - 4.0, first["request"]["goal"][2]]
+        points = first["result"]["control_points"][:-1] + [goal]
+        warm = dict(request, goal=goal)
+        warm["optimizer"] = dict(request["optimizer"], initial={"control_points": points})
+        _, second = self.submit(self.abdomen_id, warm, wait=60, expect=200)
+        self.assertEqual(second["status"], "succeeded")
+        self.assertEqual(second["request"]["optimizer"]["initial"], {"control_points": points})
+        self.assert_result_document(second["result"], second["request"])
+        # It starts at the given curve: its initial cost is what evaluate says of it.
+        body = {"entry_point": request["entry_point"], "control_points": points, "steps": 30,
+                "probe": request["probe"]}
+        _, given = self.call("POST", "/v1/scenes/{id}/evaluate", id=self.abdomen_id, body=body, expect=200)
+        self.assertAlmostEqual(second["result"]["initial_cost"], given["cost"], delta=1e-9 * (1 + given["cost"]))
+        self.assertLessEqual(second["result"]["cost"], given["cost"])
+
+    def test_plan_warm_start_errors_are_422_with_pointers(self):
+        good = small_request()
+        points = [good["start"], [-40, 300, 120], [-50, 310, 110], [-60, 320, 100], [-70, 330, 90], good["goal"]]
+        pointer = "/optimizer/initial/control_points"
+
+        def warm(initial, **fields):
+            return dict(good, scene_id=self.abdomen_id, optimizer={"initial": initial}, **fields)
+
+        cases = [
+            (warm({"control_points": points[:5]}), pointer, False),
+            (warm({"control_points": points}, degree=4), pointer, False),
+            (warm({"control_points": [[0, 0, 0]] + points[1:]}), pointer + "/0", False),
+            (warm({"control_points": points[:5] + [[0, 0, 0]]}), pointer + "/5", False),
+            (warm({"control_points": points[:2] + [[1000, 300, 100]] + points[3:]}), pointer + "/2", False),
+            (warm({"control_points": points[:3] + [[1, 2]] + points[4:]}), pointer + "/3", True),
+            (warm({"control_points": "previous"}), pointer, True),
+            (warm({"points": points}), "/optimizer/initial/points", True),
+            (warm(7), "/optimizer/initial", True),
+        ]
+        # The good body is accepted by the contract, so each case differs only in its fault.
+        self.assertEqual(CONTRACT.schema_errors(CONTRACT.component_schema("PlanCreateRequest"),
+                                                warm({"control_points": points})), [])
+        for body, where, schema_rejects in cases:
+            with self.subTest(pointer=where, optimizer=body["optimizer"]):
+                if schema_rejects:
+                    self.assertNotEqual(CONTRACT.schema_errors(CONTRACT.component_schema("PlanCreateRequest"), body), [],
+                                        "openapi.yaml should reject this body too")
+                resp, doc = self.call("POST", "/v1/plans", body=body, expect=422)
+                self.assert_problem(resp, doc, 422, "validation", where)
+
     def test_plan_list_filters_and_pagination(self):
         sid = self.upload(tiny_scene("listed"))["id"]
         ids = [self.submit(sid, tiny_request(), wait=30, expect=200)[1]["id"] for _ in range(3)]
