@@ -38,6 +38,8 @@ int run_scene_gen(Arguments& args);
 int run_bench(Arguments& args);
 // mirsplan bench pd (cmd_bench_pd.cpp), dispatched by run_bench.
 int bench_pd(Arguments& args);
+// mirsplan bench evaluate (cmd_bench_evaluate.cpp): `mirsplan evaluate` end to end against bench pd's baseline.
+int bench_evaluate(Arguments& args);
 struct Workload;
 // mirsplan bench table1 --compare A,B (cmd_bench_compare.cpp): Table I for
 // two methods side by side, with the ratios B/A.

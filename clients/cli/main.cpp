@@ -17,6 +17,7 @@ void usage() {
       "  scene-gen  [--seed N] [--organs K] [--points P] [--scene-out S.json] [--request-out R.json]\n"
       "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--method M] [--json]\n"
       "  bench      pd [--scene S.json --request R.json] [--trajectories N] [--repeats K] [--json]\n"
+      "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"
       "\n"
       "Exit codes: 0 success, 1 failure, 2 invalid input or usage.\n",
       stderr);

@@ -225,6 +225,30 @@ TEST_F(Cli, BenchTable1ComparesTwoMethodsSideBySide) {
   EXPECT_EQ(run("bench table1 --compare nelder-mead,DEFAULT --method nelder-mead").exit_code, 2);
 }
 
+TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {
+  small_scene();
+  const CommandRun r = run("bench evaluate --scene s.json --request r.json --poses 40 --repeats 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;  // it fails when the answers disagree on G or on the text
+  const api::json rows = api::parse_json_text(r.out);
+  ASSERT_EQ(rows.size(), 2u);  // the synthetic abdomen, then s.json + r.json
+  EXPECT_EQ(rows[0]["objects"], 10);
+  EXPECT_EQ(rows[1]["objects"], 4);
+  for (const api::json& row : rows) {
+    EXPECT_EQ(row["poses"], 40);
+    EXPECT_EQ(row["repeats"], 1);
+    EXPECT_EQ(row["engine"], "exact");
+    for (const char* field : {"baseline_us_per_pose", "no_trace_us_per_pose", "trace_us_per_pose",
+                              "core_no_trace_us_per_pose", "core_trace_us_per_pose", "writing_us_per_pose"})
+      EXPECT_TRUE(row[field].is_number()) << field;
+    // 40 samples of at least {"pd", "pd_by_object", "tip"} against the totals alone.
+    EXPECT_GT(row["trace_answer_mb"].get<double>(), row["no_trace_answer_mb"].get<double>() + 40 * 50e-6);
+    EXPECT_GT(row["no_trace_answer_mb"].get<double>(), 0.0);
+    EXPECT_GE(row["cost"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(run("bench evaluate --poses 1").exit_code, 2);
+  EXPECT_EQ(run("bench evaluate --scene s.json").exit_code, 2);
+}
+
 TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
   small_scene();
   const CommandRun r = run("bench pd --scene s.json --request r.json --trajectories 2 --repeats 1 --json");
