@@ -94,7 +94,8 @@ Opt make_opt(NloptOptimizer::Algorithm algorithm, const OptimizationProblem& pro
   check(nlopt_set_lower_bounds(opt.get(), problem.lower.data()), "the box");
   check(nlopt_set_upper_bounds(opt.get(), problem.upper.data()), "the box");
   check(nlopt_set_min_objective(opt.get(), objective, &run), "the objective");
-  check(nlopt_set_xtol_abs1(opt.get(), options.tolerance), "the tolerance");
+  // No tolerance for the global search: CRS2-LM would stop at the first
+  // improvement of the best point by less than it, with most of the budget left.
   // The tracker keeps the budget and stops NLopt; NLopt's own count (which
   // also takes the calls answered from the known point) is only a backstop.
   check(nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<long>(2 * budget + 1, INT_MAX))), "the budget");
