@@ -1,9 +1,10 @@
 #include "core/multistart.h"
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
-#include <stdexcept>
 #include <numeric>
+#include <stdexcept>
 
 #include "core/projected_gradient.h"
 #include "core/random.h"
@@ -11,33 +12,43 @@
 namespace mirsplan {
 namespace {
 
-std::vector<std::vector<double>> candidate_starts(const OptimizationProblem& p, const OptimizerOptions& o) {
-  std::vector<std::vector<double>> starts{p.x0};
-  for (const auto& seed : p.seeds) starts.push_back(seed);
-  // Random points drawn from their own stream, so x0 (drawn by the planner
-  // from the same seed) is not repeated.
-  Random random(o.seed ^ 0x9E3779B97F4A7C15ull);
-  for (int r = 0; r < Multistart::kRandomStartsPerRestart * o.restarts; ++r) {
-    std::vector<double> x(p.dimension);
-    for (int j = 0; j < p.dimension; ++j) x[j] = random.uniform(p.lower[j], p.upper[j]);
-    starts.push_back(std::move(x));
+using Point = std::vector<double>;
+
+// Hop reach per coordinate, as a fraction of the box's side; round r uses
+// kHopScales[r % 3], so refinement alternates between nearby and far basins.
+constexpr double kHopScales[] = {0.1, 0.03, 0.3};
+
+void clamp_into(const OptimizationProblem& p, Point& x) {
+  for (int j = 0; j < p.dimension; ++j) x[j] = std::clamp(x[j], p.lower[j], p.upper[j]);
+}
+
+// A Latin hypercube over the box: along each coordinate the points fall in
+// distinct strata, so few points still cover every coordinate's range.
+std::vector<Point> latin_hypercube(const OptimizationProblem& p, int count, Random& random) {
+  std::vector<Point> points(count, Point(p.dimension));
+  std::vector<int> strata(count);
+  for (int j = 0; j < p.dimension; ++j) {
+    std::iota(strata.begin(), strata.end(), 0);
+    for (int i = count - 1; i > 0; --i) std::swap(strata[i], strata[random.next() % (i + 1)]);
+    const double width = (p.upper[j] - p.lower[j]) / count;
+    for (int i = 0; i < count; ++i) points[i][j] = p.lower[j] + width * (strata[i] + random.uniform());
   }
-  for (auto& x : starts)
-    for (int j = 0; j < p.dimension; ++j) x[j] = std::clamp(x[j], p.lower[j], p.upper[j]);
-  return starts;
+  return points;
 }
 
 // Serialises the progress of parallel descents into one stream of totals.
 class ProgressMerger {
  public:
-  ProgressMerger(const OptimizerControl& control, int descents, long offset, int restarts, double best)
-      : control_(control), evaluations_(descents, 0), offset_(offset), restarts_(restarts), best_(best) {}
+  // `costs`: whether the descents' costs are the objective's (not a stand-in's).
+  ProgressMerger(const OptimizerControl& control, int descents, long offset, int restarts, double best, bool costs)
+      : control_(control), evaluations_(descents, 0), offset_(offset), restarts_(restarts), best_(best),
+        costs_(costs) {}
   std::function<void(const Progress&)> for_descent(int i) {
     if (!control_.progress) return {};
     return [this, i](const Progress& p) {
       std::lock_guard<std::mutex> lock(mutex_);
       evaluations_[i] = p.evaluations;
-      best_ = std::min(best_, p.best_cost);
+      if (costs_) best_ = std::min(best_, p.best_cost);
       const long total = offset_ + std::accumulate(evaluations_.begin(), evaluations_.end(), 0L);
       control_.progress({total, best_, restarts_, p.elapsed_ms});
     };
@@ -50,6 +61,105 @@ class ProgressMerger {
   long offset_;
   int restarts_;
   double best_;
+  bool costs_;
+};
+
+struct Reached {
+  Point x;
+  double cost = INFINITY;
+};
+
+// One minimize() call: the merged result and the rounds that build it.
+class Search {
+ public:
+  Search(const OptimizationProblem& p, const OptimizerOptions& o, const OptimizerControl& c,
+         std::chrono::steady_clock::time_point started, OptimizerResult ranked)
+      : p_(p), coarse_(p), o_(o), c_(c), started_(started), result_(std::move(ranked)) {
+    if (p.coarse_objective_with_gradient) {
+      coarse_.objective_with_gradient = p.coarse_objective_with_gradient;
+      coarse_.objective = [f = p.coarse_objective_with_gradient](const double* x) { return f(x, nullptr); };
+    }
+  }
+
+  bool over() const {
+    return result_.cancelled || result_.timed_out || result_.evaluations >= o_.max_evaluations;
+  }
+
+  // A descent from each point with at most `cap` evaluations each (an even
+  // share of what is left when that is less), in parallel, merged in order.
+  // `coarse` descends on the problem's cheaper stand-in: the points reached
+  // and their costs come back, but only the evaluations count towards the result.
+  std::vector<Reached> descend(const std::vector<Point>& from, long cap, bool coarse = false) {
+    coarse = coarse && static_cast<bool>(p_.coarse_objective_with_gradient);
+    const long left = o_.max_evaluations - result_.evaluations;
+    if (from.empty() || left <= 0 || result_.cancelled || result_.timed_out) return {};
+    // Fewer descents than points when the budget cannot give each one evaluation.
+    const int n = static_cast<int>(std::min<long>(static_cast<long>(from.size()), left));
+    OptimizerOptions share = o_;
+    share.max_evaluations = std::min(cap, left / n);
+    ProgressMerger merger(c_, n, result_.evaluations, result_.restarts, result_.cost, !coarse);
+    std::vector<OptimizerResult> found(n);
+    const SerialRunner serial;
+    (c_.runner ? *c_.runner : serial).run(n, [&](int i) {
+      // A cancel or the time limit may have come while earlier descents ran.
+      if (c_.cancel && c_.cancel->cancelled()) return void(found[i].cancelled = true);
+      if (o_.time_limit_ms && elapsed_ms_since(started_) >= *o_.time_limit_ms)
+        return void(found[i].timed_out = true);
+      OptimizerControl own{merger.for_descent(i), c_.cancel, nullptr};
+      const OptimizationProblem& problem = coarse ? coarse_ : p_;
+      EvaluationTracker tracker(problem, share, own, started_);
+      projected_gradient_descent(problem, tracker, from[i], o_.tolerance);
+      found[i] = tracker.result();
+    });
+    std::vector<Reached> reached;
+    double history_best = result_.cost;
+    for (const OptimizerResult& r : found) {
+      for (const ConvergencePoint& point : coarse ? std::vector<ConvergencePoint>{} : r.convergence)
+        if (point.cost < history_best) {
+          history_best = point.cost;
+          result_.convergence.push_back({result_.evaluations + point.evaluation, point.cost});
+        }
+      if (!coarse && r.evaluations > 0 && r.cost < result_.cost) {
+        result_.cost = r.cost;
+        result_.x = r.x;
+      }
+      if (r.evaluations > 0) reached.push_back({r.x, r.cost});
+      result_.evaluations += r.evaluations;
+      result_.cancelled = result_.cancelled || r.cancelled;
+      result_.timed_out = result_.timed_out || r.timed_out;
+    }
+    return reached;
+  }
+
+  // The best `count` of `reached` that lie apart from each other (and from
+  // `taken`); the rest, best first, into `rest`.
+  std::vector<Point> distinct_best(std::vector<Reached> reached, int count, std::vector<Point>& rest) const {
+    std::stable_sort(reached.begin(), reached.end(),
+                     [](const Reached& a, const Reached& b) { return a.cost < b.cost; });
+    std::vector<Point> chosen;
+    for (Reached& r : reached) {
+      const bool near = std::any_of(chosen.begin(), chosen.end(), [&](const Point& c) { return same(c, r.x); });
+      if (!near && static_cast<int>(chosen.size()) < count) chosen.push_back(std::move(r.x));
+      else if (!near) rest.push_back(std::move(r.x));
+    }
+    return chosen;
+  }
+
+  OptimizerResult& result() { return result_; }
+
+ private:
+  bool same(const Point& a, const Point& b) const {
+    for (int j = 0; j < p_.dimension; ++j)
+      if (std::abs(a[j] - b[j]) > Multistart::kDistinct * (p_.upper[j] - p_.lower[j])) return false;
+    return true;
+  }
+
+  const OptimizationProblem& p_;
+  OptimizationProblem coarse_;  // p_ with the coarse objective, when it has one
+  const OptimizerOptions& o_;
+  const OptimizerControl& c_;
+  std::chrono::steady_clock::time_point started_;
+  OptimizerResult result_;
 };
 
 }  // namespace
@@ -59,82 +169,47 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
   if (!problem.objective_with_gradient)
     throw std::invalid_argument("multistart needs the objective's gradient (objective_with_gradient)");
   const auto started = std::chrono::steady_clock::now();
-  // Ranking: one evaluation per start, x0 first (so its cost is the initial one).
-  EvaluationTracker ranking(problem, options, control, started);
-  if (problem.dimension == 0) {  // nothing to optimise: x0 is the answer
-    ranking(problem.x0.data());
-    return ranking.result();
+  // x0 first, so its cost is the initial one.
+  EvaluationTracker first(problem, options, control, started);
+  first(problem.x0.data());
+  if (problem.dimension == 0 || first.should_stop()) return first.result();
+  Search search(problem, options, control, started, first.result());
+
+  std::vector<Point> starts{problem.x0}, rest;
+  if (!options.warm_start) {
+    for (const Point& seed : problem.seeds) starts.push_back(seed);
+    // Drawn from their own stream: x0 came from the planner's, with the same seed.
+    Random random(options.seed ^ 0x9E3779B97F4A7C15ull);
+    for (Point& x : latin_hypercube(problem, kRandomStarts + kRandomStartsPerDimension * problem.dimension, random))
+      starts.push_back(std::move(x));
   }
-  const auto starts = candidate_starts(problem, options);
-  std::vector<double> costs;
-  for (const auto& x : starts) costs.push_back(ranking(x.data()));
-  OptimizerResult result = ranking.result();
-  if (ranking.should_stop()) return result;
+  for (Point& x : starts) clamp_into(problem, x);
+  // 1-2: explore with short descents, settle the best distinct ends.
+  const int settled = std::max(kSettled, problem.dimension / kDimensionsPerSettled);
+  std::vector<Point> best = options.warm_start
+                                ? starts
+                                : search.distinct_best(search.descend(starts, kExploreEvaluations, true), settled, rest);
+  search.descend(best, kSettleEvaluations);
 
-  // x0 is the caller's own start and always descended from; the other
-  // descents start from the best-ranked of the rest.
-  std::vector<int> order(starts.size() - 1);
-  std::iota(order.begin(), order.end(), 1);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs[a] < costs[b]; });
-  std::vector<std::vector<double>> best_starts{starts[0]};
-  const int descents = std::max(kDescents, problem.dimension / kDimensionsPerDescent);
-  for (int i = 0; i + 1 < std::min<int>(descents, static_cast<int>(starts.size())); ++i)
-    best_starts.push_back(starts[order[i]]);
-
-  const SerialRunner serial;
-  const TaskRunner& runner = control.runner ? *control.runner : serial;
-  // One round: a descent from each point, in parallel; merged in order, so
-  // the outcome is the same for any thread count. True when the best improved.
-  auto round = [&](const std::vector<std::vector<double>>& from) {
-    const long left = options.max_evaluations - result.evaluations;
-    if (left <= 0 || result.cancelled || result.timed_out) return false;
-    // Fewer descents than points when the budget cannot give each one evaluation.
-    const int n = static_cast<int>(std::min<long>(static_cast<long>(from.size()), left));
-    OptimizerOptions share = options;
-    share.max_evaluations = left / n;
-    ProgressMerger merger(control, n, result.evaluations, result.restarts, result.cost);
-    std::vector<OptimizerResult> found(n);
-    runner.run(n, [&](int i) {
-      // A cancel or the time limit may have come while earlier descents ran.
-      if (control.cancel && control.cancel->cancelled()) return void(found[i].cancelled = true);
-      if (options.time_limit_ms && elapsed_ms_since(started) >= *options.time_limit_ms)
-        return void(found[i].timed_out = true);
-      OptimizerControl own{merger.for_descent(i), control.cancel, nullptr};
-      EvaluationTracker tracker(problem, share, own, started);
-      projected_gradient_descent(problem, tracker, from[i], options.tolerance);
-      found[i] = tracker.result();
-    });
-    const double before = result.cost;
-    double history_best = result.cost;
-    for (const OptimizerResult& r : found) {
-      for (const ConvergencePoint& c : r.convergence)
-        if (c.cost < history_best) {
-          history_best = c.cost;
-          result.convergence.push_back({result.evaluations + c.evaluation, c.cost});
-        }
-      if (r.evaluations > 0 && r.cost < result.cost) {
-        result.cost = r.cost;
-        result.x = r.x;
-      }
-      result.evaluations += r.evaluations;
-      result.cancelled = result.cancelled || r.cancelled;
-      result.timed_out = result.timed_out || r.timed_out;
-    }
-    return result.cost < before - kProgress * std::abs(before);
-  };
-  round(best_starts);
-  // Basin hopping: descend again from random moves around the best point
-  // while that still pays off.
+  // 3: refine until `restarts` rounds in a row bring no progress.
   Random hop(options.seed ^ 0xD1B54A32D192ED03ull);
-  for (int r = 0; r < options.restarts; ++r) {
-    std::vector<std::vector<double>> moved(kHops, result.x);
-    for (auto& x : moved)
+  OptimizerResult& result = search.result();
+  std::size_t next = 0;  // the next-best explored point not settled yet
+  for (int round = 0, idle = 0; idle < options.restarts && !search.over(); ++round) {
+    const double scale = kHopScales[round % 3];
+    std::vector<Point> from(kHops, result.x);
+    for (Point& x : from) {
       for (int j = 0; j < problem.dimension; ++j) {
-        const double reach = kHopFraction * (problem.upper[j] - problem.lower[j]);
-        x[j] = std::clamp(x[j] + hop.uniform(-reach, reach), problem.lower[j], problem.upper[j]);
+        const double reach = scale * (problem.upper[j] - problem.lower[j]);
+        x[j] += hop.uniform(-reach, reach);
       }
+      clamp_into(problem, x);
+    }
+    if (next < rest.size()) from.push_back(rest[next++]);
     ++result.restarts;
-    if (!round(moved)) break;
+    const double before = result.cost;
+    search.descend(from, kSettleEvaluations);
+    idle = result.cost < before - kProgress * std::abs(before) ? 0 : idle + 1;
   }
   return result;
 }

@@ -1,13 +1,20 @@
-// The default optimiser: the cost is flat outside the organs and has many
+// The default optimiser. The cost is flat outside the organs and has many
 // basins inside them, so one local search from one start is at the mercy of
-// that start. This ranks several starts (x0, the planner's seeds such as the
-// straight line, and random points in the box) by their cost, then runs the
-// projected-gradient descent from the best few, in parallel when the caller
-// hands in a runner; then hops: descents from random moves around the best
-// point, for up to `restarts` rounds while they improve it. Each descent has
-// a fixed share of the evaluation budget, the random points come from the
-// seed in a fixed order and the descents merge in order, so the result does
-// not depend on the number of threads (a time limit aside).
+// that start. This one searches in rounds of projected-gradient descents
+// (projected_gradient.h), in parallel when the caller hands in a runner:
+//  1. explore: short descents from x0, the planner's seeds (the straight
+//     line, ...) and a Latin hypercube of random points over the box;
+//  2. settle: full descents from the best few distinct points reached;
+//  3. refine: rounds of hops (descents from random moves around the best
+//     point, at scales that cycle) plus the next-best explored point, until
+//     `restarts` rounds in a row improve the best by less than 0.1 %, or the
+//     evaluation budget or the time limit ends.
+// Every descent has a fixed cap of evaluations, the random points come from
+// the seed in a fixed order and the descents merge in order, so the result
+// does not depend on the number of threads, and a larger budget or more
+// restarts only continue the same search: the result is never worse (a
+// time limit aside, which stops by the clock). With options.warm_start (x0
+// is a previous plan) the search settles x0 and refines, without exploring.
 #pragma once
 
 #include "core/optimizer.h"
@@ -20,12 +27,16 @@ class Multistart final : public Optimizer {
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
                            const OptimizerControl& control) const override;
 
-  static constexpr int kDescents = 4;  // first round, at least: x0 and the best-ranked starts
-  static constexpr int kDimensionsPerDescent = 2;  // more in higher dimensions: one per two
-  static constexpr int kRandomStartsPerRestart = 2;  // random starts ranked: 2 x options.restarts
-  static constexpr int kHops = 2;              // later rounds: moves around the best point
-  static constexpr double kHopFraction = 0.1;  // of the box's side, at most, per coordinate
-  static constexpr double kProgress = 1e-3;    // a round must lower the best by this fraction
+  // Explore: this many random starts, plus per dimension.
+  static constexpr int kRandomStarts = 8;
+  static constexpr int kRandomStartsPerDimension = 2;
+  static constexpr long kExploreEvaluations = 24;   // per short descent
+  static constexpr long kSettleEvaluations = 400;   // per full descent
+  static constexpr int kSettled = 4;                // at least; more in higher dimensions
+  static constexpr int kDimensionsPerSettled = 3;
+  static constexpr double kDistinct = 0.01;         // of the box's side: closer points are one
+  static constexpr int kHops = 2;                   // per refine round, besides the next-best point
+  static constexpr double kProgress = 1e-3;         // a round must lower the best by this fraction
 };
 
 }  // namespace mirsplan

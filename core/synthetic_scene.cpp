@@ -391,6 +391,70 @@ Approach choose_approach(const std::vector<Organ>& organs, int target, double wa
   return {Vec3(goal.x(), goal.y(), wall_z), goal, 0, 1.0};
 }
 
+// ---------------------------------------------------------------------------
+// Clutter: small soft bowel loops (one or two bent lobes each) packed around
+// the straight way from the start to the goal, so that every way to the
+// target crosses or skirts many of them. They keep clear of the start, the
+// goal and the vessel, and their centres lie outside every lobe so far.
+
+constexpr double kClutterReach = 45;   // mm from the straight line, at most
+constexpr double kClutterClear = 6;    // mm around the start, the goal and the vessel
+constexpr int kClutterTries = 400;     // placements tried per loop
+
+Organ make_bowel_loop(int index, const Vec3& start, const Vec3& goal, Rng& rng) {
+  Organ loop;
+  loop.name = "bowel_loop_" + std::to_string(index + 1);
+  loop.stiffness = std::round(uniform(rng, 0.3, 0.8) * 10.0) / 10.0;
+  const Vec3 axis = (goal - start).normalized();
+  const Vec3 side = axis.unitOrthogonal(), up = axis.cross(side);
+  const double t = uniform(rng, 0.1, 0.9), angle = uniform(rng, 0.0, 2.0 * kPi);
+  const double reach = kClutterReach * std::sqrt(uniform01(rng));  // even over the disc
+  Lobe lobe;
+  lobe.centre = start + t * (goal - start) + reach * (std::cos(angle) * side + std::sin(angle) * up);
+  lobe.rotation = random_rotation(rng);
+  lobe.semi_axes = Vec3(uniform(rng, 12, 20), uniform(rng, 6, 9), uniform(rng, 6, 9));
+  loop.lobes.push_back(lobe);
+  if (index % 2 == 1) {  // a bend: a second lobe off the first one's end
+    Lobe bend = lobe;
+    bend.rotation = small_rotation(rng, 60.0) * lobe.rotation;
+    bend.centre = lobe.centre + 0.8 * lobe.semi_axes.x() * (lobe.rotation.col(0) + bend.rotation.col(0));
+    loop.lobes.push_back(bend);
+  }
+  return loop;
+}
+
+bool loop_fits(const Organ& loop, const std::vector<Organ>& organs, const Vec3& start, const Vec3& goal,
+               double wall_z, double probe_radius) {
+  for (const Lobe& lobe : loop.lobes) {
+    if (lobe.centre.z() + half_extent(lobe).z() > wall_z - kClutterClear) return false;
+    const double clear = probe_radius + kClutterClear;
+    if (ellipsoid_level(lobe, start, clear) <= 1.0 || ellipsoid_level(lobe, goal, clear) <= 1.0) return false;
+    for (const Organ& organ : organs)
+      for (const Lobe& other : organ.lobes) {
+        const bool vessel = organ.max_penetration && *organ.max_penetration == 0.0;
+        if (vessel && (lobe.centre - other.centre).norm() < bounding_radius(lobe) + bounding_radius(other) + clear)
+          return false;
+        if (ellipsoid_level(other, lobe.centre) <= 1.0) return false;
+      }
+  }
+  return true;
+}
+
+std::vector<Organ> pack_clutter(int count, const std::vector<Organ>& organs, const Vec3& start,
+                                const Vec3& goal, double wall_z, double probe_radius, Rng& rng) {
+  std::vector<Organ> all = organs, loops;
+  for (int i = 0; i < count; ++i) {
+    for (int attempt = 0; attempt < kClutterTries; ++attempt) {
+      Organ loop = make_bowel_loop(i, start, goal, rng);
+      if (!loop_fits(loop, all, start, goal, wall_z, probe_radius)) continue;
+      all.push_back(loop);
+      loops.push_back(std::move(loop));
+      break;
+    }
+  }
+  return loops;
+}
+
 double top_of(const std::vector<Organ>& organs) {
   double top = -1e300;
   for (const Organ& organ : organs)
@@ -405,6 +469,8 @@ SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) 
     throw std::invalid_argument("organs must be in [2, 1000]");
   if (options.points < kMinOrganPoints || options.points > kMaxOrganPoints)
     throw std::invalid_argument("points must be in [50, 1000000]");
+  if (options.clutter < 0 || options.clutter > kMaxClutter)
+    throw std::invalid_argument("clutter must be in [0, 200]");
 
   // One stream per organ slot: organ i is the same whatever K is.
   const int named = static_cast<int>(anatomy().size());
@@ -432,12 +498,7 @@ SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) 
   SyntheticAbdomen result;
   result.scene.name = "synthetic-abdomen-s" + std::to_string(options.seed) + "-k" +
                       std::to_string(options.organs) + "-p" + std::to_string(options.points);
-  Box bounds = Box::empty();
-  for (std::size_t o = 0; o < organs.size(); ++o) {
-    result.scene.objects.push_back(to_object(organs[o], options.points, streams[o]));
-    for (const PartSpec& part : result.scene.objects.back().parts)
-      for (const Vec3& p : part.points) bounds.extend(p);
-  }
+  if (options.clutter > 0) result.scene.name += "-c" + std::to_string(options.clutter);
 
   PlanRequest& request = result.request;
   // The wall stays put for every K (generic organs stay below z_top), and a
@@ -447,6 +508,24 @@ SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) 
   request.entry_point = approach.entry;
   request.goal = approach.goal;
   request.start = round_cents(approach.entry + kTrocarDepth * (approach.goal - approach.entry).normalized());
+
+  // The loops come from a stream of their own, after the approach is chosen,
+  // so the scene without clutter is unchanged and the port stays where it was.
+  Rng clutter_rng(options.seed ^ 0x6A09E667F3BCC908ull);
+  const int organs_without_clutter = static_cast<int>(organs.size());
+  for (Organ& loop : pack_clutter(options.clutter, organs, request.start, request.goal, wall_z,
+                                  request.probe.radius, clutter_rng)) {
+    organs.push_back(std::move(loop));
+    streams.emplace_back(clutter_rng());
+  }
+  Box bounds = Box::empty();
+  for (std::size_t o = 0; o < organs.size(); ++o) {
+    const bool loop = static_cast<int>(o) >= organs_without_clutter;
+    const int points = loop ? std::max(kMinOrganPoints, options.points / 4) : options.points;
+    result.scene.objects.push_back(to_object(organs[o], points, streams[o]));
+    for (const PartSpec& part : result.scene.objects.back().parts)
+      for (const Vec3& p : part.points) bounds.extend(p);
+  }
   request.bounding_box = bounds.grown(kDefaultBoxMargin);
   request.bounding_box.extend(request.start);
   request.bounding_box.extend(request.goal);

@@ -18,7 +18,12 @@ struct SyntheticAbdomenOptions {
   std::uint64_t seed = 1;
   int organs = 10;     // >= 2
   int points = 3000;   // surface points per organ, kMinOrganPoints..kMaxOrganPoints
+  // Small soft bowel loops packed around the straight way from the port to
+  // the target (0..kMaxClutter): a cluttered abdomen with many basins.
+  int clutter = 0;
 };
+
+constexpr int kMaxClutter = 200;
 
 struct SyntheticAbdomen {
   SceneSpec scene;

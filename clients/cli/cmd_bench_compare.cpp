@@ -1,13 +1,17 @@
-// mirsplan bench table1 --compare A,B: both methods on every Table I cell,
-// the same scene, start, goal, entry point and seeds, run alternately in one
-// process so that both see the same machine; medians over seeds and the
-// ratios B/A of final G and wall time.
+// mirsplan bench table1 --compare A,B,...: several methods on every Table I
+// cell, the same scene, start, goal, entry point, box and seeds, run in one
+// process in an order that rotates with the seed, so that all see the same
+// machine. Per method and cell: the spread of the final G over the seeds
+// (lowest, median, 90th percentile, worst), its gap to the cell's best-known
+// G (tests/bench/optima/), and the median wall time.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
+#include "clients/cli/method_spec.h"
+#include "clients/cli/optima.h"
 #include "clients/cli/statistics.h"
 #include "core/planner.h"
 #include "server/task_pool.h"
@@ -15,11 +19,17 @@
 namespace mirsplan::cli {
 namespace {
 
-// The goals of the performance work, per cell: B's G and time against A's.
-constexpr double kCostGoal = 0.7, kTimeGoal = 0.1;
+// What a reliable search must reach in every cell, over the seeds: the 90th
+// percentile within 2 % of the best-known G and the worst within 5 %; and,
+// against nelder-mead, at most half its median time.
+constexpr double kP90Gap = 0.02, kWorstGap = 0.05, kTimeGoal = 0.5;
+constexpr const char* kTimeReference = "nelder-mead";
 
-struct Side {
+struct Runs {
   std::vector<double> cost, time, evaluations;
+  double best = INFINITY;
+  std::vector<Vec3> best_control_points;
+  int best_seed = 0;
 };
 
 // A lower bound on G for any method: the first and last samples are pinned
@@ -34,96 +44,111 @@ double cost_floor(const Workload& workload) {
   return evaluate(workload.scene, e).cost;
 }
 
-std::vector<std::string> method_pair(const std::string& list) {
-  const auto comma = list.find(',');
-  if (comma == std::string::npos) throw UsageError("--compare takes two methods: A,B");
-  std::vector<std::string> names{list.substr(0, comma), list.substr(comma + 1)};
-  for (std::string& name : names) {
-    if (name == "DEFAULT") name = kDefaultMethod;
-    if (!make_optimizer(name)) throw UsageError("unknown method '" + name + "'");
-  }
-  return names;
-}
+struct Tally {
+  int reliable = 0, faster = 0, timed = 0, not_above_first = 0;
+  double worst_p90_gap = 0.0, worst_gap = 0.0, worst_time_ratio = 0.0;
+};
 
 }  // namespace
 
-int compare_methods(const Workload& workload, const std::string& list, int seeds, bool as_json) {
-  std::vector<std::string> methods;
-  try {
-    methods = method_pair(list);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
-    return 2;
-  }
+int compare_methods(const Workload& workload, const std::vector<MethodSpec>& methods,
+                    const std::vector<Cell>& cells, int seeds, bool as_json, Optima& optima) {
   const server::TaskPool pool(server::hardware_threads());
   PlanCallbacks callbacks;
   callbacks.runner = &pool;
-  std::fprintf(stderr, "Table I on %s: A = %s, B = %s, %d seed(s), engine %s, %d thread(s)\n",
-               workload.label.c_str(), methods[0].c_str(), methods[1].c_str(), seeds,
-               workload.request.engine.c_str(), pool.concurrency());
-  const double floor = cost_floor(workload);
-  std::fprintf(stderr, "G >= PD(start) + PD(goal) = %.3f for any method (the ends are pinned)\n", floor);
+  const int n = static_cast<int>(methods.size());
+  std::fprintf(stderr, "Table I on %s: %d method(s), seeds 1..%d, engine %s, %d thread(s)\n",
+               workload.label.c_str(), n, seeds, workload.request.engine.c_str(), pool.concurrency());
+  std::fprintf(stderr, "G >= PD(start) + PD(goal) = %.3f for any method (the ends are pinned)\n",
+               cost_floor(workload));
+  std::fprintf(stderr, "best-known G: %s (%zu cell(s) on record)\n", optima.path.c_str(), optima.cells.size());
+  int reference = -1;
+  for (int m = 0; m < n; ++m)
+    if (methods[m].label == kTimeReference) reference = m;
   if (!as_json)
-    std::printf("%4s %6s %6s %12s %12s %7s %9s %9s %7s %7s %7s %s\n", "num", "degree", "steps",
-                "G_A", "G_B", "G_B/A", "ms_A", "ms_B", "ms_B/A", "evals_A", "evals_B", "G_goal ms_goal");
-  int unreachable = 0;
+    std::printf("%6s %5s %-34s %10s %10s %10s %10s %10s %7s %7s %8s %7s %s\n", "degree", "steps", "method",
+                "lowest", "median", "p90", "worst", "best_known", "gap_p90", "gap_max", "ms", "evals",
+                reference >= 0 ? "ms/ms_nm" : "");
+  std::vector<Tally> tally(n);
   api::json rows = api::json::array();
-  int num = 0, met = 0, cost_met = 0, time_met = 0;
-  double worst_cost = 0.0, worst_time = 0.0;
-  for (int steps : {50, 100, 150}) {
-    for (int degree = 3; degree <= 7; ++degree) {
-      PlanRequest request = workload.request;
-      request.degree = degree;
-      request.steps = steps;
-      Side side[2];
-      for (int seed = 1; seed <= seeds; ++seed)
-        for (int k = 0; k < 2; ++k) {
-          const int m = (seed + k) % 2 == 1 ? 0 : 1;  // A first on odd seeds, B first on even ones
-          request.optimizer.method = methods[m];
-          request.optimizer.seed = static_cast<std::uint64_t>(seed);
-          const PlanResult r = plan(workload.scene, request, callbacks);
-          side[m].cost.push_back(r.cost);
-          side[m].time.push_back(r.elapsed_ms);
-          side[m].evaluations.push_back(static_cast<double>(r.evaluations));
+  for (const auto& [degree, steps] : cells) {
+    PlanRequest request = workload.request;
+    request.degree = degree;
+    request.steps = steps;
+    std::vector<Runs> runs(n);
+    for (int seed = 1; seed <= seeds; ++seed)
+      for (int k = 0; k < n; ++k) {
+        const int m = (seed - 1 + k) % n;  // the order rotates, so no method always runs first
+        request.optimizer = methods[m].apply(workload.request.optimizer);
+        request.optimizer.seed = static_cast<std::uint64_t>(seed);
+        const PlanResult r = plan(workload.scene, request, callbacks);
+        Runs& run = runs[m];
+        run.cost.push_back(r.cost);
+        run.time.push_back(r.elapsed_ms);
+        run.evaluations.push_back(static_cast<double>(r.evaluations));
+        if (r.cost < run.best) {
+          run.best = r.cost;
+          run.best_control_points = r.control_points;
+          run.best_seed = seed;
         }
-      const double cost[2] = {median(side[0].cost), median(side[1].cost)};
-      const double time[2] = {median(side[0].time), median(side[1].time)};
-      // Both at zero (a free path) is a tie, not a NaN.
-      const double cost_ratio = cost[0] > 0.0 ? cost[1] / cost[0] : (cost[1] > 0.0 ? INFINITY : 1.0);
-      const double time_ratio = time[1] / time[0];
-      const bool cost_ok = cost_ratio <= kCostGoal, time_ok = time_ratio <= kTimeGoal;
-      const bool ok = cost_ok && time_ok;
-      cost_met += cost_ok;
-      time_met += time_ok;
-      // No method can go below the floor: then the G goal is out of reach.
-      const bool reachable = kCostGoal * cost[0] >= floor;
-      unreachable += !reachable;
-      met += ok;
-      worst_cost = std::max(worst_cost, cost_ratio);
-      worst_time = std::max(worst_time, time_ratio);
-      ++num;
+      }
+    bool improved = false;
+    for (int m = 0; m < n; ++m)
+      improved |= offer_optimum(optima, degree, steps, runs[m].best, runs[m].best_control_points,
+                                methods[m].label + " seed " + std::to_string(runs[m].best_seed));
+    if (improved) save_optima(optima);
+    const double best = optima.find(degree, steps)->cost;
+    const double first_median = median(runs[0].cost);
+    const double reference_time = reference >= 0 ? median(runs[reference].time) : NAN;
+    for (int m = 0; m < n; ++m) {
+      const Runs& run = runs[m];
+      const double lowest = quantile(run.cost, 0.0), mid = median(run.cost), p90 = quantile(run.cost, 0.9),
+                   worst = quantile(run.cost, 1.0), time = median(run.time);
+      const double p90_gap = gap(p90, best), worst_gap = gap(worst, best);
+      const double time_ratio = time / reference_time;
+      Tally& t = tally[m];
+      t.reliable += p90_gap <= kP90Gap && worst_gap <= kWorstGap;
+      t.worst_p90_gap = std::max(t.worst_p90_gap, p90_gap);
+      t.worst_gap = std::max(t.worst_gap, worst_gap);
+      t.not_above_first += mid <= first_median;
+      if (reference >= 0) {
+        ++t.timed;
+        t.faster += time_ratio <= kTimeGoal;
+        t.worst_time_ratio = std::max(t.worst_time_ratio, time_ratio);
+      }
       if (as_json) {
-        rows.push_back({{"degree", degree}, {"steps", steps}, {"methods", methods},
-                        {"cost", {cost[0], cost[1]}}, {"time_ms", {time[0], time[1]}},
-                        {"evaluations", {median(side[0].evaluations), median(side[1].evaluations)}},
-                        {"cost_ratio", cost_ratio}, {"time_ratio", time_ratio}, {"goals_met", ok},
-                        {"cost_goal_reachable", reachable}, {"cost_floor", floor}});
+        rows.push_back({{"degree", degree}, {"steps", steps}, {"method", methods[m].label},
+                        {"seeds", seeds}, {"lowest", lowest}, {"median", mid}, {"p90", p90},
+                        {"worst", worst}, {"best_known", best}, {"p90_gap", p90_gap},
+                        {"worst_gap", worst_gap}, {"time_ms", time},
+                        {"evaluations", median(run.evaluations)}});
+        if (reference >= 0) rows.back()["time_ratio_to_nelder_mead"] = time_ratio;
       } else {
-        std::printf("%4d %6d %6d %12.3f %12.3f %7.3f %9.0f %9.0f %7.3f %7.0f %7.0f %s %s\n", num, degree,
-                    steps, cost[0], cost[1], cost_ratio, time[0], time[1], time_ratio,
-                    median(side[0].evaluations), median(side[1].evaluations),
-                    cost_ok ? "met   " : reachable ? "missed" : "floor ", time_ok ? "met" : "missed");
-        std::fflush(stdout);
+        std::printf("%6d %5d %-34s %10.3f %10.3f %10.3f %10.3f %10.3f %6.1f%% %6.1f%% %8.1f %7.0f", degree,
+                    steps, methods[m].label.c_str(), lowest, mid, p90, worst, best, 100 * p90_gap,
+                    100 * worst_gap, time, median(run.evaluations));
+        if (reference >= 0) std::printf(" %8.3f", time_ratio);
+        std::printf("\n");
       }
     }
+    std::fflush(stdout);
   }
   if (as_json) {
     std::cout << rows.dump(1) << "\n";
-  } else {
-    std::printf("G goal (G_B/A <= %.1f) met in %d of %d cells, out of reach (%.1f x G_A below the floor) "
-                "in %d; worst G_B/A %.3f\n", kCostGoal, cost_met, num, kCostGoal, unreachable, worst_cost);
-    std::printf("time goal (ms_B/A <= %.1f) met in %d of %d cells; worst ms_B/A %.3f; both in %d\n",
-                kTimeGoal, time_met, num, worst_time, met);
+    return 0;
+  }
+  const int count = static_cast<int>(cells.size());
+  std::printf("\nper method over %d cell(s), %d seed(s): reliable = p90 within %.0f%% and worst within %.0f%% "
+              "of the best-known G\n", count, seeds, 100 * kP90Gap, 100 * kWorstGap);
+  for (int m = 0; m < n; ++m) {
+    const Tally& t = tally[m];
+    std::printf("  %-34s reliable in %2d of %d; worst p90 gap %6.2f%%, worst gap %6.2f%%", methods[m].label.c_str(),
+                t.reliable, count, 100 * t.worst_p90_gap, 100 * t.worst_gap);
+    if (m > 0) std::printf("; median G not above %s's in %d of %d", methods[0].label.c_str(), t.not_above_first, count);
+    if (t.timed && m != reference)
+      std::printf("; time <= %.1f x nelder-mead's in %d of %d (worst %.3f x)", kTimeGoal, t.faster, count,
+                  t.worst_time_ratio);
+    std::printf("\n");
   }
   return 0;
 }

@@ -40,9 +40,18 @@ int run_bench(Arguments& args);
 int bench_pd(Arguments& args);
 // mirsplan bench evaluate (cmd_bench_evaluate.cpp): `mirsplan evaluate` end to end against bench pd's baseline.
 int bench_evaluate(Arguments& args);
+// mirsplan bench replan (cmd_bench_replan.cpp): warm re-planning after a 5 mm goal move.
+int bench_replan(Arguments& args);
 struct Workload;
-// mirsplan bench table1 --compare A,B (cmd_bench_compare.cpp): Table I for
-// two methods side by side, with the ratios B/A.
-int compare_methods(const Workload& workload, const std::string& methods, int seeds, bool as_json);
+struct MethodSpec;
+struct Optima;
+// mirsplan bench table1 --compare A,B,... (cmd_bench_compare.cpp): Table I for
+// several methods side by side, with the spread over the seeds and the gap
+// to the best-known G, which it updates when a run beats it.
+int compare_methods(const Workload& workload, const std::vector<MethodSpec>& methods,
+                    const std::vector<std::pair<int, int>>& cells, int seeds, bool as_json, Optima& optima);
+// mirsplan bench optimum (cmd_bench_optimum.cpp): the exhaustive search that
+// records the best-known G of each cell.
+int bench_optimum(Arguments& args);
 
 }  // namespace mirsplan::cli

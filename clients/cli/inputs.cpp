@@ -1,5 +1,7 @@
 #include "clients/cli/inputs.h"
 
+#include <cctype>
+
 #include "clients/cli/files.h"
 #include "core/synthetic_scene.h"
 
@@ -21,7 +23,8 @@ Scene load_scene(const std::string& path) {
 Workload example_workload() {
   SyntheticAbdomen abdomen = make_synthetic_abdomen({});
   Scene scene = Scene::build(abdomen.scene);
-  return {"synthetic abdomen (scene-gen --seed 1)", std::move(abdomen.scene), std::move(scene), abdomen.request};
+  return {"synthetic abdomen (scene-gen --seed 1)", "example", std::move(abdomen.scene), std::move(scene),
+          abdomen.request};
 }
 
 Workload load_workload(const std::string& scene_path, const std::string& request_path) {
@@ -32,7 +35,12 @@ Workload load_workload(const std::string& scene_path, const std::string& request
   const api::json doc = load_document(request_path, "plan request");
   PlanRequest request =
       validated("plan request '" + request_path + "'", [&] { return api::parse_plan_request(doc, scene); });
-  return {scene_path + " + " + request_path, std::move(spec), std::move(scene), std::move(request)};
+  std::string stem = request_path.substr(request_path.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.rfind(".json"));
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  std::string key = spec.name + "--" + stem;
+  return {scene_path + " + " + request_path, std::move(key), std::move(spec), std::move(scene), std::move(request)};
 }
 
 }  // namespace mirsplan::cli

@@ -27,6 +27,7 @@ void report(const std::string& what, const api::ValidationError& e);
 // A scene with a plan request, as the bench commands run them.
 struct Workload {
   std::string label;
+  std::string key;  // names its files: "example", or "<scene name>--<request file stem>"
   SceneSpec spec;  // the points as given (the plain-libccd baseline needs them raw)
   Scene scene;
   PlanRequest request;

@@ -14,7 +14,7 @@ void usage() {
       "commands:\n"
       "  plan       --scene S.json --request R.json [--out result.json] [--quiet]\n"
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
-      "  scene-gen  [--seed N] [--organs K] [--points P] [--scene-out S.json] [--request-out R.json]\n"
+      "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] [--request-out R.json]\n"
       "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--method M] [--json]\n"
       "  bench      pd [--scene S.json --request R.json] [--trajectories N] [--repeats K] [--json]\n"
       "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"

@@ -1,0 +1,63 @@
+// mirsplan bench optimum: an exhaustive search for each Table I cell's
+// best-known G (many seeds, large budgets, several methods), kept in
+// tests/bench/optima/<workload>.json with the control points that reach it.
+// It is bench table1 --compare with settings no plan would use.
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+#include "clients/cli/commands.h"
+#include "clients/cli/inputs.h"
+#include "clients/cli/method_spec.h"
+#include "clients/cli/optima.h"
+
+namespace mirsplan::cli {
+namespace {
+
+constexpr const char* kExhaustiveMethods =
+    "DEFAULT/max_evaluations=40000/restarts=40,nelder-mead/max_evaluations=20000/restarts=20";
+constexpr int kExhaustiveSeeds = 50;
+
+}  // namespace
+
+int bench_optimum(Arguments& args) {
+  std::optional<std::string> scene_path, request_path;
+  std::vector<MethodSpec> methods;
+  std::vector<Cell> cells;
+  int seeds = kExhaustiveSeeds;
+  try {
+    scene_path = args.value("scene");
+    request_path = args.value("request");
+    seeds = static_cast<int>(args.integer("seeds", kExhaustiveSeeds, 1, 100000));
+    methods = parse_method_list(args.value("methods").value_or(kExhaustiveMethods));
+    cells = parse_cells(args.value("cells").value_or(""));
+    args.finish();
+    if (scene_path.has_value() != request_path.has_value())
+      throw UsageError("--scene and --request go together");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mirsplan bench optimum: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    Optima optima = load_optima(workload, optima_dir());
+    const auto started = std::chrono::steady_clock::now();
+    const int status = compare_methods(workload, methods, cells, seeds, false, optima);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::string methods_text;
+    for (const MethodSpec& m : methods) methods_text += (methods_text.empty() ? "" : ",") + m.label;
+    char line[160];
+    std::snprintf(line, sizeof line, "%zu cell(s), seeds 1..%d, %.0f s: ", cells.size(), seeds, seconds);
+    optima.searches.push_back(line + methods_text);
+    save_optima(optima);
+    std::printf("bench optimum: %s\nwrote %s\n", optima.searches.back().c_str(), optima.path.c_str());
+    return status;
+  } catch (const InputError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan bench optimum: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace mirsplan::cli
