@@ -116,12 +116,14 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "table1") return table1(args);
   if (!words.empty() && words[0] == "pd") return bench_pd(args);
   if (!words.empty() && words[0] == "evaluate") return bench_evaluate(args);
+  if (!words.empty() && words[0] == "replan") return bench_replan(args);
   std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
                        "[--seeds N] [--method M | --compare A,B] [--json]\n"
                        "       mirsplan bench pd [--scene S.json --request R.json] "
                        "[--trajectories N] [--repeats K] [--json]\n"
                        "       mirsplan bench evaluate [--scene S.json --request R.json] "
-                       "[--poses N] [--repeats K] [--json]\n");
+                       "[--poses N] [--repeats K] [--json]\n"
+                       "       mirsplan bench replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n");
   return 2;
 }
 
