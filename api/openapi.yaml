@@ -221,6 +221,7 @@ paths:
       description: |
         No optimisation: evaluates the curve through the given control points
         at `steps` poses, or the given list of tip positions, on the scene.
+        With `"trace": false` the answer has the totals only.
       parameters:
         - $ref: '#/components/parameters/RequestId'
       requestBody:
@@ -1287,6 +1288,14 @@ components:
           maxItems: 100000
           items:
             $ref: '#/components/schemas/Vec3'
+        trace:
+          type: boolean
+          default: true
+          description: |
+            false: the answer has only `cost`, `cost_per_step`, `feasible` and
+            `max_penetration_by_object`, no `trace`; the server keeps no
+            per-pose samples either. For many poses where only the totals
+            matter (the trace is most of the answer's size and time).
       oneOf:
         - required: [control_points]
         - required: [tips]
@@ -1312,10 +1321,17 @@ components:
           description: Stiffness-weighted penetration depth summed over objects.
         pd_by_object:
           $ref: '#/components/schemas/PerObject'
+          description: |
+            Only the objects this pose penetrates (depth > 0), by name; an
+            object that is absent is at 0 here. A pose touches a few organs of
+            many, so `{}` is common. (`max_penetration_by_object` lists every
+            object.)
     EvaluateAnswer:
       type: object
+      description: |
+        `trace` is present unless the request said `"trace": false`.
       additionalProperties: false
-      required: [cost, cost_per_step, feasible, max_penetration_by_object, trace]
+      required: [cost, cost_per_step, feasible, max_penetration_by_object]
       properties:
         cost:
           type: number
@@ -1330,8 +1346,11 @@ components:
           description: No object's max_penetration is exceeded.
         max_penetration_by_object:
           $ref: '#/components/schemas/PerObject'
+          description: The largest depth along the path, for every scene object (0 included).
         trace:
           type: array
+          description: |
+            One sample per pose, in order; absent with `"trace": false`.
           minItems: 1
           items:
             $ref: '#/components/schemas/TraceSample'

@@ -588,13 +588,37 @@ class ServiceTest(ServerTestCase):
             self.assertAlmostEqual(a, b, places=9)
         for a, b in zip(answer["trace"][-1]["tip"], req["goal"]):
             self.assertAlmostEqual(a, b, places=9)
+        # A sample lists only the objects it penetrates; an absent one is at 0, so
+        # the listed ones alone add up to the pose's weighted pd.
+        stiffness = {o["name"]: o["stiffness"] for o in self.abdomen_doc["objects"]}
         for s in answer["trace"]:
-            self.assertEqual(set(s["pd_by_object"]), names)
+            self.assertLessEqual(set(s["pd_by_object"]), names)
+            self.assertTrue(all(depth > 0 for depth in s["pd_by_object"].values()), s)
+            self.assertAlmostEqual(sum(stiffness[n] * d for n, d in s["pd_by_object"].items()), s["pd"],
+                                   delta=1e-9 * max(1.0, s["pd"]))
+        self.assertTrue(any(s["pd_by_object"] for s in answer["trace"]))
+        self.assertTrue(any(len(s["pd_by_object"]) < len(names) for s in answer["trace"]))
         for name, depth in answer["max_penetration_by_object"].items():
-            self.assertAlmostEqual(depth, max(s["pd_by_object"][name] for s in answer["trace"]), places=9)
+            self.assertEqual(depth, max(s["pd_by_object"].get(name, 0.0) for s in answer["trace"]))
         # The same curve evaluated twice gives the same numbers.
         _, again = self.call("POST", "/v1/scenes/{id}/evaluate", id=self.abdomen_id, body=body, expect=200)
         self.assertEqual(again, answer)
+
+    def test_evaluate_without_trace_has_the_totals_only(self):
+        req = cholecystectomy()
+        body = {"entry_point": req["entry_point"], "control_points": [req["start"], req["goal"]],
+                "steps": req["steps"], "probe": req["probe"]}
+        _, full = self.call("POST", "/v1/scenes/{id}/evaluate", id=self.abdomen_id, body=body, expect=200)
+        body["trace"] = False
+        self.assertEqual(CONTRACT.schema_errors(CONTRACT.component_schema("EvaluateRequest"), body), [])
+        resp, totals = self.call("POST", "/v1/scenes/{id}/evaluate", id=self.abdomen_id, body=body, expect=200)
+        self.assertEqual(set(totals), {"cost", "cost_per_step", "feasible", "max_penetration_by_object"})
+        self.assertNotIn(b'"trace"', resp.body)
+        for key, value in totals.items():
+            self.assertEqual(value, full[key], key)  # the same evaluation, bit for bit
+        body["trace"] = True
+        _, again = self.call("POST", "/v1/scenes/{id}/evaluate", id=self.abdomen_id, body=body, expect=200)
+        self.assertEqual(again, full)
 
     def test_evaluate_tips(self):
         req = cholecystectomy()
@@ -617,6 +641,8 @@ class ServiceTest(ServerTestCase):
             ({"entry_point": req["entry_point"], "tips": [req["start"]], "probe": {"shape": "cylinder", "sides": 6}}, "/probe/sides"),
             ({"entry_point": req["entry_point"], "tips": [req["start"]], "engine": "reference", "probe": {"shape": "capsule"}}, "/engine"),
             ({"entry_point": req["entry_point"], "tips": [req["start"]], "extra": True}, "/extra"),
+            ({"entry_point": req["entry_point"], "tips": [req["start"]], "trace": "false"}, "/trace"),
+            ({"entry_point": req["entry_point"], "tips": [req["start"]], "trace": 0}, "/trace"),
         ]
         for body, pointer in cases:
             with self.subTest(body=body):
