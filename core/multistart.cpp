@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/nelder_mead.h"
 #include "core/projected_gradient.h"
 #include "core/random.h"
 
@@ -147,6 +148,29 @@ class Search {
 
   OptimizerResult& result() { return result_; }
 
+  // Nelder–Mead from the best point, within `fraction` of the box's side of
+  // it, for at most `cap` evaluations (serial: it is one short walk).
+  void polish(double fraction, long cap) {
+    OptimizationProblem near = p_;
+    near.x0 = result_.x;
+    for (int j = 0; j < p_.dimension; ++j) {
+      const double reach = fraction * (p_.upper[j] - p_.lower[j]);
+      near.lower[j] = std::max(p_.lower[j], result_.x[j] - reach);
+      near.upper[j] = std::min(p_.upper[j], result_.x[j] + reach);
+    }
+    OptimizerOptions share = o_;
+    share.max_evaluations = std::min(cap, o_.max_evaluations - result_.evaluations);
+    ProgressMerger merger(c_, 1, result_.evaluations, result_.restarts, result_.cost, true);
+    OptimizerControl own{merger.for_descent(0), c_.cancel, nullptr};
+    const OptimizerResult r = NelderMead().minimize(near, share, own);
+    for (const ConvergencePoint& point : r.convergence)
+      if (point.cost < result_.cost) result_.convergence.push_back({result_.evaluations + point.evaluation, point.cost});
+    if (r.cost < result_.cost) result_.cost = r.cost, result_.x = r.x;
+    result_.evaluations += r.evaluations;
+    result_.cancelled = result_.cancelled || r.cancelled;
+    result_.timed_out = result_.timed_out || r.timed_out;
+  }
+
  private:
   bool same(const Point& a, const Point& b) const {
     for (int j = 0; j < p_.dimension; ++j)
@@ -211,6 +235,10 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     search.descend(from, kSettleEvaluations);
     idle = result.cost < before - kProgress * std::abs(before) ? 0 : idle + 1;
   }
+  // 4: polish. G has kinks where contacts switch, at which the gradient's
+  // steps stall a little above the bottom of the basin; a small downhill
+  // simplex inside a box around the best point walks the rest.
+  if (!search.over()) search.polish(kPolishBox, kPolishEvaluationsPerDimension * problem.dimension);
   return result;
 }
 

@@ -52,6 +52,10 @@ struct OptimizationProblem {
   // The objective and its gradient (dimension numbers into the second
   // argument), for the gradient methods; may be approximate.
   std::function<double(const double*, double*)> objective_with_gradient;
+  // A cheaper stand-in for objective_with_gradient with about the same
+  // basins (G on fewer samples), for exploring; optional. Its values compare
+  // only with each other, never with the objective's.
+  std::function<double(const double*, double*)> coarse_objective_with_gradient;
   std::vector<double> lower, upper;  // the box, per coordinate
   std::vector<double> x0;            // starting point, inside the box
   // Further starting points worth trying (inside the box), best guess first.

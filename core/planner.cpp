@@ -44,6 +44,8 @@ std::vector<std::vector<double>> seeds(const PlanRequest& r) {
   return {as_variables(straight, r.bounding_box), as_variables(waiting, r.bounding_box)};
 }
 
+constexpr int kMinCoarseSteps = 10;  // samples of the exploring objective, at least
+
 std::vector<double> initial_point(const PlanRequest& r) {
   if (!r.initial_control_points.empty())  // a warm start: its interior points
     return as_variables({r.initial_control_points.begin() + 1, r.initial_control_points.end() - 1},
@@ -136,6 +138,11 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
   problem.seeds = seeds(request);
   problem.objective = [&](const double* x) { return objective(x, nullptr); };
   problem.objective_with_gradient = [&](const double* x, double* gradient) { return objective(x, gradient); };
+  // Exploring on a quarter of the samples costs a quarter and finds the same basins.
+  const int coarse_steps = std::min(request.steps, std::max(kMinCoarseSteps, request.steps / 4));
+  const BezierSampler coarse_sampler(request.degree, coarse_steps);
+  const TrajectoryObjective coarse(cost, coarse_sampler, request.start, request.goal, request.terms);
+  problem.coarse_objective_with_gradient = [&](const double* x, double* gradient) { return coarse(x, gradient); };
   OptimizerControl control{callbacks.progress, callbacks.cancel, callbacks.runner};
   OptimizerOptions options = request.optimizer;
   options.warm_start = !warm.empty();

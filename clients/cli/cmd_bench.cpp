@@ -6,8 +6,10 @@
 #include <iostream>
 
 #include "clients/cli/commands.h"
-#include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
+#include "clients/cli/method_spec.h"
+#include "clients/cli/optima.h"
+#include "clients/cli/statistics.h"
 #include "core/planner.h"
 #include "server/task_pool.h"
 
@@ -41,6 +43,8 @@ int table1(Arguments& args) {
   std::optional<std::string> scene_path, request_path;
   int seeds = 1;
   std::optional<std::string> method, compare;
+  std::vector<MethodSpec> methods;
+  std::vector<Cell> cells;
   bool as_json = false;
   try {
     scene_path = args.value("scene");
@@ -49,10 +53,12 @@ int table1(Arguments& args) {
     method = args.value("method");
     compare = args.value("compare");
     as_json = args.flag("json");
+    cells = parse_cells(args.value("cells").value_or(""));
     args.finish();
     if (scene_path.has_value() != request_path.has_value())
       throw UsageError("--scene and --request go together");
     if (method && compare) throw UsageError("--method and --compare exclude each other");
+    if (compare) methods = parse_method_list(*compare);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
     return 2;
@@ -60,7 +66,10 @@ int table1(Arguments& args) {
   try {
     // Default: the shipped example.
     Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
-    if (compare) return compare_methods(workload, *compare, seeds, as_json);
+    if (compare) {
+      Optima optima = load_optima(workload, optima_dir());
+      return compare_methods(workload, methods, cells, seeds, as_json, optima);
+    }
     PlanRequest& request = workload.request;
     const std::string& label = workload.label;
     if (method) {
@@ -80,23 +89,21 @@ int table1(Arguments& args) {
                   "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
     api::json rows = api::json::array();
     int num = 0;
-    for (int steps : {50, 100, 150}) {
-      for (int degree = 3; degree <= 7; ++degree) {
-        const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
-        ++num;
-        if (as_json) {
-          rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
-                          {"initial_cost", row.initial_cost}, {"cost", row.cost},
-                          {"initial_cost_per_step", row.initial_cost / row.steps},
-                          {"cost_per_step", row.cost / row.steps},
-                          {"evaluations", row.evaluations}, {"time_ms", row.time_ms}});
-          std::fprintf(stderr, "  row %d/15 done\n", num);
-        } else {
-          std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num, row.degree,
-                      row.steps, row.method.c_str(), row.initial_cost, row.cost,
-                      row.initial_cost / row.steps, row.cost / row.steps, row.evaluations, row.time_ms);
-          std::fflush(stdout);
-        }
+    for (const auto& [degree, steps] : cells) {
+      const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
+      ++num;
+      if (as_json) {
+        rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
+                        {"initial_cost", row.initial_cost}, {"cost", row.cost},
+                        {"initial_cost_per_step", row.initial_cost / row.steps},
+                        {"cost_per_step", row.cost / row.steps},
+                        {"evaluations", row.evaluations}, {"time_ms", row.time_ms}});
+        std::fprintf(stderr, "  row %d/%zu done\n", num, cells.size());
+      } else {
+        std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num, row.degree,
+                    row.steps, row.method.c_str(), row.initial_cost, row.cost,
+                    row.initial_cost / row.steps, row.cost / row.steps, row.evaluations, row.time_ms);
+        std::fflush(stdout);
       }
     }
     if (as_json) std::cout << rows.dump(1) << "\n";
@@ -117,8 +124,11 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "pd") return bench_pd(args);
   if (!words.empty() && words[0] == "evaluate") return bench_evaluate(args);
   if (!words.empty() && words[0] == "replan") return bench_replan(args);
+  if (!words.empty() && words[0] == "optimum") return bench_optimum(args);
   std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
-                       "[--seeds N] [--method M | --compare A,B] [--json]\n"
+                       "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
+                       "       mirsplan bench optimum [--scene S.json --request R.json] [--cells DxS,...] "
+                       "[--seeds N] [--methods A,B,...]\n"
                        "       mirsplan bench pd [--scene S.json --request R.json] "
                        "[--trajectories N] [--repeats K] [--json]\n"
                        "       mirsplan bench evaluate [--scene S.json --request R.json] "

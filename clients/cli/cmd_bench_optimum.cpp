@@ -15,8 +15,8 @@ namespace mirsplan::cli {
 namespace {
 
 constexpr const char* kExhaustiveMethods =
-    "DEFAULT/max_evaluations=40000/restarts=40,nelder-mead/max_evaluations=20000/restarts=20";
-constexpr int kExhaustiveSeeds = 50;
+    "DEFAULT/max_evaluations=40000/restarts=40";
+constexpr int kExhaustiveSeeds = 40;
 
 }  // namespace
 

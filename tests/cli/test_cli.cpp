@@ -199,30 +199,65 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
     }
 }
 
-TEST_F(Cli, BenchTable1ComparesTwoMethodsSideBySide) {
+TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
   small_scene();
   api::json request = api::parse_json_text(test::read_file(path("r.json")));
   request["optimizer"]["max_evaluations"] = 40;
   write("r40.json", request.dump());
-  const CommandRun r = run("bench table1 --scene s.json --request r40.json --compare nelder-mead,DEFAULT --seeds 2 --json");
+  const std::string compare = "bench table1 --scene s.json --request r40.json --compare nelder-mead,DEFAULT "
+                              "--seeds 3 --cells 3x50,4x20 --json";
+  const CommandRun r = run(compare);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const api::json rows = api::parse_json_text(r.out);
-  ASSERT_EQ(rows.size(), 15u);
-  for (const api::json& row : rows) {
-    EXPECT_EQ(row["methods"], api::json({"nelder-mead", "multistart"}));
-    const double a = row["cost"][0], b = row["cost"][1];
-    EXPECT_DOUBLE_EQ(row["cost_ratio"].get<double>(), b / a);
-    EXPECT_DOUBLE_EQ(row["time_ratio"].get<double>(), row["time_ms"][1].get<double>() / row["time_ms"][0].get<double>());
-    EXPECT_EQ(row["evaluations"][0].get<double>(), 40.0);  // Nelder–Mead uses its whole budget here
-    EXPECT_LE(row["evaluations"][1].get<double>(), 40.0);
-    // The floor is a true lower bound: both medians sit on or above it.
-    EXPECT_GE(a, row["cost_floor"].get<double>() - 1e-9);
-    EXPECT_GE(b, row["cost_floor"].get<double>() - 1e-9);
-    EXPECT_EQ(row["cost_goal_reachable"], 0.7 * a >= row["cost_floor"].get<double>());
+  ASSERT_EQ(rows.size(), 4u);  // two cells x two methods
+  // The best-known G of each cell went on record (the CLI runs in dir_).
+  const std::string optima_path = path("tests/bench/optima/" + std::string(api::parse_json_text(
+      test::read_file(path("s.json")))["name"]) + "--r40.json");
+  const api::json optima = api::parse_json_text(test::read_file(optima_path));
+  ASSERT_EQ(optima["cells"].size(), 2u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const api::json& row = rows[i];
+    EXPECT_EQ(row["method"], i % 2 == 0 ? "nelder-mead" : "multistart");
+    EXPECT_EQ(row["degree"], i < 2 ? 3 : 4);
+    EXPECT_EQ(row["steps"], i < 2 ? 50 : 20);
+    const double lowest = row["lowest"], mid = row["median"], p90 = row["p90"], worst = row["worst"];
+    const double best = row["best_known"];
+    EXPECT_LE(lowest, mid);
+    EXPECT_LE(mid, p90);
+    EXPECT_LE(p90, worst);
+    EXPECT_LE(best, lowest);
+    EXPECT_DOUBLE_EQ(row["p90_gap"].get<double>(), p90 / best - 1.0);
+    EXPECT_DOUBLE_EQ(row["worst_gap"].get<double>(), worst / best - 1.0);
+    EXPECT_LE(row["evaluations"].get<double>(), 40.0);
+    const api::json& cell = optima["cells"][i / 2];
+    EXPECT_EQ(cell["degree"], row["degree"]);
+    EXPECT_EQ(cell["cost"].get<double>(), best);
+    EXPECT_EQ(cell["control_points"].size(), row["degree"].get<std::size_t>() + 1);
   }
-  EXPECT_EQ(run("bench table1 --compare nelder-mead").exit_code, 2);
+  EXPECT_EQ(rows[0]["evaluations"].get<double>(), 40.0);  // Nelder–Mead uses its whole budget here
+  EXPECT_EQ(rows[0]["time_ratio_to_nelder_mead"].get<double>(), 1.0);
+  // The stored control points reach the stored G (evaluate them).
+  const api::json& cell = optima["cells"][0];
+  api::json e = {{"entry_point", request["entry_point"]}, {"control_points", cell["control_points"]}, {"steps", 50}};
+  write("e.json", e.dump());
+  const CommandRun ev = run("evaluate --scene s.json --request e.json");
+  ASSERT_EQ(ev.exit_code, 0) << ev.err;
+  EXPECT_NEAR(api::parse_json_text(ev.out)["cost"].get<double>(), cell["cost"].get<double>(),
+              1e-9 * cell["cost"].get<double>());
+  // A stored value lower than any run stays; nothing is replaced by a worse one.
+  api::json lowered = optima;
+  lowered["cells"][0]["cost"] = 0.5 * cell["cost"].get<double>();
+  write("tests/bench/optima/" + fs::path(optima_path).filename().string(), lowered.dump());
+  ASSERT_EQ(run(compare).exit_code, 0);
+  EXPECT_EQ(api::parse_json_text(test::read_file(optima_path))["cells"][0]["cost"], lowered["cells"][0]["cost"]);
+  // A record of another scene or request is refused, not mixed in.
+  lowered["fingerprint"] = "0000000000000000";
+  write("tests/bench/optima/" + fs::path(optima_path).filename().string(), lowered.dump());
+  EXPECT_EQ(run(compare).exit_code, 1);
   EXPECT_EQ(run("bench table1 --compare nelder-mead,simplex").exit_code, 2);
   EXPECT_EQ(run("bench table1 --compare nelder-mead,DEFAULT --method nelder-mead").exit_code, 2);
+  EXPECT_EQ(run("bench table1 --compare DEFAULT/restarts=x").exit_code, 2);
+  EXPECT_EQ(run("bench table1 --compare DEFAULT --cells 3x").exit_code, 2);
 }
 
 TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {

@@ -221,3 +221,69 @@ TEST(Multistart, NothingToOptimiseInZeroDimensions) {
 
 }  // namespace
 }  // namespace mirsplan
+
+namespace mirsplan {
+namespace {
+
+// Many basins in six dimensions: sum_j cos(3 x_j) + 0.1 x_j^2, per
+// coordinate deepest near x_j = +-1.0, shallower ones further out.
+double egg_crate(const double* x, double* g) {
+  double s = 0;
+  for (int j = 0; j < 6; ++j) {
+    s += std::cos(3 * x[j]) + 0.1 * x[j] * x[j];
+    if (g) g[j] = -3 * std::sin(3 * x[j]) + 0.2 * x[j];
+  }
+  return s;
+}
+
+TEST(Multistart, MoreBudgetOrMoreRestartsOnlyContinueTheSearch) {
+  const auto p = problem(6, egg_crate, -6, 6, {5, 5, -5, -5, 4, -4});
+  bool spent_more = false;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    // Unbounded, the search stops by itself after 330-450 evaluations here.
+    OptimizerOptions small = options(360, 1e-6);
+    small.seed = seed;
+    OptimizerOptions large = small;
+    large.max_evaluations = 4 * small.max_evaluations;
+    OptimizerOptions patient = small, more_patient = small;
+    patient.max_evaluations = more_patient.max_evaluations = 1000000;
+    more_patient.restarts = 4 * patient.restarts;
+    const auto a = minimize(p, small), b = minimize(p, large);
+    EXPECT_LE(b.cost, a.cost) << seed;
+    EXPECT_LE(minimize(p, more_patient).cost, minimize(p, patient).cost) << seed;
+    spent_more = spent_more || b.evaluations > a.evaluations;
+  }
+  EXPECT_TRUE(spent_more);  // the small budget ran out and the larger one was used
+}
+
+TEST(Multistart, ExploresOnTheCoarseStandInButReportsOnlyTheObjective) {
+  auto p = problem(6, egg_crate, -6, 6, {5, 5, -5, -5, 4, -4});
+  std::atomic<long> coarse_calls{0};
+  // The stand-in has the same basins, 1000 higher: its values must never
+  // become the result's cost or its history.
+  p.coarse_objective_with_gradient = [&](const double* x, double* g) {
+    ++coarse_calls;
+    return egg_crate(x, g) + 1000.0;
+  };
+  const auto r = minimize(p, options(3000, 1e-6));
+  EXPECT_GT(coarse_calls.load(), 0);
+  EXPECT_EQ(r.cost, egg_crate(r.x.data(), nullptr));
+  for (const ConvergencePoint& c : r.convergence) EXPECT_LT(c.cost, 100.0);
+  EXPECT_LE(r.evaluations, 3000);
+  // 6 coordinates, each in its deepest well (x ~ +-1.0): 6 (cos(3) + 0.1) ~ -5.34.
+  EXPECT_LT(r.cost, -5.3);
+}
+
+TEST(Multistart, WarmStartSettlesX0WithoutExploring) {
+  const auto p = problem(6, egg_crate, -6, 6, {1.0, 1.0, -1.0, -1.0, 1.0, -1.0});
+  OptimizerOptions warm = options(3000, 1e-6);
+  warm.warm_start = true;
+  const auto w = minimize(p, warm);
+  const auto cold = minimize(p, options(3000, 1e-6));
+  EXPECT_LE(w.cost, w.initial_cost);
+  EXPECT_LT(w.evaluations, cold.evaluations);
+  EXPECT_NEAR(w.cost, cold.cost, 1e-6);  // x0 already sits in the deepest basin
+}
+
+}  // namespace
+}  // namespace mirsplan
