@@ -1023,13 +1023,22 @@ components:
           enum: [multistart, nelder-mead, cmaes, nlopt:mlsl, nlopt:crs2-lm, nlopt:isres, nlopt:esch]
           default: multistart
           description: |
-            `multistart` (the default): ranks x0, the straight line, a curve
-            that waits at the entry point and 2 x `restarts` random curves by
-            their cost, descends from x0 and the best of the others (four
-            descents, or one per two dimensions when more) with a projected-gradient method
-            on G's analytic gradient (in parallel on the server's workers),
-            then descends again from two random moves around the best point while
-            that improves it (up to `restarts` rounds). `nelder-mead`: the
+            `multistart` (the default) searches in rounds of projected-gradient
+            descents on G's analytic gradient, in parallel on the server's
+            workers: (1) short descents on G at a quarter of the samples from
+            x0, the straight line, a curve that waits at the entry point and
+            8 + 2 x dimension random curves (a Latin hypercube over the box);
+            (2) full descents from the best distinct points reached (4, or one
+            per 2 dimensions when more); (3) rounds of descents from two
+            random moves around the best point and from the next-best point
+            explored; (4) a small downhill simplex around the best point.
+            Stopping rule: rounds (3) go on until `restarts` rounds in a row
+            have each lowered the best G by less than 0.1 %, the
+            `max_evaluations` budget is spent or `time_limit_ms` passes; the
+            best so far is returned. A larger budget or more restarts only
+            continue the same search, so they never give a worse result for
+            a seed. With a warm start (`initial.control_points`) it skips (1)
+            and (2) for x0's own descent and refines around it. `nelder-mead`: the
             paper's downhill simplex with restarts, single-threaded.
             Alternatives to compare with, single-threaded, spending the whole
             `max_evaluations`: `cmaes` (IPOP-CMA-ES: restarts from random points
@@ -1048,8 +1057,8 @@ components:
             the bounding box, and the count must be degree+1; otherwise a 422
             at `/optimizer/initial/control_points` (wrong count or type) or at
             the point, e.g. `/optimizer/initial/control_points/2`. The
-            straight line and the other fixed starts are still tried, and
-            the optimiser may search mostly near a warm x0.
+            default `multistart` then searches near x0 only (no exploring
+            of the whole box), which is what makes a re-plan fast.
           default: random
           oneOf:
             - type: string
@@ -1083,8 +1092,8 @@ components:
           default: 5
           description: |
             `nelder-mead`: simplex rebuilds after convergence, at most.
-            `multistart`: half the number of random starts ranked, and the
-            number of rounds of moves around the best point, at most.
+            `multistart`: its patience, the number of rounds in a row without
+            0.1 % progress after which it stops (see `method`).
             Not used by `cmaes` and the `nlopt:` methods.
         tolerance:
           type: number

@@ -33,12 +33,12 @@ class Multistart final : public Optimizer {
   static constexpr long kExploreEvaluations = 24;   // per short descent
   static constexpr long kSettleEvaluations = 400;   // per full descent
   static constexpr int kSettled = 4;                // at least; more in higher dimensions
-  static constexpr int kDimensionsPerSettled = 3;
+  static constexpr int kDimensionsPerSettled = 2;
   static constexpr double kDistinct = 0.01;         // of the box's side: closer points are one
   static constexpr int kHops = 2;                   // per refine round, besides the next-best point
   static constexpr double kProgress = 1e-3;         // a round must lower the best by this fraction
   static constexpr double kPolishBox = 0.02;        // polish within this fraction of the box's side
-  static constexpr long kPolishEvaluationsPerDimension = 40;
+  static constexpr long kPolishEvaluationsPerDimension = 20;
 };
 
 }  // namespace mirsplan
