@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
@@ -256,30 +257,26 @@ api::json row_json(const Row& r) {
 }  // namespace
 
 int bench_evaluate(Arguments& args) {
-  std::optional<std::string> scene_path, request_path;
+  std::optional<WorkloadFiles> given;
   int poses = kDefaultPoses, repeats = kDefaultRepeats;
   bool as_json = false;
   try {
-    scene_path = args.value("scene");
-    request_path = args.value("request");
+    given = workload_files(args);
     poses = static_cast<int>(args.integer("poses", kDefaultPoses, 2, 100000));
     repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
     as_json = args.flag("json");
     args.finish();
-    if (scene_path.has_value() != request_path.has_value())
-      throw UsageError("--scene and --request go together");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench evaluate: %s\n", e.what());
     return 2;
   }
   try {
     const TemporaryDirectory dir;
-    std::vector<std::pair<Workload, std::string>> workloads;  // with the scene file the process loads
-    Workload example = example_workload();
-    const std::string example_file = dir.file("example-scene.json");
-    write_file_atomically(example_file, api::scene_to_json(example.spec).dump());
-    workloads.emplace_back(std::move(example), example_file);
-    if (scene_path) workloads.emplace_back(load_workload(*scene_path, *request_path), *scene_path);
+    const std::vector<Workload> workloads = example_and(given);
+    // The scene file each process loads: the user's own, or the example written out.
+    std::vector<std::string> scene_files = {dir.file("example-scene.json")};
+    write_file_atomically(scene_files[0], api::scene_to_json(workloads[0].spec).dump());
+    if (given) scene_files.push_back(given->scene);
 
     std::FILE* header = as_json ? stderr : stdout;
     std::fprintf(header,
@@ -290,8 +287,8 @@ int bench_evaluate(Arguments& args) {
                  bench::kTrajectoryDegree, bench::kTrajectorySteps, repeats, poses, poses - 1);
     std::fflush(header);
     api::json rows = api::json::array();
-    for (const auto& [workload, file] : workloads) {
-      const Row row = measure(workload, file, poses, repeats, dir);
+    for (std::size_t i = 0; i < workloads.size(); ++i) {
+      const Row row = measure(workloads[i], scene_files[i], poses, repeats, dir);
       if (as_json) {
         rows.push_back(row_json(row));
         std::fprintf(stderr, "  %s done\n", row.scene.c_str());

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
@@ -264,26 +265,21 @@ api::json scaling_json(const ScalingRow& r) {
 }  // namespace
 
 int bench_pd(Arguments& args) {
-  std::optional<std::string> scene_path, request_path;
+  std::optional<WorkloadFiles> given;
   int n = kDefaultTrajectories, repeats = kDefaultRepeats;
   bool as_json = false;
   try {
-    scene_path = args.value("scene");
-    request_path = args.value("request");
+    given = workload_files(args);
     n = static_cast<int>(args.integer("trajectories", kDefaultTrajectories, 1, 100000));
     repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
     as_json = args.flag("json");
     args.finish();
-    if (scene_path.has_value() != request_path.has_value())
-      throw UsageError("--scene and --request go together");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench pd: %s\n", e.what());
     return 2;
   }
   try {
-    std::vector<Workload> workloads;
-    workloads.push_back(example_workload());
-    if (scene_path) workloads.push_back(load_workload(*scene_path, *request_path));
+    const std::vector<Workload> workloads = example_and(given);
 
     const Machine m = machine();
     std::FILE* header = as_json ? stderr : stdout;

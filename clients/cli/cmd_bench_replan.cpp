@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/statistics.h"
@@ -92,24 +93,21 @@ CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int move
 }  // namespace
 
 int bench_replan(Arguments& args) {
-  std::optional<std::string> scene_path, request_path;
+  std::optional<WorkloadFiles> given;
   int seeds = 5, moves = 3;
   bool as_json = false;
   try {
-    scene_path = args.value("scene");
-    request_path = args.value("request");
+    given = workload_files(args);
     seeds = static_cast<int>(args.integer("seeds", 5, 1, 1000));
     moves = static_cast<int>(args.integer("moves", 3, 1, 1000));
     as_json = args.flag("json");
     args.finish();
-    if (scene_path.has_value() != request_path.has_value())
-      throw UsageError("--scene and --request go together");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench replan: %s\n", e.what());
     return 2;
   }
   try {
-    Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    Workload workload = workload_or_example(given);
     PlanRequest& request = workload.request;
     request.initial_control_points.clear();
     const server::TaskPool pool(server::hardware_threads());

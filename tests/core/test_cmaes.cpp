@@ -14,11 +14,7 @@ namespace {
 using test::box_problem;
 
 OptimizerOptions options(long evaluations, double tolerance = 1e-10) {
-  OptimizerOptions o;
-  o.method = "cmaes";
-  o.max_evaluations = evaluations;
-  o.tolerance = tolerance;
-  return o;
+  return test::optimizer_options("cmaes", evaluations, tolerance);
 }
 
 TEST(Cmaes, FindsTheRosenbrockValley) {

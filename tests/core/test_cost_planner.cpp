@@ -4,6 +4,7 @@
 #include "core/planner.h"
 #include "core/synthetic_scene.h"
 #include "tests/support/point_clouds.h"
+#include "tests/support/synthetic_plans.h"
 #include "tests/support/test_paths.h"
 #include "tests/support/thread_runner.h"
 
@@ -95,13 +96,20 @@ TEST(Feasibility, AnyContactWithAZeroLimitObjectIsInfeasible) {
   EXPECT_TRUE(evaluate(scene, r).feasible);
 }
 
-TEST(Evaluate, ControlPointsAreSampledAtSteps) {
-  const Scene scene = two_object_scene();
+// A quadratic curve down the z axis from (0, 0, 30) to 3 mm into "soft"'s
+// top, at 11 steps.
+EvaluateRequest down_the_axis() {
   EvaluateRequest r;
   r.entry_point = Vec3(0, 0, 60);
   r.probe = thin_prism();
   r.control_points = {Vec3(0, 0, 30), Vec3(0, 0, 20), Vec3(0, 0, 7)};
   r.steps = 11;
+  return r;
+}
+
+TEST(Evaluate, ControlPointsAreSampledAtSteps) {
+  const Scene scene = two_object_scene();
+  const EvaluateRequest r = down_the_axis();
   const EvaluateResult e = evaluate(scene, r);
   ASSERT_EQ(e.trace.size(), 11u);
   EXPECT_EQ(*e.trace[0].u, 0.0);
@@ -115,11 +123,7 @@ TEST(Evaluate, ControlPointsAreSampledAtSteps) {
 
 TEST(Evaluate, WithoutTraceGivesTheSameTotalsAndNoSamples) {
   const Scene scene = two_object_scene(2.0);
-  EvaluateRequest r;
-  r.entry_point = Vec3(0, 0, 60);
-  r.probe = thin_prism();
-  r.control_points = {Vec3(0, 0, 30), Vec3(0, 0, 20), Vec3(0, 0, 7)};
-  r.steps = 11;
+  EvaluateRequest r = down_the_axis();
   const EvaluateResult full = evaluate(scene, r);
   r.trace = false;
   const EvaluateResult totals = evaluate(scene, r);
@@ -133,28 +137,7 @@ TEST(Evaluate, WithoutTraceGivesTheSameTotalsAndNoSamples) {
 }
 
 // Every planner contract, for each optimiser.
-class SyntheticPlan : public ::testing::TestWithParam<const char*> {
- protected:
-  static void SetUpTestSuite() {
-    abdomen_ = new SyntheticAbdomen(make_synthetic_abdomen({}));
-    scene_ = new Scene(Scene::build(abdomen_->scene));
-  }
-  static void TearDownTestSuite() {
-    delete scene_;
-    delete abdomen_;
-  }
-  PlanRequest request(long evaluations) const {
-    PlanRequest r = abdomen_->request;
-    r.steps = 30;
-    r.optimizer.method = GetParam();
-    r.optimizer.max_evaluations = evaluations;
-    return r;
-  }
-  static SyntheticAbdomen* abdomen_;
-  static Scene* scene_;
-};
-SyntheticAbdomen* SyntheticPlan::abdomen_ = nullptr;
-Scene* SyntheticPlan::scene_ = nullptr;
+class SyntheticPlan : public test::SyntheticAbdomenPlans {};
 
 TEST_P(SyntheticPlan, ResultIsConsistentAndBetterThanTheStart) {
   const PlanRequest r = request(400);

@@ -10,13 +10,15 @@
 #include "api/documents.h"
 #include "core/planner.h"
 #include "tests/support/box_problems.h"
+#include "tests/support/optimizer_contracts.h"
 #include "tests/support/test_paths.h"
 
 namespace mirsplan {
 namespace {
 
 using test::box_problem;
-using Points = std::vector<std::vector<double>>;
+using test::expect_inside;
+using test::Points;
 
 // How close each method gets on the two known answers: the shifted quadratic
 // in 6-D (20,000 evaluations: largest coordinate error, cost) and the corner
@@ -33,11 +35,9 @@ const std::map<std::string, Accuracy> kAccuracy = {
     {"nlopt:esch", {5e-2, 5e-3, 5e-2}},
 };
 
+// The method is the test's parameter.
 OptimizerOptions options(long evaluations, double tolerance = 1e-9) {
-  OptimizerOptions o;
-  o.max_evaluations = evaluations;
-  o.tolerance = tolerance;
-  return o;
+  return test::optimizer_options("", evaluations, tolerance);
 }
 
 class GlobalOptimizer : public ::testing::TestWithParam<const char*> {
@@ -50,15 +50,6 @@ class GlobalOptimizer : public ::testing::TestWithParam<const char*> {
   }
   const Accuracy& accuracy() const { return kAccuracy.at(GetParam()); }
 };
-
-void expect_inside(const Points& tried, double lo, double hi) {
-  ASSERT_FALSE(tried.empty());
-  for (const auto& x : tried)
-    for (double v : x) {
-      ASSERT_GE(v, lo);
-      ASSERT_LE(v, hi);
-    }
-}
 
 TEST_P(GlobalOptimizer, IsChosenByNameAndListed) {
   const auto optimizer = make_optimizer(GetParam());
@@ -112,63 +103,31 @@ TEST_P(GlobalOptimizer, NeverReturnsACostAboveTheStart) {
 TEST_P(GlobalOptimizer, HonoursTheEvaluationBudget) {
   for (long budget : {1L, 2L, 7L, 50L, 333L}) {
     auto tried = std::make_shared<Points>();
-    const auto p = box_problem(4, [](const double* x, double* g) {
-      if (g) g[0] = x[0] > 0 ? 1 : -1, g[1] = x[1] > 1 ? 1 : -1, g[2] = 2 * x[2], g[3] = std::cos(x[3]);
-      return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
-    }, -3, 3, {2, 2, 2, 2}, tried);
-    const auto r = minimize(p, options(budget));
-    EXPECT_LE(r.evaluations, budget) << budget;
+    const auto r = minimize(test::kinked_problem(tried), options(budget));
+    test::expect_within_budget(r, budget);
     if (budget <= 50) {
       EXPECT_EQ(r.evaluations, budget) << budget;  // too few to converge
     }
     EXPECT_EQ(static_cast<long>(tried->size()), r.evaluations) << budget;
     EXPECT_EQ(r.initial_cost, 2 + 1 + 4 + std::sin(2.0));
-    EXPECT_LE(r.cost, r.initial_cost);
-    ASSERT_FALSE(r.convergence.empty());
-    EXPECT_EQ(r.convergence.front().evaluation, 1);
-    EXPECT_EQ(r.convergence.back().cost, r.cost);
   }
 }
 
 TEST_P(GlobalOptimizer, CancellationStopsItWithTheBestSoFar) {
-  CancellationToken cancel;
-  long calls = 0;
-  const auto p = box_problem(2, [&](const double* x, double* g) {
-    if (++calls == 40) cancel.cancel();
-    if (g) g[0] = 2 * x[0] + 3 * std::cos(x[0]), g[1] = 2 * x[1];
-    return x[0] * x[0] + x[1] * x[1] + 3 * std::sin(x[0]);
-  }, -10, 10, {7, 7});
-  OptimizerControl control;
-  control.cancel = &cancel;
-  const auto r = minimize(p, options(100000), control);
-  EXPECT_TRUE(r.cancelled);
-  EXPECT_EQ(r.evaluations, 40);  // checked before every evaluation
-  EXPECT_EQ(calls, 40);
-  EXPECT_LT(r.cost, r.initial_cost);
-  EXPECT_EQ(p.objective(r.x.data()), r.cost);
+  test::expect_cancellation_honoured(
+      [this](const OptimizationProblem& p, const OptimizerControl& c) { return minimize(p, options(100000), c); });
 }
 
 TEST_P(GlobalOptimizer, TimeLimitStopsTheSearch) {
-  const auto p = box_problem(2, [](const double* x, double* g) {
-    volatile double s = 0;
-    for (int i = 0; i < 200000; ++i) s = s + 1e-9;  // ~0.2 ms a call
-    if (g) g[0] = std::cos(x[0]), g[1] = std::cos(x[1]);
-    return std::sin(x[0]) + std::sin(x[1]) + s;
-  }, -100, 100, {7, 7});
   auto o = options(100000000, 1e-300);
   o.time_limit_ms = 50;
-  const auto r = minimize(p, o);
-  EXPECT_TRUE(r.timed_out);
-  EXPECT_LT(r.evaluations, 100000000);
-  EXPECT_LE(r.cost, r.initial_cost);
+  test::expect_timed_out(minimize(test::slow_problem(), o), 100000000);
 }
 
 TEST_P(GlobalOptimizer, SameSeedSameResultBitForBit) {
   auto first = std::make_shared<Points>(), second = std::make_shared<Points>();
-  const std::vector<double> x0 = {1, 2, 3, -1, -2, -3};
-  auto egg = [](const double* x, double* g) { return test::egg_crate(6, x, g); };
-  const auto a = minimize(box_problem(6, egg, -4, 4, x0, first), options(3000, 1e-6));
-  const auto b = minimize(box_problem(6, egg, -4, 4, x0, second), options(3000, 1e-6));
+  const auto a = minimize(test::egg_crate_problem(first), options(3000, 1e-6));
+  const auto b = minimize(test::egg_crate_problem(second), options(3000, 1e-6));
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.evaluations, b.evaluations);
@@ -177,7 +136,7 @@ TEST_P(GlobalOptimizer, SameSeedSameResultBitForBit) {
 }
 
 TEST_P(GlobalOptimizer, NothingToOptimiseInZeroDimensions) {
-  const auto r = minimize(box_problem(0, [](const double*, double*) { return 4.5; }, 0, 0, {}), options(100));
+  const auto r = minimize(test::zero_dimensional_problem(), options(100));
   EXPECT_EQ(r.evaluations, 1);
   EXPECT_EQ(r.cost, 4.5);
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/optimizer.h"
+#include "tests/support/optimizer_contracts.h"
 
 namespace mirsplan {
 namespace {
@@ -19,9 +20,7 @@ OptimizationProblem problem(int n, std::function<double(const double*)> f, doubl
 }
 
 OptimizerOptions options(long evaluations, double tolerance = 1e-8) {
-  OptimizerOptions o;
-  o.max_evaluations = evaluations;
-  o.tolerance = tolerance;
+  OptimizerOptions o = test::optimizer_options("", evaluations, tolerance);
   o.restarts = 5;
   return o;
 }
@@ -55,7 +54,7 @@ TEST(NelderMead, FindsTheRosenbrockValley) {
 
 TEST(NelderMead, StopsAtTheBoundWhenTheMinimumLiesOutside) {
   // Unconstrained minimum at (3, -4); the box [-1, 1]^2 puts it at (1, -1).
-  std::vector<std::vector<double>> tried;
+  test::Points tried;
   const auto p = problem(2, [&](const double* x) {
     tried.push_back({x[0], x[1]});
     return std::pow(x[0] - 3, 2) + std::pow(x[1] + 4, 2);
@@ -63,11 +62,7 @@ TEST(NelderMead, StopsAtTheBoundWhenTheMinimumLiesOutside) {
   const auto r = minimize(p, options(5000));
   EXPECT_NEAR(r.x[0], 1.0, 1e-6);
   EXPECT_NEAR(r.x[1], -1.0, 1e-6);
-  for (const auto& x : tried)
-    for (double v : x) {
-      EXPECT_GE(v, -1.0);
-      EXPECT_LE(v, 1.0);
-    }
+  test::expect_inside(tried, -1, 1);
 }
 
 TEST(NelderMead, HonoursTheEvaluationBudgetAndNeverWorsensTheStart) {
@@ -77,13 +72,11 @@ TEST(NelderMead, HonoursTheEvaluationBudgetAndNeverWorsensTheStart) {
     return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
   }, -3, 3, {2, 2, 2, 2});
   const auto r = minimize(p, options(57));
+  test::expect_within_budget(r, 57);
   EXPECT_EQ(r.evaluations, 57);
   EXPECT_EQ(calls, 57);
-  EXPECT_LE(r.cost, r.initial_cost);
   ASSERT_FALSE(r.convergence.empty());
-  EXPECT_EQ(r.convergence.front().evaluation, 1);
   EXPECT_EQ(r.convergence.front().cost, r.initial_cost);
-  EXPECT_EQ(r.convergence.back().cost, r.cost);
   for (std::size_t i = 1; i < r.convergence.size(); ++i)
     EXPECT_LT(r.convergence[i].cost, r.convergence[i - 1].cost);
 }
@@ -121,25 +114,17 @@ TEST(NelderMead, CancellationReturnsTheBestSoFar) {
   }, -10, 10, {7, 7});
   OptimizerControl control;
   control.cancel = &cancel;
-  const auto r = minimize(p, options(100000), control);
-  EXPECT_TRUE(r.cancelled);
-  EXPECT_EQ(r.evaluations, 40);  // checked before every evaluation
-  EXPECT_LT(r.cost, r.initial_cost);
-  EXPECT_EQ(p.objective(r.x.data()), r.cost);
+  test::expect_cancelled_at(p, minimize(p, options(100000), control), 40);
 }
 
 TEST(NelderMead, TimeLimitStopsTheSearch) {
   const auto p = problem(2, [](const double* x) {
-    volatile double s = 0;
-    for (int i = 0; i < 200000; ++i) s = s + 1e-9;  // ~0.2 ms a call
+    const double s = test::slow_down();
     return x[0] * x[0] + x[1] * x[1] + s;
   }, -10, 10, {7, 7});
   auto o = options(100000000, 1e-300);
   o.time_limit_ms = 50;
-  const auto r = minimize(p, o);
-  EXPECT_TRUE(r.timed_out);
-  EXPECT_LT(r.evaluations, 100000000);
-  EXPECT_LE(r.cost, r.initial_cost);
+  test::expect_timed_out(minimize(p, o), 100000000);
 }
 
 TEST(NelderMead, ReportsProgressAfterEveryEvaluation) {

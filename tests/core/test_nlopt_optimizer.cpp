@@ -14,11 +14,7 @@ namespace {
 using test::box_problem;
 
 OptimizerOptions options(const char* method, long evaluations) {
-  OptimizerOptions o;
-  o.method = method;
-  o.max_evaluations = evaluations;
-  o.tolerance = 1e-6;
-  return o;
+  return test::optimizer_options(method, evaluations, 1e-6);
 }
 
 TEST(NloptOptimizer, KnowsOnlyItsOwnNames) {

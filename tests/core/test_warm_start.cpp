@@ -5,29 +5,15 @@
 #include <stdexcept>
 
 #include "core/planner.h"
-#include "core/synthetic_scene.h"
+#include "tests/support/synthetic_plans.h"
 #include "tests/support/thread_runner.h"
 
 namespace mirsplan {
 namespace {
 
-class WarmStart : public ::testing::TestWithParam<const char*> {
+class WarmStart : public test::SyntheticAbdomenPlans {
  protected:
-  static void SetUpTestSuite() {
-    abdomen_ = new SyntheticAbdomen(make_synthetic_abdomen({}));
-    scene_ = new Scene(Scene::build(abdomen_->scene));
-  }
-  static void TearDownTestSuite() {
-    delete scene_;
-    delete abdomen_;
-  }
-  static PlanRequest request() {
-    PlanRequest r = abdomen_->request;
-    r.steps = 30;
-    r.optimizer.method = GetParam();
-    r.optimizer.max_evaluations = 300;
-    return r;
-  }
+  static PlanRequest request() { return SyntheticAbdomenPlans::request(300); }
   // G of a curve, by evaluate(): the cost the plan must start from.
   static double cost_of(const PlanRequest& r, const std::vector<Vec3>& control_points) {
     EvaluateRequest e;
@@ -38,11 +24,7 @@ class WarmStart : public ::testing::TestWithParam<const char*> {
     e.steps = r.steps;
     return evaluate(*scene_, e).cost;
   }
-  static SyntheticAbdomen* abdomen_;
-  static Scene* scene_;
 };
-SyntheticAbdomen* WarmStart::abdomen_ = nullptr;
-Scene* WarmStart::scene_ = nullptr;
 
 TEST_P(WarmStart, FromAPreviousResultStartsAtItsCostAndNeverEndsAbove) {
   const PlanResult cold = plan(*scene_, request());
