@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/method_spec.h"
@@ -40,23 +41,20 @@ Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int
 }
 
 int table1(Arguments& args) {
-  std::optional<std::string> scene_path, request_path;
+  std::optional<WorkloadFiles> files;
   int seeds = 1;
   std::optional<std::string> method, compare;
   std::vector<MethodSpec> methods;
   std::vector<Cell> cells;
   bool as_json = false;
   try {
-    scene_path = args.value("scene");
-    request_path = args.value("request");
+    files = workload_files(args);
     seeds = static_cast<int>(args.integer("seeds", 1, 1, 1000));
     method = args.value("method");
     compare = args.value("compare");
     as_json = args.flag("json");
     cells = parse_cells(args.value("cells").value_or(""));
     args.finish();
-    if (scene_path.has_value() != request_path.has_value())
-      throw UsageError("--scene and --request go together");
     if (method && compare) throw UsageError("--method and --compare exclude each other");
     if (compare) methods = parse_method_list(*compare);
   } catch (const UsageError& e) {
@@ -65,7 +63,7 @@ int table1(Arguments& args) {
   }
   try {
     // Default: the shipped example.
-    Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    Workload workload = workload_or_example(files);
     if (compare) {
       Optima optima = load_optima(workload, optima_dir());
       return compare_methods(workload, methods, cells, seeds, as_json, optima);

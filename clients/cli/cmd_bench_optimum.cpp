@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/method_spec.h"
@@ -21,25 +22,22 @@ constexpr int kExhaustiveSeeds = 40;
 }  // namespace
 
 int bench_optimum(Arguments& args) {
-  std::optional<std::string> scene_path, request_path;
+  std::optional<WorkloadFiles> files;
   std::vector<MethodSpec> methods;
   std::vector<Cell> cells;
   int seeds = kExhaustiveSeeds;
   try {
-    scene_path = args.value("scene");
-    request_path = args.value("request");
+    files = workload_files(args);
     seeds = static_cast<int>(args.integer("seeds", kExhaustiveSeeds, 1, 100000));
     methods = parse_method_list(args.value("methods").value_or(kExhaustiveMethods));
     cells = parse_cells(args.value("cells").value_or(""));
     args.finish();
-    if (scene_path.has_value() != request_path.has_value())
-      throw UsageError("--scene and --request go together");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench optimum: %s\n", e.what());
     return 2;
   }
   try {
-    const Workload workload = scene_path ? load_workload(*scene_path, *request_path) : example_workload();
+    const Workload workload = workload_or_example(files);
     Optima optima = load_optima(workload, optima_dir());
     const auto started = std::chrono::steady_clock::now();
     const int status = compare_methods(workload, methods, cells, seeds, false, optima);
