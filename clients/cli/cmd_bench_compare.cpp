@@ -92,11 +92,13 @@ int compare_methods(const Workload& workload, const std::vector<MethodSpec>& met
           run.best_seed = seed;
         }
       }
-    bool improved = false;
-    for (int m = 0; m < n; ++m)
-      improved |= offer_optimum(optima, degree, steps, runs[m].best, runs[m].best_control_points,
-                                methods[m].label + " seed " + std::to_string(runs[m].best_seed));
-    if (improved) save_optima(optima);
+    // The cell's best run of any method goes on record if it beats the record.
+    int winner = 0;
+    for (int m = 1; m < n; ++m)
+      if (runs[m].best < runs[winner].best) winner = m;
+    if (offer_optimum(optima, degree, steps, runs[winner].best, runs[winner].best_control_points,
+                      methods[winner].label + " seed " + std::to_string(runs[winner].best_seed)))
+      save_optima(optima);
     const double best = optima.find(degree, steps)->cost;
     const double first_median = median(runs[0].cost);
     const double reference_time = reference >= 0 ? median(runs[reference].time) : NAN;
