@@ -15,9 +15,12 @@ void usage() {
       "  plan       --scene S.json --request R.json [--out result.json] [--quiet]\n"
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
       "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] [--request-out R.json]\n"
-      "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--method M] [--json]\n"
+      "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--cells DxS,...]\n"
+      "                   [--method M | --compare A,B,...] [--json]   (a method: NAME[/key=value...])\n"
+      "  bench      optimum [--scene S.json --request R.json] [--cells DxS,...] [--seeds N] [--methods A,B,...]\n"
       "  bench      pd [--scene S.json --request R.json] [--trajectories N] [--repeats K] [--json]\n"
       "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"
+      "  bench      replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n"
       "\n"
       "Exit codes: 0 success, 1 failure, 2 invalid input or usage.\n",
       stderr);
