@@ -238,7 +238,10 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
   // 4: polish. G has kinks where contacts switch, at which the gradient's
   // steps stall a little above the bottom of the basin; a small downhill
   // simplex inside a box around the best point walks the rest.
-  if (!search.over()) search.polish(kPolishBox, kPolishEvaluationsPerDimension * problem.dimension);
+  // A warm re-plan is interactive: it keeps to the descents, which already
+  // settle a moved goal's small change, and leaves the polish out.
+  if (!search.over() && !options.warm_start)
+    search.polish(kPolishBox, kPolishEvaluationsPerDimension * problem.dimension);
   return result;
 }
 
