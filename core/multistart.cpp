@@ -113,27 +113,15 @@ class Search {
       found[i] = tracker.result();
     });
     std::vector<Reached> reached;
-    double history_best = result_.cost;
     for (const OptimizerResult& r : found) {
-      for (const ConvergencePoint& point : coarse ? std::vector<ConvergencePoint>{} : r.convergence)
-        if (point.cost < history_best) {
-          history_best = point.cost;
-          result_.convergence.push_back({result_.evaluations + point.evaluation, point.cost});
-        }
-      if (!coarse && r.evaluations > 0 && r.cost < result_.cost) {
-        result_.cost = r.cost;
-        result_.x = r.x;
-      }
       if (r.evaluations > 0) reached.push_back({r.x, r.cost});
-      result_.evaluations += r.evaluations;
-      result_.cancelled = result_.cancelled || r.cancelled;
-      result_.timed_out = result_.timed_out || r.timed_out;
+      merge(r, !coarse);
     }
     return reached;
   }
 
-  // The best `count` of `reached` that lie apart from each other (and from
-  // `taken`); the rest, best first, into `rest`.
+  // The best `count` of `reached` that lie apart from each other; the rest
+  // that are apart from those, best first, into `rest`.
   std::vector<Point> distinct_best(std::vector<Reached> reached, int count, std::vector<Point>& rest) const {
     std::stable_sort(reached.begin(), reached.end(),
                      [](const Reached& a, const Reached& b) { return a.cost < b.cost; });
@@ -162,16 +150,31 @@ class Search {
     share.max_evaluations = std::min(cap, o_.max_evaluations - result_.evaluations);
     ProgressMerger merger(c_, 1, result_.evaluations, result_.restarts, result_.cost, true);
     OptimizerControl own{merger.for_descent(0), c_.cancel, nullptr};
-    const OptimizerResult r = NelderMead().minimize(near, share, own);
-    for (const ConvergencePoint& point : r.convergence)
-      if (point.cost < result_.cost) result_.convergence.push_back({result_.evaluations + point.evaluation, point.cost});
-    if (r.cost < result_.cost) result_.cost = r.cost, result_.x = r.x;
+    merge(NelderMead().minimize(near, share, own), true);
+  }
+
+ private:
+  // Adds one run to the result, after the runs merged before it: its
+  // evaluations and stops always; with `costs` (not a coarse stand-in's)
+  // also its improvements of the best, into the history at their place.
+  void merge(const OptimizerResult& r, bool costs) {
+    if (costs) {
+      double best = result_.cost;
+      for (const ConvergencePoint& point : r.convergence)
+        if (point.cost < best) {
+          best = point.cost;
+          result_.convergence.push_back({result_.evaluations + point.evaluation, point.cost});
+        }
+      if (r.evaluations > 0 && r.cost < result_.cost) {
+        result_.cost = r.cost;
+        result_.x = r.x;
+      }
+    }
     result_.evaluations += r.evaluations;
     result_.cancelled = result_.cancelled || r.cancelled;
     result_.timed_out = result_.timed_out || r.timed_out;
   }
 
- private:
   bool same(const Point& a, const Point& b) const {
     for (int j = 0; j < p_.dimension; ++j)
       if (std::abs(a[j] - b[j]) > Multistart::kDistinct * (p_.upper[j] - p_.lower[j])) return false;

@@ -29,8 +29,9 @@ struct PlanRequest {
   // A warm start: all degree+1 control points of the first curve, e.g. a
   // previous plan's; the first and last must equal start and goal exactly,
   // interior ones outside the box are clamped into it. Empty: the first
-  // curve is optimizer.initial. Either way the straight line and the other
-  // fixed curves are tried as further starts.
+  // curve is optimizer.initial. The planner passes the straight line and the
+  // other fixed curves as further starts either way; the default optimiser
+  // uses them only for a cold plan.
   std::vector<Vec3> initial_control_points;
   std::string engine = kDefaultEngine;
   ObjectiveTerms terms;  // optional terms beyond G; none by default
