@@ -57,6 +57,7 @@ int table1(Arguments& args) {
     args.finish();
     if (method && compare) throw UsageError("--method and --compare exclude each other");
     if (compare) methods = parse_method_list(*compare);
+    if (method) methods = {parse_method_spec(*method)};  // the same names and settings as --compare
   } catch (const UsageError& e) {
     std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
     return 2;
@@ -70,13 +71,7 @@ int table1(Arguments& args) {
     }
     PlanRequest& request = workload.request;
     const std::string& label = workload.label;
-    if (method) {
-      if (!make_optimizer(*method)) {
-        std::fprintf(stderr, "mirsplan bench table1: unknown method '%s'\n", method->c_str());
-        return 2;
-      }
-      request.optimizer.method = *method;
-    }
+    if (!methods.empty()) request.optimizer = methods[0].apply(request.optimizer);
     const server::TaskPool pool(server::hardware_threads());
     PlanCallbacks callbacks;
     callbacks.runner = &pool;

@@ -27,6 +27,7 @@ double number(const std::string& key, const std::string& value, double min, doub
 
 }  // namespace
 
+// The one list of settings: applies each, and refuses what it does not know.
 OptimizerOptions MethodSpec::apply(OptimizerOptions o) const {
   o.method = method;
   for (const auto& [key, value] : settings) {
@@ -34,7 +35,11 @@ OptimizerOptions MethodSpec::apply(OptimizerOptions o) const {
     else if (key == "restarts") o.restarts = static_cast<int>(number(key, value, 0, 1000));
     else if (key == "tolerance") o.tolerance = number(key, value, 1e-9, 1e3);
     else if (key == "time_limit_ms") o.time_limit_ms = number(key, value, 1, 1e9);
-    else if (key == "initial") o.initial = value == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
+    else if (key == "initial" && (value == "straight" || value == "random"))
+      o.initial = value == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
+    else if (key == "initial") throw UsageError("method setting initial=" + value + ": expected straight or random");
+    else throw UsageError("method setting '" + key +
+                          "': known are max_evaluations, restarts, tolerance, time_limit_ms, initial");
   }
   return o;
 }
@@ -49,17 +54,10 @@ MethodSpec parse_method_spec(const std::string& text) {
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const auto eq = parts[i].find('=');
     if (eq == std::string::npos) throw UsageError("method setting '" + parts[i] + "': expected key=value");
-    const std::string key = parts[i].substr(0, eq), value = parts[i].substr(eq + 1);
-    if (key != "max_evaluations" && key != "restarts" && key != "tolerance" && key != "time_limit_ms" &&
-        key != "initial")
-      throw UsageError("method setting '" + key +
-                       "': known are max_evaluations, restarts, tolerance, time_limit_ms, initial");
-    if (key == "initial" && value != "straight" && value != "random")
-      throw UsageError("method setting initial=" + value + ": expected straight or random");
-    spec.settings.emplace_back(key, value);
+    spec.settings.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
     spec.label += "/" + parts[i];
   }
-  spec.apply({});  // checks the values
+  spec.apply({});  // checks the keys and values
   return spec;
 }
 
