@@ -75,8 +75,8 @@ CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int move
     }
     const double best = *std::min_element(cold_cost.begin(), cold_cost.end());
     for (int s = 0; s < seeds; ++s) {
-      cold_gap.push_back(cold_cost[s] / best - 1.0);
-      warm_gap.push_back(warm_cost[s] / best - 1.0);
+      cold_gap.push_back(gap(cold_cost[s], best));  // 0, not NaN, when both are free paths
+      warm_gap.push_back(gap(warm_cost[s], best));
     }
   }
   return {request.degree,
@@ -85,7 +85,7 @@ CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int move
           median(warm_ms),
           median(cold_gap),
           median(warm_gap),
-          *std::max_element(warm_gap.begin(), warm_gap.end()),
+          quantile(warm_gap, 1.0),
           median(cold_evals),
           median(warm_evals)};
 }
