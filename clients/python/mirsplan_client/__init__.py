@@ -1,0 +1,53 @@
+"""A client for mirsplan-server, on Python's standard library only.
+
+Add the folder that holds this package (clients/python) to sys.path, or copy
+the package, and it runs as it is: in 3D Slicer's Python, in a notebook, in
+a pipeline. See the README section "Use mirsplan from Python".
+
+    from mirsplan_client import Client, ValidationError
+    client = Client("http://127.0.0.1:8080")
+    scene = client.upload_scene(scene_document)
+    plan = client.plan(scene["id"], request, on_event=print)
+    print(plan["result"]["cost"])
+"""
+
+from .client import FINISHED, Client
+from .errors import (
+    ApiError,
+    BadRequestError,
+    ConnectionFailedError,
+    MirsplanError,
+    NotFoundError,
+    PayloadTooLargeError,
+    QueueFullError,
+    RequestTimeoutError,
+    ResponseError,
+    ServerError,
+    TransportError,
+    UnauthorizedError,
+    UnavailableError,
+    ValidationError,
+)
+from .events import Event
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ApiError",
+    "BadRequestError",
+    "Client",
+    "ConnectionFailedError",
+    "Event",
+    "FINISHED",
+    "MirsplanError",
+    "NotFoundError",
+    "PayloadTooLargeError",
+    "QueueFullError",
+    "RequestTimeoutError",
+    "ResponseError",
+    "ServerError",
+    "TransportError",
+    "UnauthorizedError",
+    "UnavailableError",
+    "ValidationError",
+]

@@ -1,0 +1,208 @@
+"""The Client: one method per thing a user does with mirsplan-server.
+
+Documents go in and come out as plain dicts, exactly the JSON of
+api/openapi.yaml, so the server's documentation is this client's too and a
+new field needs no client release.
+"""
+
+import time
+import urllib.parse
+from typing import Any, Callable, Dict, Iterator, Optional
+
+from .errors import RequestTimeoutError, ResponseError
+from .events import Event, parse_events
+from .transport import Transport, decode_json
+
+Document = Dict[str, Any]
+EventCallback = Callable[[Event], None]
+
+FINISHED = ("succeeded", "failed", "cancelled")
+
+# The server caps ?wait= at its --max-wait-seconds (60 by default); asking for
+# more gains nothing, and a longer plan is followed on its event stream.
+MAX_WAIT_SECONDS = 60.0
+
+
+def _segment(value: str) -> str:
+    return urllib.parse.quote(str(value), safe="")
+
+
+class Client:
+    """A connection-less handle on one mirsplan-server.
+
+    `token` is sent as `Authorization: Bearer <token>` (for a server started
+    with --auth-token-file). `timeout` is how long one call waits for the
+    server by default, in seconds; every method takes its own `timeout` too.
+    The client keeps no connection open, so one instance may be shared by
+    threads.
+    """
+
+    def __init__(self, base_url: str, token: Optional[str] = None, timeout: float = 30.0) -> None:
+        self._http = Transport(base_url, token, timeout)
+
+    @property
+    def base_url(self) -> str:
+        return self._http.base_url
+
+    @property
+    def timeout(self) -> float:
+        return self._http.timeout
+
+    # ------------------------------------------------------------- scenes
+
+    def upload_scene(self, scene: Any, timeout: Optional[float] = None) -> Document:
+        """Uploads a scene document (a dict, or the bytes of a scene file) and
+        returns its summary; `summary["id"]` names it in later calls. The
+        server builds the hulls here, once, so plans on it start at once."""
+        return self._http.send_json("POST", "/v1/scenes", body=scene, timeout=timeout)
+
+    def get_scene(self, scene_id: str, include_points: bool = False, timeout: Optional[float] = None) -> Document:
+        """The scene's summary; with `include_points` also its whole document
+        under `document` (large: every point of every part)."""
+        query = {"include": "points"} if include_points else None
+        return self._http.send_json("GET", "/v1/scenes/" + _segment(scene_id), query=query, timeout=timeout)
+
+    def list_scenes(self, limit: Optional[int] = None, page_token: Optional[str] = None,
+                    timeout: Optional[float] = None) -> Document:
+        """One page `{"items": [summary, ...], "next_page_token"}`, newest first."""
+        query = {"limit": limit, "page_token": page_token}
+        return self._http.send_json("GET", "/v1/scenes", query=query, timeout=timeout)
+
+    def iter_scenes(self, limit: Optional[int] = None, timeout: Optional[float] = None) -> Iterator[Document]:
+        """Every scene summary, newest first, fetching the pages as needed."""
+        return self._pages(lambda token: self.list_scenes(limit, token, timeout))
+
+    def delete_scene(self, scene_id: str, timeout: Optional[float] = None) -> None:
+        """Deletes the scene; its queued and running plans end `cancelled`."""
+        self._http.send("DELETE", "/v1/scenes/" + _segment(scene_id), timeout=timeout)
+
+    def evaluate(self, scene_id: str, request: Document, timeout: Optional[float] = None) -> Document:
+        """The cost (and, unless `"trace": false`, the trace) of a given
+        trajectory on the scene, computed at once with no optimisation."""
+        path = "/v1/scenes/%s/evaluate" % _segment(scene_id)
+        return self._http.send_json("POST", path, body=request, timeout=timeout)
+
+    # -------------------------------------------------------------- plans
+
+    def submit_plan(self, scene_id: str, request: Document, wait: Optional[float] = None,
+                    timeout: Optional[float] = None) -> Document:
+        """Queues a plan of `request` (a plan request without `scene_id`) on
+        the scene and returns the plan: `queued` or later. With `wait`
+        (seconds) the server holds the answer until the plan ends or the
+        wait runs out; the call's timeout then counts from the end of the
+        wait, so a long wait is not cut short by the socket."""
+        body = dict(request, scene_id=scene_id)
+        query = None
+        seconds = self.timeout if timeout is None else float(timeout)
+        if wait is not None:
+            query = {"wait": "%.3f" % max(0.0, float(wait))}
+            seconds += max(0.0, float(wait))
+        return self._http.send_json("POST", "/v1/plans", query=query, body=body, timeout=seconds)
+
+    def plan(self, scene_id: str, request: Document, on_event: Optional[EventCallback] = None,
+             timeout: Optional[float] = None) -> Document:
+        """Plans and returns the finished plan (status `succeeded`, `failed`
+        or `cancelled`; the result is `plan["result"]`).
+
+        Without `on_event` the plan is submitted with `?wait=`, one round
+        trip for a plan that ends within the server's wait cap. With it, the
+        plan's event stream is followed and `on_event(event)` is called for
+        every `progress` event, in order, and last for the `end` event.
+        `timeout` bounds the whole call (None: as long as the plan runs);
+        when it passes, RequestTimeoutError carries `plan_id`, and the plan
+        goes on on the server.
+        """
+        deadline = None if timeout is None else time.monotonic() + timeout
+        if on_event is None:
+            wait = MAX_WAIT_SECONDS if timeout is None else min(MAX_WAIT_SECONDS, max(0.0, timeout))
+            plan = self.submit_plan(scene_id, request, wait=wait)
+            if plan.get("status") in FINISHED:
+                return plan
+        else:
+            plan = self.submit_plan(scene_id, request)
+        left = None if deadline is None else max(0.0, deadline - time.monotonic())
+        try:
+            self.follow(plan["id"], on_event, timeout=left)
+        except RequestTimeoutError:
+            if deadline is None or time.monotonic() < deadline:
+                raise  # the server fell silent: not the caller's deadline
+            raise RequestTimeoutError("plan %s did not end within %g s; it goes on running on the server"
+                                      % (plan["id"], timeout), seconds=timeout, plan_id=plan["id"]) from None
+        return self.get_plan(plan["id"])
+
+    def events(self, plan_id: str, timeout: Optional[float] = None) -> Iterator[Event]:
+        """The plan's server-sent events as they come: `progress` events while
+        it is queued or running, then one `end`. A plan that has already
+        ended gives just the `end` event. `timeout` bounds the whole stream."""
+        deadline = None if timeout is None else time.monotonic() + timeout
+        late = "plan %s did not end within %g s; it goes on running on the server" % (plan_id, timeout or 0)
+        lines = self._http.stream_lines("/v1/plans/%s/events" % _segment(plan_id), deadline, late)
+        try:
+            for event in parse_events(lines):
+                yield event
+        except RequestTimeoutError as e:
+            raise RequestTimeoutError(str(e), seconds=e.seconds or timeout, plan_id=plan_id) from None
+
+    def follow(self, plan_id: str, on_event: Optional[EventCallback] = None,
+               timeout: Optional[float] = None) -> Event:
+        """Follows the plan's events until it ends and returns the `end` event
+        (its data: `id`, `status`); `on_event` sees every event on the way."""
+        for event in self.events(plan_id, timeout):
+            if on_event is not None:
+                on_event(event)
+            if event.name == "end":
+                return event
+        raise ResponseError("the event stream of plan %s closed before its end event" % plan_id)
+
+    def get_plan(self, plan_id: str, timeout: Optional[float] = None) -> Document:
+        """The plan: status, request as run, progress, times, result or error."""
+        return self._http.send_json("GET", "/v1/plans/" + _segment(plan_id), timeout=timeout)
+
+    def list_plans(self, scene_id: Optional[str] = None, status: Optional[str] = None,
+                   limit: Optional[int] = None, page_token: Optional[str] = None,
+                   timeout: Optional[float] = None) -> Document:
+        """One page `{"items": [plan without result, ...], "next_page_token"}`,
+        newest first, optionally only one scene's or one status's plans."""
+        query = {"scene_id": scene_id, "status": status, "limit": limit, "page_token": page_token}
+        return self._http.send_json("GET", "/v1/plans", query=query, timeout=timeout)
+
+    def iter_plans(self, scene_id: Optional[str] = None, status: Optional[str] = None,
+                   limit: Optional[int] = None, timeout: Optional[float] = None) -> Iterator[Document]:
+        """Every plan (without its result), newest first, page by page."""
+        return self._pages(lambda token: self.list_plans(scene_id, status, limit, token, timeout))
+
+    def delete_plan(self, plan_id: str, timeout: Optional[float] = None) -> Optional[Document]:
+        """The server's DELETE: a queued or running plan is told to stop and
+        returned (status as it stands now); a finished plan is removed for
+        good and None is returned."""
+        path = "/v1/plans/" + _segment(plan_id)
+        reply = self._http.send("DELETE", path, timeout=timeout)
+        if reply.status == 204:
+            return None
+        return decode_json(reply.body, "DELETE " + self._http.url(path))
+
+    def cancel_plan(self, plan_id: str, timeout: Optional[float] = None) -> Optional[Document]:
+        """Cancels a queued or running plan and returns it once it has
+        stopped: `cancelled`, with its best-so-far result (None if it had not
+        started). A running plan stops within one cost evaluation. Beware:
+        a plan that had already ended is removed instead (DELETE's meaning
+        on the server), and None is returned."""
+        plan = self.delete_plan(plan_id, timeout)
+        if plan is None:
+            return None
+        if plan.get("status") not in FINISHED:
+            self.follow(plan_id, timeout=timeout)
+        return self.get_plan(plan_id, timeout)
+
+    # ------------------------------------------------------------ helpers
+
+    @staticmethod
+    def _pages(fetch: Callable[[Optional[str]], Document]) -> Iterator[Document]:
+        token = None  # type: Optional[str]
+        while True:
+            page = fetch(token)
+            for item in page["items"]:
+                yield item
+            token = page.get("next_page_token")
+            if token is None:
+                return

@@ -1,0 +1,159 @@
+"""One HTTP exchange with the server, on urllib.request.
+
+Everything below the Client's methods lives here: the URL, the bearer
+token, the body's encoding, the timeout, and the translation of every way
+a call can fail into the typed errors of `errors`. urllib (not a third-party
+library) so that the package runs in 3D Slicer's Python as it is; it also
+brings https and the usual proxy variables for free.
+"""
+
+import http.client
+import json
+import platform
+import socket
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+from typing import Any, Dict, Iterator, Mapping, NamedTuple, Optional
+
+from .errors import ConnectionFailedError, RequestTimeoutError, ResponseError, error_for_status
+
+USER_AGENT = "mirsplan-client-python/0.1 (Python %s)" % platform.python_version()
+
+
+class Reply(NamedTuple):
+    status: int
+    headers: Mapping[str, str]
+    body: bytes
+
+
+def encode_json(doc: Any) -> bytes:
+    """Strict JSON: NaN and Infinity are refused here rather than by the server."""
+
+    def plain(value: Any) -> Any:
+        # numpy arrays and scalars (as 3D Slicer hands out points) know how to
+        # become lists and floats.
+        if hasattr(value, "tolist"):
+            return value.tolist()
+        raise TypeError("%s is not JSON serializable" % type(value).__name__)
+
+    try:
+        return json.dumps(doc, allow_nan=False, default=plain, separators=(",", ":")).encode("utf-8")
+    except ValueError as e:
+        raise ValueError("the request body is not valid JSON (%s); NaN and Infinity are not allowed" % e)
+
+
+def decode_json(body: bytes, what: str) -> Any:
+    """Strict JSON, as the server writes it; anything else is a ResponseError."""
+
+    def reject(name: str) -> Any:
+        raise ValueError("%s is not JSON" % name)
+
+    try:
+        return json.loads(body.decode("utf-8"), parse_constant=reject)
+    except ValueError as e:
+        raise ResponseError("%s: the answer is not JSON (%s): %r" % (what, e, body[:200]))
+
+
+class Transport:
+    def __init__(self, base_url: str, token: Optional[str], timeout: float) -> None:
+        parsed = urllib.parse.urlsplit(base_url)
+        if parsed.scheme not in ("http", "https") or not parsed.netloc:
+            raise ValueError("base_url must be http://HOST[:PORT][/PREFIX] or https://..., got %r" % base_url)
+        self.base_url = base_url.rstrip("/")
+        self.token = token or None
+        self.timeout = float(timeout)
+        self._opener = urllib.request.build_opener()
+
+    def url(self, path: str, query: Optional[Dict[str, Any]] = None) -> str:
+        pairs = {k: v for k, v in (query or {}).items() if v is not None}
+        return self.base_url + path + ("?" + urllib.parse.urlencode(pairs) if pairs else "")
+
+    def _request(self, method: str, url: str, body: Optional[bytes], accept: str) -> urllib.request.Request:
+        headers = {"Accept": accept, "User-Agent": USER_AGENT}
+        if body is not None:
+            headers["Content-Type"] = "application/json"
+        if self.token:
+            headers["Authorization"] = "Bearer " + self.token
+        return urllib.request.Request(url, data=body, method=method, headers=headers)
+
+    def open(self, method: str, url: str, body: Optional[bytes], timeout: float, accept: str) -> Any:
+        """The open response (status < 400), for reading; raises the typed error otherwise."""
+        request = self._request(method, url, body, accept)
+        try:
+            return self._opener.open(request, timeout=timeout)
+        except urllib.error.HTTPError as e:
+            try:
+                data = read_all(e, method, url, timeout)
+            finally:
+                e.close()
+            raise error_for_status(e.code, e.headers, data, method, url, str(e.reason or "")) from None
+        except urllib.error.URLError as e:
+            raise failure(e.reason, method, url, timeout) from None
+        except (OSError, http.client.HTTPException) as e:
+            raise failure(e, method, url, timeout) from None
+
+    def send(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
+             timeout: Optional[float] = None) -> Reply:
+        """A whole exchange: the status, headers and body of a successful answer."""
+        seconds = self.timeout if timeout is None else float(timeout)
+        url = self.url(path, query)
+        data = body if body is None or isinstance(body, (bytes, bytearray)) else encode_json(body)
+        with self.open(method, url, data, seconds, "application/json") as response:
+            return Reply(response.status, response.headers, read_all(response, method, url, seconds))
+
+    def send_json(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
+                  timeout: Optional[float] = None) -> Any:
+        """The answer's JSON document (None for an empty answer such as 204)."""
+        reply = self.send(method, path, query, body, timeout)
+        if not reply.body:
+            return None
+        return decode_json(reply.body, "%s %s" % (method, self.url(path, query)))
+
+
+    def stream_lines(self, path: str, deadline: Optional[float], late: str) -> Iterator[bytes]:
+        """The lines of a streamed answer (text/event-stream) as they arrive.
+
+        `deadline` (time.monotonic()) ends the reading with a
+        RequestTimeoutError whose message is `late`. The socket's own timeout
+        (the client's) still catches a server that falls silent: the server
+        sends a keep-alive comment every second or so.
+        """
+        url = self.url(path)
+        seconds = self.timeout
+        if deadline is not None:
+            # A socket timeout then happens only past the deadline.
+            seconds = max(0.001, min(seconds, deadline - time.monotonic() + 1.0))
+        response = self.open("GET", url, None, seconds, "text/event-stream")
+        try:
+            while True:
+                if deadline is not None and time.monotonic() >= deadline:
+                    raise RequestTimeoutError(late)
+                try:
+                    line = response.readline()
+                except (OSError, http.client.HTTPException) as e:
+                    error = failure(e, "GET", url, seconds)
+                    if isinstance(error, RequestTimeoutError) and deadline is not None \
+                            and time.monotonic() >= deadline:
+                        error = RequestTimeoutError(late)
+                    raise error from None
+                if not line:
+                    return
+                yield line
+        finally:
+            response.close()
+
+
+def read_all(response: Any, method: str, url: str, timeout: float) -> bytes:
+    try:
+        return response.read()
+    except (OSError, http.client.HTTPException) as e:
+        raise failure(e, method, url, timeout) from None
+
+
+def failure(reason: Any, method: str, url: str, timeout: float) -> Exception:
+    """The typed error for a call that got no complete answer."""
+    if isinstance(reason, socket.timeout):
+        return RequestTimeoutError("%s %s: no answer within %g s" % (method, url, timeout), seconds=timeout)
+    return ConnectionFailedError("%s %s: %s" % (method, url, reason or "connection failed"))
