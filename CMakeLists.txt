@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(mirsplan VERSION 0.1.0 LANGUAGES C CXX)
+project(mirsplan VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,7 +9,26 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Planning is numeric work: an unoptimised build is 10x slower and misleads benchmarks.
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+
+option(MIRSPLAN_BUILD_SERVER "Build mirsplan-server (needs cpp-httplib, spdlog, SQLite)" ON)
+option(MIRSPLAN_BUILD_CLI "Build the mirsplan command" ON)
+option(MIRSPLAN_BUILD_TESTS "Build the test suite (needs the server and the CLI)" ON)
+option(MIRSPLAN_WERROR "Treat compiler warnings as errors" OFF)
+set(MIRSPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+
 add_compile_options(-Wall -Wextra)
+if(MIRSPLAN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MIRSPLAN_SANITIZE)
+  if(NOT MIRSPLAN_SANITIZE MATCHES "^(address|undefined|address,undefined|undefined,address|thread)$")
+    message(FATAL_ERROR "MIRSPLAN_SANITIZE must be address,undefined or thread, not '${MIRSPLAN_SANITIZE}'")
+  endif()
+  add_compile_options(-fsanitize=${MIRSPLAN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MIRSPLAN_SANITIZE})
+endif()
+
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ccd REQUIRED)
@@ -18,14 +37,21 @@ find_package(NLopt 2.7 REQUIRED)  # libnlopt-dev ships NLoptConfig.cmake
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
 
-option(MIRSPLAN_BUILD_TESTS "Build the test suite" ON)
-
 add_subdirectory(core)
 add_subdirectory(api)
-add_subdirectory(server)
-add_subdirectory(clients/cli)
+if(MIRSPLAN_BUILD_SERVER)
+  add_subdirectory(server)
+endif()
+if(MIRSPLAN_BUILD_CLI)
+  add_subdirectory(clients/cli)
+endif()
 
 if(MIRSPLAN_BUILD_TESTS)
+  if(NOT MIRSPLAN_BUILD_SERVER OR NOT MIRSPLAN_BUILD_CLI)
+    message(FATAL_ERROR "MIRSPLAN_BUILD_TESTS needs MIRSPLAN_BUILD_SERVER and MIRSPLAN_BUILD_CLI")
+  endif()
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/install.cmake)

@@ -1,8 +1,8 @@
-#include "api/duplicate_keys.h"
+#include "duplicate_keys.h"
 
 #include <set>
 
-#include "api/json_pointer.h"
+#include "json_pointer.h"
 
 namespace mirsplan::api {
 namespace {

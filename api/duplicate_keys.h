@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/errors.h"
+#include <mirsplan/api/errors.h>
 
 namespace mirsplan::api {
 

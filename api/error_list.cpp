@@ -1,4 +1,4 @@
-#include "api/error_list.h"
+#include "error_list.h"
 
 namespace mirsplan::api {
 

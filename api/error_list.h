@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "api/errors.h"
+#include <mirsplan/api/errors.h>
 
 namespace mirsplan::api {
 

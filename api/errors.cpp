@@ -1,4 +1,4 @@
-#include "api/errors.h"
+#include <mirsplan/api/errors.h>
 
 namespace mirsplan::api {
 

@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
-#include "api/json_pointer.h"
-#include "api/json_reader.h"
-#include "api/json_writer.h"
-#include "api/probe_document.h"
-#include "api/request_limits.h"
-#include "core/bezier.h"
+#include <mirsplan/api/documents.h>
+#include "json_pointer.h"
+#include "json_reader.h"
+#include "json_writer.h"
+#include "probe_document.h"
+#include "request_limits.h"
+#include <mirsplan/bezier.h>
 
 namespace mirsplan::api {
 

@@ -1,10 +1,10 @@
-#include "api/json_failure_pointer.h"
+#include "json_failure_pointer.h"
 
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "api/json_pointer.h"
+#include "json_pointer.h"
 
 namespace mirsplan::api {
 

@@ -1,4 +1,4 @@
-#include "api/json_pointer.h"
+#include "json_pointer.h"
 
 namespace mirsplan::api {
 

@@ -1,10 +1,10 @@
-#include "api/json_reader.h"
+#include "json_reader.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "api/json_pointer.h"
-#include "api/message_text.h"
+#include "json_pointer.h"
+#include "message_text.h"
 
 namespace mirsplan::api {
 

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/error_list.h"
-#include "core/geometry.h"
+#include "error_list.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan::api {
 

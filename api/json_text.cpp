@@ -2,9 +2,9 @@
 #include <cstring>
 #include <string>
 
-#include "api/documents.h"
-#include "api/duplicate_keys.h"
-#include "api/json_failure_pointer.h"
+#include <mirsplan/api/documents.h>
+#include "duplicate_keys.h"
+#include "json_failure_pointer.h"
 
 namespace mirsplan::api {
 

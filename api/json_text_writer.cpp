@@ -1,4 +1,4 @@
-#include "api/json_text_writer.h"
+#include "json_text_writer.h"
 
 #include <cmath>
 

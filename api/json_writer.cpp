@@ -1,4 +1,4 @@
-#include "api/json_writer.h"
+#include "json_writer.h"
 
 namespace mirsplan::api {
 

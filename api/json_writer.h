@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan::api {
 

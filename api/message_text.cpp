@@ -1,4 +1,4 @@
-#include "api/message_text.h"
+#include "message_text.h"
 
 #include <cstdio>
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan::api {
 

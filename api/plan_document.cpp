@@ -3,15 +3,15 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
-#include "api/json_pointer.h"
-#include "api/json_reader.h"
-#include "api/json_writer.h"
-#include "api/message_text.h"
-#include "api/probe_document.h"
-#include "api/request_limits.h"
-#include "core/bezier.h"
-#include "core/optimizer.h"
+#include <mirsplan/api/documents.h>
+#include "json_pointer.h"
+#include "json_reader.h"
+#include "json_writer.h"
+#include "message_text.h"
+#include "probe_document.h"
+#include "request_limits.h"
+#include <mirsplan/bezier.h>
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan::api {
 

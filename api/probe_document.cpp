@@ -1,12 +1,12 @@
-#include "api/probe_document.h"
+#include "probe_document.h"
 
 #include <memory>
 #include <vector>
 
-#include "api/json_reader.h"
-#include "api/message_text.h"
-#include "api/request_limits.h"
-#include "core/penetration.h"
+#include "json_reader.h"
+#include "message_text.h"
+#include "request_limits.h"
+#include <mirsplan/penetration.h>
 
 namespace mirsplan::api {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/error_list.h"
-#include "core/probe.h"
+#include "error_list.h"
+#include <mirsplan/probe.h>
 
 namespace mirsplan::api {
 

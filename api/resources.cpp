@@ -1,6 +1,6 @@
-#include "api/resources.h"
+#include <mirsplan/api/resources.h>
 
-#include "api/json_writer.h"
+#include "json_writer.h"
 
 namespace mirsplan::api {
 namespace {

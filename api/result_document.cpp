@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/documents.h"
-#include "api/json_text_writer.h"
-#include "api/json_writer.h"
+#include <mirsplan/api/documents.h>
+#include "json_text_writer.h"
+#include "json_writer.h"
 
 namespace mirsplan::api {
 

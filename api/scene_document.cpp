@@ -2,10 +2,10 @@
 #include <string>
 #include <unordered_map>
 
-#include "api/documents.h"
-#include "api/json_pointer.h"
-#include "api/json_reader.h"
-#include "api/json_writer.h"
+#include <mirsplan/api/documents.h>
+#include "json_pointer.h"
+#include "json_reader.h"
+#include "json_writer.h"
 
 namespace mirsplan::api {
 

@@ -1,6 +1,69 @@
-# The planning library: scene, probe, penetration depth, trajectory, cost, optimisers.
-# No JSON, no HTTP, no logging: value types in, value types out.
-file(GLOB MIRSPLAN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(mirsplan_core STATIC ${MIRSPLAN_CORE_SOURCES})
-target_include_directories(mirsplan_core PUBLIC ${PROJECT_SOURCE_DIR})
+# The planning library and its companions, one folder a concept:
+#   include/mirsplan/  the public headers (installed; <mirsplan/...>)
+#   geometry/          vectors, boxes, hulls, the probe, the scene, its broad phase
+#   narrow_phase/      GJK, EPA and their polytopes, clearance, the exact reference depth
+#   engines/           penetration-depth engines behind one interface (own exact, libccd)
+#   cost/              Bézier trajectory, cost of a pose and of a path, the objective
+#   optimizers/        multistart (default), Nelder-Mead, CMA-ES, NLopt, projected gradient
+#   planner/           plan() and evaluate(): request -> optimiser -> result
+#   synthetic/         the synthetic abdomen generator (its own target)
+#   thread_pool/       a TaskRunner with threads (its own target: the core has none)
+#   baseline/          the plain-libccd benchmark baseline (not installed)
+# The core has no JSON, no HTTP, no logging, no threads: value types in, value
+# types out. Private headers are included relative to this folder
+# ("narrow_phase/gjk.h") and are reachable only from the core's own targets
+# and its unit tests.
+
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mirsplan/version.h @ONLY)
+
+add_library(mirsplan_core
+  geometry/geometry.cpp
+  geometry/convex_hull.cpp
+  geometry/broad_phase.cpp
+  geometry/probe.cpp
+  geometry/scene.cpp
+  narrow_phase/gjk_simplex.cpp
+  narrow_phase/epa_polytope.cpp
+  narrow_phase/clearance.cpp
+  narrow_phase/reference_depth.cpp
+  engines/penetration.cpp
+  engines/engine_exact.cpp
+  engines/engine_ccd.cpp
+  engines/engine_reference.cpp
+  cost/bezier.cpp
+  cost/cost.cpp
+  cost/objective.cpp
+  optimizers/optimizer.cpp
+  optimizers/multistart.cpp
+  optimizers/nelder_mead.cpp
+  optimizers/projected_gradient.cpp
+  optimizers/cmaes.cpp
+  optimizers/nlopt_optimizer.cpp
+  planner/planner.cpp)
+add_library(mirsplan::core ALIAS mirsplan_core)
+set_target_properties(mirsplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mirsplan_core)
+target_include_directories(mirsplan_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(mirsplan_core PUBLIC cxx_std_17)
+# Eigen is in the public headers (Vec3, Box); libccd, qhull and NLopt are not.
 target_link_libraries(mirsplan_core PUBLIC Eigen3::Eigen PRIVATE ccd Qhull::qhull_r NLopt::nlopt)
+
+add_library(mirsplan_synthetic synthetic/synthetic_scene.cpp)
+add_library(mirsplan::synthetic ALIAS mirsplan_synthetic)
+set_target_properties(mirsplan_synthetic PROPERTIES EXPORT_NAME synthetic)
+target_link_libraries(mirsplan_synthetic PUBLIC mirsplan_core)
+
+add_library(mirsplan_thread_pool thread_pool/thread_pool.cpp)
+add_library(mirsplan::thread_pool ALIAS mirsplan_thread_pool)
+set_target_properties(mirsplan_thread_pool PROPERTIES EXPORT_NAME thread_pool)
+target_link_libraries(mirsplan_thread_pool PUBLIC mirsplan_core PRIVATE Threads::Threads)
+
+# `mirsplan bench pd` and tests/bench/pd_benchmark.cpp measure the engines
+# against what a first user of libccd writes; it shares the core's libccd glue.
+add_library(mirsplan_pd_baseline STATIC baseline/pd_baseline.cpp)
+target_include_directories(mirsplan_pd_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/baseline
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mirsplan_pd_baseline PUBLIC mirsplan_core PRIVATE ccd)

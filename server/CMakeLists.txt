@@ -18,13 +18,27 @@ file(CONFIGURE OUTPUT ${OPENAPI_CPP} CONTENT
   "// Generated from api/openapi.yaml.\n#include \"server/openapi_text.h\"\nnamespace mirsplan::server {\nconst char* openapi_text() {\n  return R\"MIRSPLAN_OPENAPI(@OPENAPI_TEXT@)MIRSPLAN_OPENAPI\";\n}\n}  // namespace mirsplan::server\n"
   @ONLY)
 
-file(GLOB MIRSPLAN_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM MIRSPLAN_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(mirsplan_server STATIC ${MIRSPLAN_SERVER_SOURCES} ${OPENAPI_CPP})
+add_library(mirsplan_server STATIC
+  auth.cpp
+  clock.cpp
+  config.cpp
+  http_server.cpp
+  http_support.cpp
+  ids.cpp
+  job_queue.cpp
+  log.cpp
+  metrics.cpp
+  plan_service.cpp
+  routes_operations.cpp
+  routes_plans.cpp
+  routes_scenes.cpp
+  scene_registry.cpp
+  sqlite_store.cpp
+  ${OPENAPI_CPP})
+# The server's own headers are included as "server/..." (the tests use them too).
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mirsplan_server PUBLIC mirsplan_api mirsplan_core PkgConfig::HTTPLIB
-                      spdlog::spdlog SQLite::SQLite3 Threads::Threads)
+target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
+                      PkgConfig::HTTPLIB spdlog::spdlog SQLite::SQLite3 Threads::Threads)
 
 add_executable(mirsplan-server main.cpp)
 target_link_libraries(mirsplan-server PRIVATE mirsplan_server)
-install(TARGETS mirsplan-server RUNTIME DESTINATION bin)

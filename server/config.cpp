@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <functional>
 
-#include "server/task_pool.h"
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::server {
 namespace {

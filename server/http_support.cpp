@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 
-#include "api/resources.h"
+#include <mirsplan/api/resources.h>
 
 namespace mirsplan::server {
 

@@ -8,8 +8,8 @@
 
 // Eigen before httplib: <resolv.h>, which httplib pulls in, defines a macro
 // `_res` that breaks Eigen's headers when they come after it.
-#include "api/documents.h"
-#include "api/errors.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/api/errors.h>
 #include "server/auth.h"
 #include "server/config.h"
 #include "server/metrics.h"

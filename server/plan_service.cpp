@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "server/clock.h"
 #include "server/log.h"
 
@@ -36,7 +36,7 @@ void PlanService::recover_interrupted() {
 }
 
 void PlanService::start() {
-  pool_ = std::make_unique<TaskPool>(options_.workers);
+  pool_ = std::make_unique<ThreadPool>(options_.workers);
   dispatcher_ = std::thread([this] { dispatch_loop(); });
 }
 

@@ -13,13 +13,13 @@
 #include <thread>
 #include <vector>
 
-#include "api/resources.h"
-#include "core/cancellation.h"
-#include "core/planner.h"
+#include <mirsplan/api/resources.h>
+#include <mirsplan/cancellation.h>
+#include <mirsplan/planner.h>
 #include "server/job_queue.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
-#include "server/task_pool.h"
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::server {
 
@@ -98,7 +98,7 @@ class PlanService {
   // The workers: one pool runs the plans and the tasks each plan splits off.
   // The dispatcher takes a job off the queue only when fewer than `workers`
   // plans are in flight, so a queued plan stays cancellable in the queue.
-  std::unique_ptr<TaskPool> pool_;
+  std::unique_ptr<ThreadPool> pool_;
   std::thread dispatcher_;
   std::mutex slots_mutex_;
   std::condition_variable slot_free_;

@@ -6,7 +6,7 @@
 #include <limits>
 #include <thread>
 
-#include "api/resources.h"
+#include <mirsplan/api/resources.h>
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"

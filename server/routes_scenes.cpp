@@ -1,7 +1,7 @@
 // /v1/scenes: upload (hulls built here, once), list, read, delete, evaluate.
 #include <limits>
 
-#include "api/resources.h"
+#include <mirsplan/api/resources.h>
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"

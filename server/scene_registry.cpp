@@ -1,6 +1,6 @@
 #include "server/scene_registry.h"
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 
 namespace mirsplan::server {
 

@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "core/scene.h"
+#include <mirsplan/scene.h>
 #include "server/store.h"
 
 namespace mirsplan::server {

@@ -7,26 +7,42 @@ set(MIRSPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared
 
 add_library(mirsplan_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
 target_include_directories(mirsplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mirsplan_test_support PUBLIC mirsplan_api mirsplan_core Qhull::qhull_r GTest::gtest)
+target_link_libraries(mirsplan_test_support PUBLIC mirsplan::api mirsplan::core mirsplan::synthetic
+                      GTest::gtest)
 target_compile_definitions(mirsplan_test_support PRIVATE
   MIRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MIRSPLAN_DEFAULT_SHARED_DIR="${MIRSPLAN_SHARED_DIR}"
   MIRSPLAN_CLI_PATH="$<TARGET_FILE:mirsplan>")
 
-foreach(layer core api cli server)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
-  if(sources)
-    add_executable(${layer}_tests ${sources})
-    target_link_libraries(${layer}_tests PRIVATE mirsplan_test_support GTest::gtest_main Threads::Threads)
-    gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-  endif()
-endforeach()
-if(TARGET cli_tests)
-  add_dependencies(cli_tests mirsplan)
-endif()
-if(TARGET server_tests)
-  target_link_libraries(server_tests PRIVATE mirsplan_server)
-endif()
+# One executable a layer. A layer's unit tests may include its private
+# headers (core: "narrow_phase/gjk.h"; api: "json_reader.h"); nothing else may.
+function(mirsplan_layer_tests layer)
+  list(TRANSFORM ARGN PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/)
+  add_executable(${layer}_tests ${ARGN})
+  target_link_libraries(${layer}_tests PRIVATE mirsplan_test_support GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+mirsplan_layer_tests(core
+  test_bezier.cpp test_broad_phase.cpp test_cmaes.cpp test_cost_planner.cpp
+  test_global_optimizers.cpp test_multistart.cpp test_nelder_mead.cpp test_nlopt_optimizer.cpp
+  test_objective.cpp test_penetration_accuracy.cpp test_penetration_floor.cpp
+  test_penetration_known.cpp test_penetration_warm.cpp test_scene.cpp test_synthetic_scene.cpp
+  test_warm_start.cpp)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(core_tests PRIVATE mirsplan::thread_pool)
+
+mirsplan_layer_tests(api
+  errors_test.cpp evaluate_document_test.cpp json_text_test.cpp optimizer_methods_test.cpp
+  plan_document_test.cpp plan_warm_start_test.cpp result_document_test.cpp
+  scene_document_test.cpp)
+target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
+
+mirsplan_layer_tests(cli test_cli.cpp)
+add_dependencies(cli_tests mirsplan)
+
+mirsplan_layer_tests(server test_server_parts.cpp)
+target_link_libraries(server_tests PRIVATE mirsplan_server)
 
 # The HTTP service end to end: the real mirsplan-server on a free loopback
 # port, driven by Debian's python3 (stdlib + jsonschema + yaml) and checked
@@ -43,4 +59,4 @@ endif()
 # so not registered with CTest. Run build/tests/pd_benchmark.
 find_package(benchmark REQUIRED)
 add_executable(pd_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/bench/pd_benchmark.cpp)
-target_link_libraries(pd_benchmark PRIVATE mirsplan_pd_baseline mirsplan_core ccd benchmark::benchmark)
+target_link_libraries(pd_benchmark PRIVATE mirsplan_pd_baseline mirsplan::synthetic benchmark::benchmark)

@@ -1,9 +1,24 @@
-file(GLOB MIRSPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The penetration-depth benchmark's workload and plain-libccd baseline: shared
-# by `mirsplan bench pd` and tests/bench/pd_benchmark.cpp.
-list(FILTER MIRSPLAN_CLI_SOURCES EXCLUDE REGEX "/pd_baseline\\.cpp$")
-add_library(mirsplan_pd_baseline STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pd_baseline.cpp)
-target_link_libraries(mirsplan_pd_baseline PUBLIC mirsplan_core PRIVATE ccd)
-
-add_executable(mirsplan ${MIRSPLAN_CLI_SOURCES})
-target_link_libraries(mirsplan PRIVATE mirsplan_server mirsplan_api mirsplan_core mirsplan_pd_baseline ccd)
+# The mirsplan command: plan, evaluate, scene-gen and the benchmarks, on the
+# same api documents as the server, without the server.
+add_executable(mirsplan
+  arguments.cpp
+  bench_workloads.cpp
+  cmd_bench.cpp
+  cmd_bench_compare.cpp
+  cmd_bench_evaluate.cpp
+  cmd_bench_optimum.cpp
+  cmd_bench_pd.cpp
+  cmd_bench_replan.cpp
+  cmd_evaluate.cpp
+  cmd_plan.cpp
+  cmd_scene_gen.cpp
+  files.cpp
+  inputs.cpp
+  main.cpp
+  method_spec.cpp
+  optima.cpp
+  summary.cpp)
+# Its own headers are included as "clients/cli/...".
+target_include_directories(mirsplan PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mirsplan PRIVATE mirsplan::api mirsplan::core mirsplan::synthetic
+                      mirsplan::thread_pool mirsplan_pd_baseline)

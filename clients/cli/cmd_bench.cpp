@@ -11,8 +11,8 @@
 #include "clients/cli/method_spec.h"
 #include "clients/cli/optima.h"
 #include "clients/cli/statistics.h"
-#include "core/planner.h"
-#include "server/task_pool.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -72,7 +72,7 @@ int table1(Arguments& args) {
     PlanRequest& request = workload.request;
     const std::string& label = workload.label;
     if (!methods.empty()) request.optimizer = methods[0].apply(request.optimizer);
-    const server::TaskPool pool(server::hardware_threads());
+    const ThreadPool pool(hardware_threads());
     PlanCallbacks callbacks;
     callbacks.runner = &pool;
     std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n", label.c_str(),

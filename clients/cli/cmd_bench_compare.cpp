@@ -13,8 +13,8 @@
 #include "clients/cli/method_spec.h"
 #include "clients/cli/optima.h"
 #include "clients/cli/statistics.h"
-#include "core/planner.h"
-#include "server/task_pool.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -53,7 +53,7 @@ struct Tally {
 
 int compare_methods(const Workload& workload, const std::vector<MethodSpec>& methods,
                     const std::vector<Cell>& cells, int seeds, bool as_json, Optima& optima) {
-  const server::TaskPool pool(server::hardware_threads());
+  const ThreadPool pool(hardware_threads());
   PlanCallbacks callbacks;
   callbacks.runner = &pool;
   const int n = static_cast<int>(methods.size());

@@ -29,9 +29,9 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/pd_baseline.h"
+#include "pd_baseline.h"
 #include "clients/cli/statistics.h"
-#include "core/planner.h"
+#include <mirsplan/planner.h>
 
 extern char** environ;
 

@@ -20,10 +20,10 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/statistics.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/pd_baseline.h"
-#include "core/cost.h"
-#include "core/reference_depth.h"
-#include "core/synthetic_scene.h"
+#include "pd_baseline.h"
+#include <mirsplan/cost.h>
+#include <mirsplan/reference_depth.h>
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan::cli {
 namespace {

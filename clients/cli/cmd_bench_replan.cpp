@@ -17,9 +17,9 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/statistics.h"
-#include "core/planner.h"
-#include "core/random.h"
-#include "server/task_pool.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/random.h>
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -110,7 +110,7 @@ int bench_replan(Arguments& args) {
     Workload workload = workload_or_example(given);
     PlanRequest& request = workload.request;
     request.initial_control_points.clear();
-    const server::TaskPool pool(server::hardware_threads());
+    const ThreadPool pool(hardware_threads());
     PlanCallbacks callbacks;
     callbacks.runner = &pool;
     std::fprintf(stderr,

@@ -6,7 +6,7 @@
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/summary.h"
-#include "core/planner.h"
+#include <mirsplan/planner.h>
 
 namespace mirsplan::cli {
 

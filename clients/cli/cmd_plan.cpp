@@ -9,8 +9,8 @@
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/summary.h"
-#include "core/planner.h"
-#include "server/task_pool.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -50,7 +50,7 @@ int run_plan(Arguments& args) {
                    scene.objects().size(), scene.part_count(), request.degree, request.steps,
                    request.optimizer.method.c_str(), request.engine.c_str());
     // The plan's parallel starts use every core.
-    const server::TaskPool pool(server::hardware_threads());
+    const ThreadPool pool(hardware_threads());
     const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt, &pool});
     std::signal(SIGINT, SIG_DFL);
     g_interrupt = nullptr;

@@ -4,7 +4,7 @@
 
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan::cli {
 

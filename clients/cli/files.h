@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 
 namespace mirsplan::cli {
 

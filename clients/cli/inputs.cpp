@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "clients/cli/files.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan::cli {
 

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "api/documents.h"
-#include "core/planner.h"
-#include "core/scene.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/planner.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan::cli {
 

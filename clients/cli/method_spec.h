@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan::cli {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan::cli {
 

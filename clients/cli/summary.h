@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "core/planner.h"
+#include <mirsplan/planner.h>
 
 namespace mirsplan::cli {
 

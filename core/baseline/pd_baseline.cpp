@@ -1,12 +1,12 @@
-#include "clients/cli/pd_baseline.h"
+#include "pd_baseline.h"
 
 #include <ccd/ccd.h>
 
 #include <algorithm>
 
-#include "core/bezier.h"
-#include "core/ccd_adapter.h"
-#include "core/random.h"
+#include <mirsplan/bezier.h>
+#include "engines/ccd_adapter.h"
+#include <mirsplan/random.h>
 
 namespace mirsplan::bench {
 namespace {

@@ -12,10 +12,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/planner.h"
-#include "core/probe.h"
-#include "core/scene.h"
+#include <mirsplan/geometry.h>
+#include <mirsplan/planner.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan::bench {
 

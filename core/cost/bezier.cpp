@@ -1,4 +1,4 @@
-#include "core/bezier.h"
+#include <mirsplan/bezier.h>
 
 #include <cmath>
 

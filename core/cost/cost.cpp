@@ -1,8 +1,8 @@
-#include "core/cost.h"
+#include <mirsplan/cost.h>
 
 #include <algorithm>
 
-#include "core/clearance.h"
+#include "narrow_phase/clearance.h"
 
 namespace mirsplan {
 namespace {

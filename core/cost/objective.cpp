@@ -1,4 +1,4 @@
-#include "core/objective.h"
+#include <mirsplan/objective.h>
 
 namespace mirsplan {
 

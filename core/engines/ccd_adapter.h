@@ -5,8 +5,8 @@
 
 #include <ccd/ccd.h>
 
-#include "core/geometry.h"
-#include "core/probe.h"
+#include <mirsplan/geometry.h>
+#include <mirsplan/probe.h>
 
 namespace mirsplan::ccd_adapter {
 

@@ -5,9 +5,9 @@
 // ray from D's interior point through the origin, not the minimum one.
 #include <ccd/ccd.h>
 
-#include "core/ccd_adapter.h"
-#include "core/engines.h"
-#include "core/minkowski.h"
+#include "engines/ccd_adapter.h"
+#include "engines/engines.h"
+#include "narrow_phase/minkowski.h"
 
 namespace mirsplan {
 namespace {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 
-#include "core/engines.h"
-#include "core/epa.h"
-#include "core/gjk.h"
-#include "core/minkowski.h"
-#include "core/separation_cache.h"
+#include "engines/engines.h"
+#include "narrow_phase/epa.h"
+#include "narrow_phase/gjk.h"
+#include "narrow_phase/minkowski.h"
+#include "narrow_phase/separation_cache.h"
 
 namespace mirsplan {
 namespace {

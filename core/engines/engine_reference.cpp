@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/engines.h"
-#include "core/reference_depth.h"
+#include "engines/engines.h"
+#include <mirsplan/reference_depth.h>
 
 namespace mirsplan {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "core/penetration.h"
+#include <mirsplan/penetration.h>
 
 namespace mirsplan {
 

@@ -1,8 +1,8 @@
-#include "core/penetration.h"
+#include <mirsplan/penetration.h>
 
 #include <algorithm>
 
-#include "core/engines.h"
+#include "engines/engines.h"
 
 namespace mirsplan {
 

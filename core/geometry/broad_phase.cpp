@@ -1,4 +1,4 @@
-#include "core/broad_phase.h"
+#include <mirsplan/broad_phase.h>
 
 #include <algorithm>
 #include <numeric>

@@ -1,5 +1,5 @@
-#include "core/convex_hull.h"
-#include "core/qhull_errors.h"
+#include <mirsplan/convex_hull.h>
+#include "geometry/qhull_errors.h"
 
 #include <algorithm>
 #include <cmath>

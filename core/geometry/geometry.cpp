@@ -1,4 +1,4 @@
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 #include <limits>
 

@@ -1,4 +1,4 @@
-#include "core/probe.h"
+#include <mirsplan/probe.h>
 
 #include <cmath>
 

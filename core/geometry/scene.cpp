@@ -1,4 +1,4 @@
-#include "core/scene.h"
+#include <mirsplan/scene.h>
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
-#include "core/clearance.h"
+#include "narrow_phase/clearance.h"
 
-#include "core/engines.h"
-#include "core/gjk.h"
-#include "core/minkowski.h"
+#include "engines/engines.h"
+#include "narrow_phase/gjk.h"
+#include "narrow_phase/minkowski.h"
 
 namespace mirsplan {
 namespace {

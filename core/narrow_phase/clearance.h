@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "core/geometry.h"
-#include "core/probe.h"
-#include "core/scene.h"
+#include <mirsplan/geometry.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "core/epa_polytope.h"
-#include "core/geometry.h"
-#include "core/simplex.h"
+#include "narrow_phase/epa_polytope.h"
+#include <mirsplan/geometry.h>
+#include "narrow_phase/gjk_simplex.h"
 
 namespace mirsplan {
 

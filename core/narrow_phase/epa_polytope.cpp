@@ -1,4 +1,4 @@
-#include "core/epa_polytope.h"
+#include "narrow_phase/epa_polytope.h"
 
 #include <algorithm>
 #include <cmath>

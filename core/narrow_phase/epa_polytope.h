@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/geometry.h"
-#include "core/simplex.h"
+#include <mirsplan/geometry.h>
+#include "narrow_phase/gjk_simplex.h"
 
 namespace mirsplan {
 

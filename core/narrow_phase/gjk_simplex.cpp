@@ -1,4 +1,4 @@
-#include "core/simplex.h"
+#include "narrow_phase/gjk_simplex.h"
 
 #include <cmath>
 #include <limits>

@@ -3,7 +3,7 @@
 // that holds that point (Ericson, Real-Time Collision Detection, 5.1).
 #pragma once
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -3,9 +3,9 @@
 // penetration depth is the origin's distance to D's boundary (paper eq. 2).
 #pragma once
 
-#include "core/convex_hull.h"
-#include "core/geometry.h"
-#include "core/probe.h"
+#include <mirsplan/convex_hull.h>
+#include <mirsplan/geometry.h>
+#include <mirsplan/probe.h>
 
 namespace mirsplan {
 

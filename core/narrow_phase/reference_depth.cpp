@@ -1,4 +1,4 @@
-#include "core/reference_depth.h"
+#include <mirsplan/reference_depth.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/convex_hull.h"
-#include "core/qhull_errors.h"
+#include <mirsplan/convex_hull.h>
+#include "geometry/qhull_errors.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>

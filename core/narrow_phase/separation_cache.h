@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

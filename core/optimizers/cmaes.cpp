@@ -1,4 +1,4 @@
-#include "core/cmaes.h"
+#include "optimizers/cmaes.h"
 
 #include <Eigen/Dense>
 
@@ -7,7 +7,7 @@
 #include <deque>
 #include <numeric>
 
-#include "core/random.h"
+#include <mirsplan/random.h>
 
 namespace mirsplan {
 namespace {

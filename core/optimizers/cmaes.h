@@ -14,7 +14,7 @@
 // result.
 #pragma once
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan {
 

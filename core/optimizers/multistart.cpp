@@ -1,4 +1,4 @@
-#include "core/multistart.h"
+#include "optimizers/multistart.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "core/nelder_mead.h"
-#include "core/projected_gradient.h"
-#include "core/random.h"
+#include "optimizers/nelder_mead.h"
+#include "optimizers/projected_gradient.h"
+#include <mirsplan/random.h>
 
 namespace mirsplan {
 namespace {

@@ -17,7 +17,7 @@
 // is a previous plan) the search settles x0 and refines, without exploring.
 #pragma once
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan {
 

@@ -1,4 +1,4 @@
-#include "core/nelder_mead.h"
+#include "optimizers/nelder_mead.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // projected into the box.
 #pragma once
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan {
 

@@ -1,4 +1,4 @@
-#include "core/nlopt_optimizer.h"
+#include "optimizers/nlopt_optimizer.h"
 
 #include <nlopt.h>
 

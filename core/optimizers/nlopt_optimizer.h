@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan {
 

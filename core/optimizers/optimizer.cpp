@@ -1,11 +1,11 @@
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 #include <limits>
 
-#include "core/cmaes.h"
-#include "core/multistart.h"
-#include "core/nelder_mead.h"
-#include "core/nlopt_optimizer.h"
+#include "optimizers/cmaes.h"
+#include "optimizers/multistart.h"
+#include "optimizers/nelder_mead.h"
+#include "optimizers/nlopt_optimizer.h"
 
 namespace mirsplan {
 

@@ -1,4 +1,4 @@
-#include "core/projected_gradient.h"
+#include "optimizers/projected_gradient.h"
 
 #include <algorithm>
 #include <cmath>

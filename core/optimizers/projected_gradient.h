@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan {
 

@@ -1,11 +1,11 @@
-#include "core/planner.h"
+#include <mirsplan/planner.h>
 
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
-#include "core/bezier.h"
-#include "core/random.h"
+#include <mirsplan/bezier.h>
+#include <mirsplan/random.h>
 
 namespace mirsplan {
 namespace {

@@ -5,7 +5,7 @@
 // on a grid around that block, so that density stays constant as K grows.
 // The request approaches the left kidney from the anterior wall through the
 // bowel, choosing its port like the HuBMAP requests: from a grid of candidates.
-#include "core/synthetic_scene.h"
+#include <mirsplan/synthetic_scene.h>
 
 #include <algorithm>
 #include <cmath>

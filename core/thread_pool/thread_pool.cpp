@@ -1,10 +1,10 @@
-#include "server/task_pool.h"
+#include <mirsplan/thread_pool.h>
 
 #include <algorithm>
 #include <atomic>
 #include <memory>
 
-namespace mirsplan::server {
+namespace mirsplan {
 namespace {
 
 // One run() call: its tasks are claimed by index, by whichever thread comes first.
@@ -31,13 +31,13 @@ struct Batch {
 
 int hardware_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-TaskPool::TaskPool(int threads) {
+ThreadPool::ThreadPool(int threads) {
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { loop(); });
 }
 
-TaskPool::~TaskPool() { join(); }
+ThreadPool::~ThreadPool() { join(); }
 
-void TaskPool::join() {
+void ThreadPool::join() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
@@ -47,7 +47,7 @@ void TaskPool::join() {
     if (t.joinable()) t.join();
 }
 
-void TaskPool::post(std::function<void()> job) const {
+void ThreadPool::post(std::function<void()> job) const {
   {
     std::lock_guard lock(mutex_);
     jobs_.push_back(std::move(job));
@@ -55,7 +55,7 @@ void TaskPool::post(std::function<void()> job) const {
   ready_.notify_one();
 }
 
-void TaskPool::loop() const {
+void ThreadPool::loop() const {
   for (;;) {
     std::function<void()> job;
     {
@@ -69,7 +69,7 @@ void TaskPool::loop() const {
   }
 }
 
-void TaskPool::run(int count, const std::function<void(int)>& task) const {
+void ThreadPool::run(int count, const std::function<void(int)>& task) const {
   if (count <= 0) return;
   auto batch = std::make_shared<Batch>(count, task);
   const int helpers = std::min(count, concurrency()) - 1;
@@ -84,4 +84,4 @@ void TaskPool::run(int count, const std::function<void(int)>& task) const {
   batch->all_done.wait(lock, [&] { return batch->finished == count; });
 }
 
-}  // namespace mirsplan::server
+}  // namespace mirsplan

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
-#include "core/scene.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan::api::test {
 

@@ -1,9 +1,9 @@
-#include "api/errors.h"
+#include <mirsplan/api/errors.h>
 
 #include <gtest/gtest.h>
 
-#include "api/error_list.h"
-#include "api/json_pointer.h"
+#include "error_list.h"
+#include "json_pointer.h"
 
 namespace mirsplan::api {
 namespace {

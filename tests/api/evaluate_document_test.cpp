@@ -2,9 +2,9 @@
 
 #include <string>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
-#include "core/bezier.h"
+#include <mirsplan/bezier.h>
 
 namespace mirsplan::api {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
 
 namespace mirsplan::api {

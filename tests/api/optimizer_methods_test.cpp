@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 #include "tests/support/test_paths.h"
 
 namespace mirsplan::api {

@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
-#include "core/bezier.h"
+#include <mirsplan/bezier.h>
 
 namespace mirsplan::api {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
 
 namespace mirsplan::api {

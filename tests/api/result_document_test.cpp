@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "api_test_scene.h"
 
 namespace mirsplan::api {

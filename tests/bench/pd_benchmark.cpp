@@ -9,9 +9,9 @@
 #include <memory>
 #include <utility>
 
-#include "clients/cli/pd_baseline.h"
-#include "core/cost.h"
-#include "core/synthetic_scene.h"
+#include "pd_baseline.h"
+#include <mirsplan/cost.h>
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan {
 namespace {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "api/documents.h"
+#include <mirsplan/api/documents.h>
 #include "tests/support/test_paths.h"
 
 namespace mirsplan {

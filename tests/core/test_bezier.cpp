@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "core/bezier.h"
-#include "core/random.h"
+#include <mirsplan/bezier.h>
+#include <mirsplan/random.h>
 
 namespace mirsplan {
 namespace {

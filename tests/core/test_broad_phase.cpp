@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "core/broad_phase.h"
-#include "core/random.h"
-#include "core/scene.h"
+#include <mirsplan/broad_phase.h>
+#include <mirsplan/random.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 namespace {

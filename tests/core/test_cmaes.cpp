@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "core/cmaes.h"
+#include "optimizers/cmaes.h"
 #include "tests/support/box_problems.h"
 
 namespace mirsplan {

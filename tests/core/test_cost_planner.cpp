@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "api/documents.h"
-#include "core/planner.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/planner.h>
+#include <mirsplan/synthetic_scene.h>
 #include "tests/support/point_clouds.h"
 #include "tests/support/synthetic_plans.h"
 #include "tests/support/test_paths.h"

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "api/documents.h"
-#include "core/planner.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/planner.h>
 #include "tests/support/box_problems.h"
 #include "tests/support/optimizer_contracts.h"
 #include "tests/support/test_paths.h"

@@ -4,9 +4,9 @@
 #include <atomic>
 #include <cmath>
 
-#include "core/multistart.h"
-#include "core/optimizer.h"
-#include "core/projected_gradient.h"
+#include "optimizers/multistart.h"
+#include <mirsplan/optimizer.h>
+#include "optimizers/projected_gradient.h"
 #include "tests/support/box_problems.h"
 #include "tests/support/optimizer_contracts.h"
 #include "tests/support/thread_runner.h"

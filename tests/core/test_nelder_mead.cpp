@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/optimizer.h"
+#include <mirsplan/optimizer.h>
 #include "tests/support/optimizer_contracts.h"
 
 namespace mirsplan {

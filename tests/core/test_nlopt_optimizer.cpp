@@ -5,7 +5,7 @@
 #include <memory>
 #include <thread>
 
-#include "core/nlopt_optimizer.h"
+#include "optimizers/nlopt_optimizer.h"
 #include "tests/support/box_problems.h"
 
 namespace mirsplan {

@@ -3,13 +3,13 @@
 // differences where the contact is smooth.
 #include <gtest/gtest.h>
 
-#include "core/bezier.h"
-#include "core/clearance.h"
-#include "core/cost.h"
-#include "core/objective.h"
-#include "core/planner.h"
-#include "core/random.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/bezier.h>
+#include "narrow_phase/clearance.h"
+#include <mirsplan/cost.h>
+#include <mirsplan/objective.h>
+#include <mirsplan/planner.h>
+#include <mirsplan/random.h>
+#include <mirsplan/synthetic_scene.h>
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {

@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "core/penetration.h"
-#include "core/probe.h"
-#include "core/reference_depth.h"
-#include "core/scene.h"
+#include <mirsplan/penetration.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/reference_depth.h>
+#include <mirsplan/scene.h>
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "core/penetration.h"
-#include "core/random.h"
-#include "core/scene.h"
+#include <mirsplan/penetration.h>
+#include <mirsplan/random.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 namespace {

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "core/engines.h"
-#include "core/penetration.h"
-#include "core/probe.h"
-#include "core/reference_depth.h"
-#include "core/scene.h"
+#include "engines/engines.h"
+#include <mirsplan/penetration.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/reference_depth.h>
+#include <mirsplan/scene.h>
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {

@@ -7,9 +7,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/penetration.h"
-#include "core/random.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/penetration.h>
+#include <mirsplan/random.h>
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan {
 namespace {

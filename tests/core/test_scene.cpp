@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/random.h"
-#include "core/scene.h"
+#include <mirsplan/random.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 namespace {

@@ -8,8 +8,8 @@
 #include <set>
 #include <string>
 
-#include "core/scene.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/scene.h>
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "core/planner.h"
+#include <mirsplan/planner.h>
 #include "tests/support/synthetic_plans.h"
 #include "tests/support/thread_runner.h"
 

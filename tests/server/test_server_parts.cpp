@@ -14,7 +14,7 @@
 #include "server/config.h"
 #include "server/job_queue.h"
 #include "server/store.h"
-#include "server/task_pool.h"
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::server {
 namespace {
@@ -145,8 +145,8 @@ TEST(Authenticator, AcceptsExactlyTheListedTokens) {
   fs::remove(file);
 }
 
-TEST(TaskPool, RunsEveryTaskOnceAndWaitsForThem) {
-  const TaskPool pool(3);
+TEST(ThreadPool, RunsEveryTaskOnceAndWaitsForThem) {
+  const ThreadPool pool(3);
   EXPECT_EQ(pool.concurrency(), 3);
   std::vector<std::atomic<int>> ran(100);
   pool.run(100, [&](int i) { ++ran[i]; });
@@ -154,9 +154,9 @@ TEST(TaskPool, RunsEveryTaskOnceAndWaitsForThem) {
   pool.run(0, [&](int) { ADD_FAILURE(); });
 }
 
-TEST(TaskPool, APlanOnEveryThreadStillFinishesItsTasks) {
+TEST(ThreadPool, APlanOnEveryThreadStillFinishesItsTasks) {
   // One thread, busy with a job that splits off tasks: the job runs them itself.
-  const TaskPool pool(1);
+  const ThreadPool pool(1);
   std::promise<int> done;
   pool.post([&] {
     std::atomic<int> sum{0};
@@ -168,8 +168,8 @@ TEST(TaskPool, APlanOnEveryThreadStillFinishesItsTasks) {
   EXPECT_EQ(result.get(), 45);
 }
 
-TEST(TaskPool, TasksUseTheOtherThreads) {
-  const TaskPool pool(2);
+TEST(ThreadPool, TasksUseTheOtherThreads) {
+  const ThreadPool pool(2);
   std::mutex m;
   std::set<std::thread::id> threads;
   std::atomic<int> waiting{0};

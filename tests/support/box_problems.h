@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/cancellation.h"
-#include "core/optimizer.h"
+#include <mirsplan/cancellation.h>
+#include <mirsplan/optimizer.h>
 
 namespace mirsplan::test {
 

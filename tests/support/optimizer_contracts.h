@@ -6,8 +6,8 @@
 
 #include <atomic>
 
-#include "core/cancellation.h"
-#include "core/optimizer.h"
+#include <mirsplan/cancellation.h>
+#include <mirsplan/optimizer.h>
 #include "tests/support/box_problems.h"
 
 namespace mirsplan::test {

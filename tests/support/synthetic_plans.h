@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/planner.h"
-#include "core/synthetic_scene.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan::test {
 

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/parallel.h"
+#include <mirsplan/task_runner.h>
 
 namespace mirsplan::test {
 

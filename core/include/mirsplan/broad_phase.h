@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -7,10 +7,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/penetration.h"
-#include "core/probe.h"
-#include "core/scene.h"
+#include <mirsplan/geometry.h>
+#include <mirsplan/penetration.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "core/bezier.h"
-#include "core/cost.h"
-#include "core/geometry.h"
+#include <mirsplan/bezier.h>
+#include <mirsplan/cost.h>
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/cancellation.h"
-#include "core/parallel.h"
+#include <mirsplan/cancellation.h>
+#include <mirsplan/task_runner.h>
 
 namespace mirsplan {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/probe.h"
-#include "core/scene.h"
+#include <mirsplan/geometry.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "core/cancellation.h"
-#include "core/cost.h"
-#include "core/geometry.h"
-#include "core/objective.h"
-#include "core/optimizer.h"
-#include "core/probe.h"
-#include "core/scene.h"
+#include <mirsplan/cancellation.h>
+#include <mirsplan/cost.h>
+#include <mirsplan/geometry.h>
+#include <mirsplan/objective.h>
+#include <mirsplan/optimizer.h>
+#include <mirsplan/probe.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

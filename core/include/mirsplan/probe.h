@@ -6,7 +6,7 @@
 #include <array>
 #include <string>
 
-#include "core/geometry.h"
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

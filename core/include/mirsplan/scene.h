@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/broad_phase.h"
-#include "core/convex_hull.h"
-#include "core/geometry.h"
+#include <mirsplan/broad_phase.h>
+#include <mirsplan/convex_hull.h>
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -5,8 +5,8 @@
 
 #include <cstdint>
 
-#include "core/planner.h"
-#include "core/scene.h"
+#include <mirsplan/planner.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

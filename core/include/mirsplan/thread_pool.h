@@ -1,7 +1,9 @@
-// The server's worker pool: a fixed set of threads that run plan jobs and the
-// tasks a running plan splits off (its parallel starts), so the pool is the
-// only source of threads for planning. A plan waiting for its tasks runs
-// them itself when no thread is free, so a busy pool never deadlocks.
+// A worker pool (target mirsplan::thread_pool, apart from the threadless
+// planning library): a fixed set of threads that run jobs (the server's plan
+// jobs) and the tasks a running plan splits off (its parallel starts), so one
+// pool is the only source of threads for planning. Hand it to plan() as the
+// TaskRunner. A plan waiting for its tasks runs them itself when no thread is
+// free, so a busy pool never deadlocks.
 #pragma once
 
 #include <condition_variable>
@@ -11,21 +13,21 @@
 #include <thread>
 #include <vector>
 
-#include "core/parallel.h"
+#include <mirsplan/task_runner.h>
 
-namespace mirsplan::server {
+namespace mirsplan {
 
 // The machine's hardware threads, at least 1: the default pool size.
 int hardware_threads();
 
-class TaskPool final : public TaskRunner {
+class ThreadPool final : public TaskRunner {
  public:
-  explicit TaskPool(int threads);
-  ~TaskPool() override;  // join()
+  explicit ThreadPool(int threads);
+  ~ThreadPool() override;  // join()
   // Finishes the queued jobs, then joins the threads; later posts run nowhere.
   void join();
-  TaskPool(const TaskPool&) = delete;
-  TaskPool& operator=(const TaskPool&) = delete;
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
 
   int concurrency() const override { return static_cast<int>(threads_.size()); }
   // Runs task(0..count-1) on free pool threads and on the calling thread.
@@ -44,4 +46,4 @@ class TaskPool final : public TaskRunner {
   std::vector<std::thread> threads_;
 };
 
-}  // namespace mirsplan::server
+}  // namespace mirsplan

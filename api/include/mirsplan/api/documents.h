@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/errors.h"
-#include "core/planner.h"
-#include "core/scene.h"
+#include <mirsplan/api/errors.h>
+#include <mirsplan/planner.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan::api {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "api/documents.h"
-#include "core/optimizer.h"
-#include "core/scene.h"
+#include <mirsplan/api/documents.h>
+#include <mirsplan/optimizer.h>
+#include <mirsplan/scene.h>
 
 namespace mirsplan::api {
 
