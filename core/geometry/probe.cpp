@@ -25,7 +25,7 @@ ProbePose::ProbePose(const ProbeSpec& spec, const Vec3& entry, const Vec3& tip)
   length_ = along.norm();
   // A zero-length probe (tip at the trocar) keeps a fixed axis so the shape stays defined.
   axis_ = length_ > 0.0 ? Vec3(along / length_) : Vec3(0, 0, 1);
-  // The cap frame of ARCHITECTURE.md item 2: the world axis least aligned with
+  // The cap frame of docs/model.md item 2: the world axis least aligned with
   // the probe, first of x, y, z on a tie, so every caller gets the same vertices.
   int w = 0;
   for (int k = 1; k < 3; ++k)

@@ -117,7 +117,7 @@ const double kR = 2.5;
 const double kDecagonSide = kR * std::cos(M_PI / 10);  // decagon's support across its edge normal
 
 // Prisms, axis along x, y or z. For axis x the cap frame is u = y, v = z; for
-// y it is u = x, v = -z; for z it is u = x, v = y (ARCHITECTURE.md item 2), so
+// y it is u = x, v = -z; for z it is u = x, v = y (docs/model.md item 2), so
 // the decagon has vertices along ±u and edges facing ±v.
 std::vector<KnownCase> prism_cases() {
   const ProbeSpec p = prism(10, kR);

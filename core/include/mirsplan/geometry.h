@@ -8,7 +8,7 @@ namespace mirsplan {
 
 using Vec3 = Eigen::Vector3d;
 
-// Axis-aligned box; also the plan's bounding box (ARCHITECTURE.md, model item 7).
+// Axis-aligned box; also the plan's bounding box (docs/model.md, item 7).
 struct Box {
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();

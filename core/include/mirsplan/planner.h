@@ -1,4 +1,4 @@
-// The planner: scene + plan request -> result (ARCHITECTURE.md, items 5-9),
+// The planner: scene + plan request -> result (docs/model.md, items 5-9),
 // and the evaluation of a given trajectory without optimisation.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The probe (ARCHITECTURE.md, model item 2): a rigid body whose axis runs from
+// The probe (docs/model.md, item 2): a rigid body whose axis runs from
 // the fixed entry point E (the trocar) to the tip T. A right prism with `sides`
 // faces and circumradius `radius`, an exact cylinder, or a capsule.
 #pragma once

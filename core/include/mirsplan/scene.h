@@ -1,4 +1,4 @@
-// The scene (ARCHITECTURE.md, model item 1): objects (organs) with a stiffness
+// The scene (docs/model.md, item 1): objects (organs) with a stiffness
 // factor, an optional damage threshold and one or more convex parts. SceneSpec
 // is the input as the user gives it; Scene is the built form, hulls included.
 #pragma once
