@@ -60,3 +60,9 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(pd_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/bench/pd_benchmark.cpp)
 target_link_libraries(pd_benchmark PRIVATE mirsplan_pd_baseline mirsplan::synthetic benchmark::benchmark)
+
+# The installed package as another project uses it: the README's C++ example
+# built against a temporary prefix, its cost checked against the CLI's.
+add_test(NAME consumer_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:mirsplan>)
+set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(plan_one_organ CXX)
+find_package(mirsplan 0.2 REQUIRED)
+add_executable(plan_one_organ main.cpp)
+target_link_libraries(plan_one_organ PRIVATE mirsplan::core)
