@@ -20,13 +20,11 @@ RUN MIRSPLAN_NO_TEST_DEPS=1 bash docker/install-deps.sh \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 
 COPY . .
+# The programs go to /usr/local/bin through the project's own install rules
+# (component Runtime), the same rules `cmake --install` uses everywhere.
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMIRSPLAN_BUILD_TESTS=OFF \
  && cmake --build build -j"$(nproc)" --target mirsplan-server mirsplan \
- && for b in mirsplan-server mirsplan; do \
-      f=$(find build -type f -name "$b" -perm -u+x | head -n1); \
-      [ -n "$f" ] || { echo "built binary $b not found under build/" >&2; exit 1; }; \
-      install -m 0755 -s "$f" "/usr/local/bin/$b"; \
-    done \
+ && cmake --install build --prefix /usr/local --component Runtime --strip \
  && bash docker/runtime-packages.sh /usr/local/bin/mirsplan-server /usr/local/bin/mirsplan \
       > /usr/local/share/mirsplan-runtime-packages.txt \
  && echo "runtime packages:" $(cat /usr/local/share/mirsplan-runtime-packages.txt)
