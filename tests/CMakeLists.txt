@@ -66,3 +66,6 @@ target_link_libraries(pd_benchmark PRIVATE mirsplan_pd_baseline mirsplan::synthe
 add_test(NAME consumer_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:mirsplan>)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
+
+# The layers point one way and the core's private headers stay private.
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
