@@ -41,11 +41,11 @@ class Normal {
 
 // The box and its unit cube: x_j = lower_j + side_j y_j.
 struct UnitBox {
-  explicit UnitBox(const OptimizationProblem& p) : lower(p.lower), upper(p.upper) {}
+  explicit UnitBox(const OptimizationProblem& p) : problem(p), lower(p.lower), upper(p.upper) {}
   std::vector<double> point(const VectorXd& y) const {
     std::vector<double> x(lower.size());
-    for (std::size_t j = 0; j < x.size(); ++j)
-      x[j] = std::clamp(lower[j] + (upper[j] - lower[j]) * y[j], lower[j], upper[j]);
+    for (std::size_t j = 0; j < x.size(); ++j) x[j] = lower[j] + (upper[j] - lower[j]) * y[j];
+    problem.clamp_into_box(x);
     return x;
   }
   VectorXd unit(const std::vector<double>& x) const {
@@ -55,6 +55,7 @@ struct UnitBox {
     return y;
   }
   double side(int j) const { return upper[j] - lower[j]; }
+  const OptimizationProblem& problem;
   std::vector<double> lower, upper;
 };
 
@@ -149,7 +150,7 @@ OptimizerResult Cmaes::minimize(const OptimizationProblem& problem, const Optimi
   EvaluationTracker tracker(problem, options, control);
   const UnitBox box(problem);
   std::vector<double> x0 = problem.x0;
-  for (int j = 0; j < problem.dimension; ++j) x0[j] = std::clamp(x0[j], problem.lower[j], problem.upper[j]);
+  problem.clamp_into_box(x0);
   tracker(x0.data());
   const int n = problem.dimension;
   if (n == 0) return tracker.result();

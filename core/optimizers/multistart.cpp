@@ -19,10 +19,6 @@ using Point = std::vector<double>;
 // kHopScales[r % 3], so refinement alternates between nearby and far basins.
 constexpr double kHopScales[] = {0.1, 0.03, 0.3};
 
-void clamp_into(const OptimizationProblem& p, Point& x) {
-  for (int j = 0; j < p.dimension; ++j) x[j] = std::clamp(x[j], p.lower[j], p.upper[j]);
-}
-
 // A Latin hypercube over the box: along each coordinate the points fall in
 // distinct strata, so few points still cover every coordinate's range.
 std::vector<Point> latin_hypercube(const OptimizationProblem& p, int count, Random& random) {
@@ -210,7 +206,7 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     for (Point& x : latin_hypercube(problem, kRandomStarts + kRandomStartsPerDimension * problem.dimension, random))
       starts.push_back(std::move(x));
   }
-  for (Point& x : starts) clamp_into(problem, x);
+  for (Point& x : starts) problem.clamp_into_box(x);
   // 1-2: explore with short descents, settle the best distinct ends.
   const int settled = std::max(kSettled, problem.dimension / kDimensionsPerSettled);
   std::vector<Point> best = options.warm_start
@@ -230,7 +226,7 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
         const double reach = scale * (problem.upper[j] - problem.lower[j]);
         x[j] += hop.uniform(-reach, reach);
       }
-      clamp_into(problem, x);
+      problem.clamp_into_box(x);
     }
     if (next < rest.size()) from.push_back(rest[next++]);
     ++result.restarts;

@@ -19,10 +19,6 @@ class Search {
  public:
   Search(const OptimizationProblem& p, EvaluationTracker& f) : p_(p), f_(f), n_(p.dimension) {}
 
-  void clamp(std::vector<double>& x) const {
-    for (int j = 0; j < n_; ++j) x[j] = std::clamp(x[j], p_.lower[j], p_.upper[j]);
-  }
-
   // x0 + λ_j e_j (paper eq. 9), stepping inwards where +λ_j would leave the box.
   void build_simplex(const std::vector<double>& x0, double f0) {
     simplex_.assign(1, Vertex{x0, f0});
@@ -30,7 +26,7 @@ class Search {
       const double lambda = NelderMead::kStepFraction * (p_.upper[j] - p_.lower[j]);
       Vertex v{x0, 0.0};
       v.x[j] += (x0[j] + lambda <= p_.upper[j]) ? lambda : -lambda;
-      clamp(v.x);
+      p_.clamp_into_box(v.x);
       v.f = f_(v.x.data());
       simplex_.push_back(std::move(v));
     }
@@ -52,7 +48,7 @@ class Search {
   Vertex trial(const std::vector<double>& centroid, const std::vector<double>& towards, double t) {
     Vertex v{centroid, 0.0};
     for (int j = 0; j < n_; ++j) v.x[j] = centroid[j] + t * (towards[j] - centroid[j]);
-    clamp(v.x);
+    p_.clamp_into_box(v.x);
     v.f = f_(v.x.data());
     return v;
   }
@@ -106,7 +102,7 @@ OptimizerResult NelderMead::minimize(const OptimizationProblem& problem,
   EvaluationTracker tracker(problem, options, control);
   Search search(problem, tracker);
   std::vector<double> x0 = problem.x0;
-  search.clamp(x0);
+  problem.clamp_into_box(x0);
   const double f0 = tracker(x0.data());
   if (problem.dimension == 0) return tracker.result();
   search.build_simplex(x0, f0);

@@ -57,7 +57,8 @@ double objective(unsigned n, const double* x, double* gradient, void* data) {
   Run& run = *static_cast<Run*>(data);
   try {
     // NLopt's methods keep to the bounds up to rounding; clamping makes it certain.
-    for (unsigned j = 0; j < n; ++j) run.x[j] = std::clamp(x[j], run.problem.lower[j], run.problem.upper[j]);
+    run.x.assign(x, x + n);
+    run.problem.clamp_into_box(run.x);
     if (!gradient && run.x == run.known_x) return run.known_f;
     const double f = gradient ? run.tracker(run.x.data(), gradient) : run.tracker(run.x.data());
     if (run.tracker.should_stop()) {
@@ -118,7 +119,7 @@ OptimizerResult NloptOptimizer::minimize(const OptimizationProblem& problem, con
     throw std::invalid_argument("nlopt:mlsl needs the objective's gradient (objective_with_gradient)");
   EvaluationTracker tracker(problem, options, control);
   std::vector<double> x0 = problem.x0;
-  for (int j = 0; j < problem.dimension; ++j) x0[j] = std::clamp(x0[j], problem.lower[j], problem.upper[j]);
+  problem.clamp_into_box(x0);
   const double f0 = tracker(x0.data());
   if (problem.dimension == 0) return tracker.result();
 

@@ -1,5 +1,6 @@
 #include <mirsplan/optimizer.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "optimizers/cmaes.h"
@@ -21,6 +22,10 @@ const std::vector<std::string>& optimizer_names() {
   static const std::vector<std::string> names = {"multistart", "nelder-mead", "cmaes", "nlopt:mlsl",
                                                   "nlopt:crs2-lm", "nlopt:isres", "nlopt:esch"};
   return names;
+}
+
+void OptimizationProblem::clamp_into_box(std::vector<double>& x) const {
+  for (int j = 0; j < dimension; ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
 }
 
 double elapsed_ms_since(std::chrono::steady_clock::time_point start) {

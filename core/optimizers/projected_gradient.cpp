@@ -32,11 +32,9 @@ void projected_gradient_descent(const OptimizationProblem& p, EvaluationTracker&
                                 std::vector<double> x, double tolerance) {
   const int n = p.dimension;
   if (n == 0) return;
+  p.clamp_into_box(x);
   double extent = 0.0;
-  for (int j = 0; j < n; ++j) {
-    x[j] = std::clamp(x[j], p.lower[j], p.upper[j]);
-    extent = std::max(extent, p.upper[j] - p.lower[j]);
-  }
+  for (int j = 0; j < n; ++j) extent = std::max(extent, p.upper[j] - p.lower[j]);
   std::vector<double> g(n), trial(n), trial_g(n), d(n);
   double fx = f(x.data(), g.data());
   double gmax = max_abs(g);
@@ -44,7 +42,10 @@ void projected_gradient_descent(const OptimizationProblem& p, EvaluationTracker&
   double alpha = kFirstStep * extent / gmax;
   std::deque<double> recent{fx};
   while (!f.should_stop()) {
-    for (int j = 0; j < n; ++j) d[j] = std::clamp(x[j] - alpha * g[j], p.lower[j], p.upper[j]) - x[j];
+    // d = P(x - alpha g) - x, P the projection (clamp) onto the box.
+    for (int j = 0; j < n; ++j) d[j] = x[j] - alpha * g[j];
+    p.clamp_into_box(d);
+    for (int j = 0; j < n; ++j) d[j] -= x[j];
     const double dmax = max_abs(d);
     if (dmax < tolerance) break;  // projected-gradient stationarity, to the tolerance
     const double slope = dot(g, d);  // < 0 for a descent direction
@@ -54,7 +55,8 @@ void projected_gradient_descent(const OptimizationProblem& p, EvaluationTracker&
     bool accepted = false;
     while (!f.should_stop() && lambda * dmax >= tolerance) {
       // Clamped again: x + λd is inside the box in exact arithmetic, not always in rounding.
-      for (int j = 0; j < n; ++j) trial[j] = std::clamp(x[j] + lambda * d[j], p.lower[j], p.upper[j]);
+      for (int j = 0; j < n; ++j) trial[j] = x[j] + lambda * d[j];
+      p.clamp_into_box(trial);
       ft = f(trial.data(), trial_g.data());
       if (ft <= reference + kArmijo * lambda * slope) {
         accepted = true;

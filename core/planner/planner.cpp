@@ -20,10 +20,10 @@ std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShap
 }
 
 // The interior control points P_1..P_{d-1} are the 3(d-1) variables (item 5).
-std::vector<double> as_variables(const std::vector<Vec3>& interior, const Box& box) {
+std::vector<double> as_variables(const std::vector<Vec3>& interior) {
   std::vector<double> x;
   for (const Vec3& p : interior)
-    for (int k = 0; k < 3; ++k) x.push_back(std::clamp(p[k], box.min[k], box.max[k]));
+    for (int k = 0; k < 3; ++k) x.push_back(p[k]);
   return x;
 }
 
@@ -41,15 +41,14 @@ std::vector<std::vector<double>> seeds(const PlanRequest& r) {
     straight.push_back(straight_point(r, i));
     waiting.push_back(r.entry_point);
   }
-  return {as_variables(straight, r.bounding_box), as_variables(waiting, r.bounding_box)};
+  return {as_variables(straight), as_variables(waiting)};
 }
 
 constexpr int kMinCoarseSteps = 10;  // samples of the exploring objective, at least
 
 std::vector<double> initial_point(const PlanRequest& r) {
   if (!r.initial_control_points.empty())  // a warm start: its interior points
-    return as_variables({r.initial_control_points.begin() + 1, r.initial_control_points.end() - 1},
-                        r.bounding_box);
+    return as_variables({r.initial_control_points.begin() + 1, r.initial_control_points.end() - 1});
   std::vector<double> x(3 * (r.degree - 1));
   Random random(r.optimizer.seed);
   for (int i = 1; i < r.degree; ++i) {
@@ -59,7 +58,6 @@ std::vector<double> initial_point(const PlanRequest& r) {
       value = r.optimizer.initial == InitialTrajectory::straight
                   ? straight[k]
                   : random.uniform(r.bounding_box.min[k], r.bounding_box.max[k]);
-      value = std::clamp(value, r.bounding_box.min[k], r.bounding_box.max[k]);
     }
   }
   return x;
@@ -134,8 +132,11 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
       problem.lower.push_back(request.bounding_box.min[k]);
       problem.upper.push_back(request.bounding_box.max[k]);
     }
+  // Every start inside the box: a warm start's or a fixed curve's points may lie outside.
   problem.x0 = initial_point(request);
+  problem.clamp_into_box(problem.x0);
   problem.seeds = seeds(request);
+  for (std::vector<double>& seed : problem.seeds) problem.clamp_into_box(seed);
   problem.objective = [&](const double* x) { return objective(x, nullptr); };
   problem.objective_with_gradient = [&](const double* x, double* gradient) { return objective(x, gradient); };
   // Exploring on a quarter of the samples costs a quarter and finds the same basins.

@@ -60,6 +60,10 @@ struct OptimizationProblem {
   std::vector<double> x0;            // starting point, inside the box
   // Further starting points worth trying (inside the box), best guess first.
   std::vector<std::vector<double>> seeds;
+
+  // Clamps x (dimension numbers) coordinatewise into [lower, upper]: how the
+  // planner and every method keep their points inside the box (docs/model.md, item 7).
+  void clamp_into_box(std::vector<double>& x) const;
 };
 
 struct OptimizerControl {
