@@ -25,6 +25,12 @@ if(MIRSPLAN_SANITIZE)
     message(FATAL_ERROR "MIRSPLAN_SANITIZE must be address,undefined or thread, not '${MIRSPLAN_SANITIZE}'")
   endif()
   add_compile_options(-fsanitize=${MIRSPLAN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND MIRSPLAN_SANITIZE MATCHES "address")
+    # GCC's manual warns that sanitizers raise false -Wmaybe-uninitialized
+    # warnings; GCC 12 with ASan gives them inside libstdc++'s <regex>, which
+    # -Werror would turn into errors. The unsanitized build still warns.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${MIRSPLAN_SANITIZE})
 endif()
 
