@@ -37,8 +37,9 @@ add_library(mirsplan_server STATIC
   ${OPENAPI_CPP})
 # The server's own headers are included as "server/..." (the tests use them too).
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
+# httplib, the api and the thread pool are in its headers; logging and storage are not.
 target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
-                      PkgConfig::HTTPLIB spdlog::spdlog SQLite::SQLite3 Threads::Threads)
+                      PkgConfig::HTTPLIB Threads::Threads PRIVATE spdlog::spdlog SQLite::SQLite3)
 
 add_executable(mirsplan-server main.cpp)
 target_link_libraries(mirsplan-server PRIVATE mirsplan_server)
