@@ -224,7 +224,7 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   const double cap_ms = options_.max_plan_seconds * 1000.0;
   request.optimizer.time_limit_ms = std::min(request.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
   long counted = 0;
-  PlanCallbacks callbacks;
+  RunControl callbacks;
   callbacks.cancel = &plan->cancel;
   callbacks.runner = pool_.get();  // idle workers take this plan's parallel starts
   callbacks.progress = [&](const Progress& p) {

@@ -24,7 +24,7 @@ struct Row {
 };
 
 Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int seeds,
-             const PlanCallbacks& callbacks) {
+             const RunControl& callbacks) {
   request.degree = degree;
   request.steps = steps;
   std::vector<double> initial, cost, evaluations, time;
@@ -73,7 +73,7 @@ int table1(Arguments& args) {
     const std::string& label = workload.label;
     if (!methods.empty()) request.optimizer = methods[0].apply(request.optimizer);
     const ThreadPool pool(hardware_threads());
-    PlanCallbacks callbacks;
+    RunControl callbacks;
     callbacks.runner = &pool;
     std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n", label.c_str(),
                  seeds, request.optimizer.method.c_str(), request.engine.c_str(), pool.concurrency());

@@ -54,7 +54,7 @@ struct Tally {
 int compare_methods(const Workload& workload, const std::vector<MethodSpec>& methods,
                     const std::vector<Cell>& cells, int seeds, bool as_json, Optima& optima) {
   const ThreadPool pool(hardware_threads());
-  PlanCallbacks callbacks;
+  RunControl callbacks;
   callbacks.runner = &pool;
   const int n = static_cast<int>(methods.size());
   std::fprintf(stderr, "Table I on %s: %d method(s), seeds 1..%d, engine %s, %d thread(s)\n",

@@ -48,7 +48,7 @@ struct CellResult {
   double cold_evaluations, warm_evaluations;
 };
 
-CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int moves, const PlanCallbacks& callbacks) {
+CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int moves, const RunControl& callbacks) {
   std::vector<PlanResult> first;
   for (int seed = 1; seed <= seeds; ++seed) {
     request.optimizer.seed = static_cast<std::uint64_t>(seed);
@@ -111,7 +111,7 @@ int bench_replan(Arguments& args) {
     PlanRequest& request = workload.request;
     request.initial_control_points.clear();
     const ThreadPool pool(hardware_threads());
-    PlanCallbacks callbacks;
+    RunControl callbacks;
     callbacks.runner = &pool;
     std::fprintf(stderr,
                  "Warm re-planning on %s: goal moved %.0f mm, seeds 1..%d x %d move(s) per cell, method %s, "

@@ -146,7 +146,7 @@ void run(const UnitBox& box, EvaluationTracker& f, Normal& normal, VectorXd mean
 }  // namespace
 
 OptimizerResult Cmaes::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                                const OptimizerControl& control) const {
+                                const RunControl& control) const {
   EvaluationTracker tracker(problem, options, control);
   const UnitBox box(problem);
   std::vector<double> x0 = problem.x0;

@@ -22,7 +22,7 @@ class Cmaes final : public Optimizer {
  public:
   const char* name() const override { return "cmaes"; }
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                           const OptimizerControl& control) const override;
+                           const RunControl& control) const override;
 
   static constexpr double kInitialStep = 0.3;      // sigma0, as a fraction of each box side
   static constexpr double kMaxCondition = 1e14;    // of C: a run stops beyond it

@@ -37,7 +37,7 @@ std::vector<Point> latin_hypercube(const OptimizationProblem& p, int count, Rand
 class ProgressMerger {
  public:
   // `costs`: whether the descents' costs are the objective's (not a stand-in's).
-  ProgressMerger(const OptimizerControl& control, int descents, long offset, int restarts, double best, bool costs)
+  ProgressMerger(const RunControl& control, int descents, long offset, int restarts, double best, bool costs)
       : control_(control), evaluations_(descents, 0), offset_(offset), restarts_(restarts), best_(best),
         costs_(costs) {}
   std::function<void(const Progress&)> for_descent(int i) {
@@ -52,7 +52,7 @@ class ProgressMerger {
   }
 
  private:
-  const OptimizerControl& control_;
+  const RunControl& control_;
   std::mutex mutex_;
   std::vector<long> evaluations_;
   long offset_;
@@ -69,7 +69,7 @@ struct Reached {
 // One minimize() call: the merged result and the rounds that build it.
 class Search {
  public:
-  Search(const OptimizationProblem& p, const OptimizerOptions& o, const OptimizerControl& c,
+  Search(const OptimizationProblem& p, const OptimizerOptions& o, const RunControl& c,
          std::chrono::steady_clock::time_point started, OptimizerResult ranked)
       : p_(p), coarse_(p), o_(o), c_(c), started_(started), result_(std::move(ranked)) {
     if (p.coarse_objective_with_gradient) {
@@ -102,7 +102,7 @@ class Search {
       if (c_.cancel && c_.cancel->cancelled()) return void(found[i].cancelled = true);
       if (o_.time_limit_ms && elapsed_ms_since(started_) >= *o_.time_limit_ms)
         return void(found[i].timed_out = true);
-      OptimizerControl own{merger.for_descent(i), c_.cancel, nullptr};
+      RunControl own{merger.for_descent(i), c_.cancel, nullptr};
       const OptimizationProblem& problem = coarse ? coarse_ : p_;
       EvaluationTracker tracker(problem, share, own, started_);
       projected_gradient_descent(problem, tracker, from[i], o_.tolerance);
@@ -145,7 +145,7 @@ class Search {
     OptimizerOptions share = o_;
     share.max_evaluations = std::min(cap, o_.max_evaluations - result_.evaluations);
     ProgressMerger merger(c_, 1, result_.evaluations, result_.restarts, result_.cost, true);
-    OptimizerControl own{merger.for_descent(0), c_.cancel, nullptr};
+    RunControl own{merger.for_descent(0), c_.cancel, nullptr};
     merge(NelderMead().minimize(near, share, own), true);
   }
 
@@ -180,7 +180,7 @@ class Search {
   const OptimizationProblem& p_;
   OptimizationProblem coarse_;  // p_ with the coarse objective, when it has one
   const OptimizerOptions& o_;
-  const OptimizerControl& c_;
+  const RunControl& c_;
   std::chrono::steady_clock::time_point started_;
   OptimizerResult result_;
 };
@@ -188,7 +188,7 @@ class Search {
 }  // namespace
 
 OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                                     const OptimizerControl& control) const {
+                                     const RunControl& control) const {
   if (!problem.objective_with_gradient)
     throw std::invalid_argument("multistart needs the objective's gradient (objective_with_gradient)");
   const auto started = std::chrono::steady_clock::now();

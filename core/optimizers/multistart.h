@@ -25,7 +25,7 @@ class Multistart final : public Optimizer {
  public:
   const char* name() const override { return "multistart"; }
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                           const OptimizerControl& control) const override;
+                           const RunControl& control) const override;
 
   // Explore: this many random starts, plus per dimension.
   static constexpr int kRandomStarts = 8;

@@ -98,7 +98,7 @@ class Search {
 
 OptimizerResult NelderMead::minimize(const OptimizationProblem& problem,
                                      const OptimizerOptions& options,
-                                     const OptimizerControl& control) const {
+                                     const RunControl& control) const {
   EvaluationTracker tracker(problem, options, control);
   Search search(problem, tracker);
   std::vector<double> x0 = problem.x0;

@@ -13,7 +13,7 @@ class NelderMead final : public Optimizer {
  public:
   const char* name() const override { return "nelder-mead"; }
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                           const OptimizerControl& control) const override;
+                           const RunControl& control) const override;
 
   // λ_j as a fraction of the box's extent along coordinate j.
   static constexpr double kStepFraction = 0.2;

@@ -114,7 +114,7 @@ std::unique_ptr<Optimizer> NloptOptimizer::make(const std::string& name) {
 }
 
 OptimizerResult NloptOptimizer::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                                         const OptimizerControl& control) const {
+                                         const RunControl& control) const {
   if (algorithm_ == Algorithm::mlsl && !problem.objective_with_gradient)
     throw std::invalid_argument("nlopt:mlsl needs the objective's gradient (objective_with_gradient)");
   EvaluationTracker tracker(problem, options, control);

@@ -26,7 +26,7 @@ class NloptOptimizer final : public Optimizer {
   explicit NloptOptimizer(Algorithm algorithm) : algorithm_(algorithm) {}
   const char* name() const override;
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
-                           const OptimizerControl& control) const override;
+                           const RunControl& control) const override;
 
   // The method for an "nlopt:..." name; nullptr for any other name.
   static std::unique_ptr<Optimizer> make(const std::string& name);

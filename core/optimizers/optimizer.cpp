@@ -34,7 +34,7 @@ double elapsed_ms_since(std::chrono::steady_clock::time_point start) {
 
 EvaluationTracker::EvaluationTracker(const OptimizationProblem& problem,
                                      const OptimizerOptions& options,
-                                     const OptimizerControl& control,
+                                     const RunControl& control,
                                      std::chrono::steady_clock::time_point start)
     : problem_(problem),
       options_(options),

@@ -109,7 +109,7 @@ bool is_feasible(const Scene& scene, const std::vector<double>& max_penetration_
   return true;
 }
 
-PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallbacks& callbacks) {
+PlanResult plan(const Scene& scene, const PlanRequest& request, const RunControl& control) {
   const auto start_time = std::chrono::steady_clock::now();
   const auto engine = engine_for(request.engine, request.probe.shape);
   const auto optimizer = make_optimizer(request.optimizer.method);
@@ -144,7 +144,6 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallba
   const BezierSampler coarse_sampler(request.degree, coarse_steps);
   const TrajectoryObjective coarse(cost, coarse_sampler, request.start, request.goal, request.terms);
   problem.coarse_objective_with_gradient = [&](const double* x, double* gradient) { return coarse(x, gradient); };
-  OptimizerControl control{callbacks.progress, callbacks.cancel, callbacks.runner};
   OptimizerOptions options = request.optimizer;
   options.warm_start = !warm.empty();
   const OptimizerResult best = optimizer->minimize(problem, options, control);

@@ -218,7 +218,7 @@ TEST_P(SyntheticPlan, DegreeOneHasNothingToOptimise) {
 TEST_P(SyntheticPlan, CancellationReturnsBestSoFarMarkedCancelled) {
   CancellationToken cancel;
   long seen = 0;
-  PlanCallbacks callbacks;
+  RunControl callbacks;
   callbacks.cancel = &cancel;
   callbacks.progress = [&](const Progress& p) {
     seen = p.evaluations;
@@ -252,7 +252,7 @@ TEST(SyntheticPlanThreads, MultistartGivesTheSameResultOnAnyThreadCount) {
   r.optimizer.max_evaluations = 600;
   const PlanResult serial = plan(scene, r);
   const test::ThreadRunner threads(3);
-  PlanCallbacks callbacks;
+  RunControl callbacks;
   callbacks.runner = &threads;
   long last = 0;
   bool monotone = true;

@@ -43,7 +43,7 @@ OptimizerOptions options(long evaluations, double tolerance = 1e-9) {
 class GlobalOptimizer : public ::testing::TestWithParam<const char*> {
  protected:
   OptimizerResult minimize(const OptimizationProblem& p, const OptimizerOptions& o,
-                           const OptimizerControl& c = {}) const {
+                           const RunControl& c = {}) const {
     OptimizerOptions with_method = o;
     with_method.method = GetParam();
     return make_optimizer(GetParam())->minimize(p, with_method, c);
@@ -115,7 +115,7 @@ TEST_P(GlobalOptimizer, HonoursTheEvaluationBudget) {
 
 TEST_P(GlobalOptimizer, CancellationStopsItWithTheBestSoFar) {
   test::expect_cancellation_honoured(
-      [this](const OptimizationProblem& p, const OptimizerControl& c) { return minimize(p, options(100000), c); });
+      [this](const OptimizationProblem& p, const RunControl& c) { return minimize(p, options(100000), c); });
 }
 
 TEST_P(GlobalOptimizer, TimeLimitStopsTheSearch) {

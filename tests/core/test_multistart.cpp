@@ -22,7 +22,7 @@ OptimizerOptions options(long evaluations, double tolerance = 1e-9) {
 }
 
 OptimizerResult minimize(const OptimizationProblem& p, const OptimizerOptions& o,
-                         const OptimizerControl& c = {}) {
+                         const RunControl& c = {}) {
   return make_optimizer("multistart")->minimize(p, o, c);
 }
 
@@ -62,7 +62,7 @@ TEST(Multistart, StopsAtTheBoundAndNeverLeavesTheBox) {
 TEST(Multistart, FindsTheDeeperBasinThatADescentFromX0Misses) {
   const auto p = box_problem(1, tilted_well, -2, 2, {1.2});
   OptimizerOptions o = options(2000);
-  const OptimizerControl none;
+  const RunControl none;
   EvaluationTracker single(p, o, none);
   projected_gradient_descent(p, single, p.x0, o.tolerance);
   EXPECT_GT(single.best_x()[0], 0.0);  // the local minimum on the right
@@ -91,7 +91,7 @@ TEST(Multistart, SameResultBitForBitOnAnyThreadCount) {
   const auto serial = minimize(p, options(3000));
   for (int threads : {2, 3}) {
     const test::ThreadRunner runner(threads);
-    OptimizerControl control;
+    RunControl control;
     control.runner = &runner;
     const auto parallel = minimize(p, options(3000), control);
     EXPECT_EQ(parallel.x, serial.x) << threads;
@@ -108,7 +108,7 @@ TEST(Multistart, SameResultBitForBitOnAnyThreadCount) {
 
 TEST(Multistart, CancellationReturnsTheBestSoFar) {
   test::expect_cancellation_honoured(
-      [](const OptimizationProblem& p, const OptimizerControl& c) { return minimize(p, options(100000), c); });
+      [](const OptimizationProblem& p, const RunControl& c) { return minimize(p, options(100000), c); });
 }
 
 TEST(Multistart, TimeLimitStopsTheSearch) {
@@ -125,7 +125,7 @@ TEST(Multistart, ProgressComesFromOneThreadAtATimeAndOnlyGrows) {
   bool overlapped = false, shrank = false;
   long last = 0;
   double best = INFINITY;
-  OptimizerControl control;
+  RunControl control;
   control.runner = &runner;
   control.progress = [&](const Progress& pr) {
     if (inside++ > 0) overlapped = true;

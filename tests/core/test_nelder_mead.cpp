@@ -26,7 +26,7 @@ OptimizerOptions options(long evaluations, double tolerance = 1e-8) {
 }
 
 OptimizerResult minimize(const OptimizationProblem& p, const OptimizerOptions& o,
-                         const OptimizerControl& c = {}) {
+                         const RunControl& c = {}) {
   return make_optimizer("nelder-mead")->minimize(p, o, c);
 }
 
@@ -112,7 +112,7 @@ TEST(NelderMead, CancellationReturnsTheBestSoFar) {
     if (++calls == 40) cancel.cancel();
     return x[0] * x[0] + x[1] * x[1];
   }, -10, 10, {7, 7});
-  OptimizerControl control;
+  RunControl control;
   control.cancel = &cancel;
   test::expect_cancelled_at(p, minimize(p, options(100000), control), 40);
 }
@@ -131,7 +131,7 @@ TEST(NelderMead, ReportsProgressAfterEveryEvaluation) {
   std::vector<Progress> seen;
   const auto p = problem(2, [](const double* x) { return std::abs(x[0]) + std::abs(x[1]); }, -1, 1,
                          {0.5, 0.5});
-  OptimizerControl control;
+  RunControl control;
   control.progress = [&](const Progress& pr) { seen.push_back(pr); };
   const auto r = minimize(p, options(30), control);
   ASSERT_EQ(seen.size(), 30u);

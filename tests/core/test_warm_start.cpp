@@ -74,7 +74,7 @@ TEST_P(WarmStart, SameRequestSameResultOnAnyThreadCount) {
   warm.goal = warm.initial_control_points.back();
   const PlanResult serial = plan(*scene_, warm);
   const test::ThreadRunner runner(3);
-  PlanCallbacks callbacks;
+  RunControl callbacks;
   callbacks.runner = &runner;
   const PlanResult threaded = plan(*scene_, warm, callbacks);
   EXPECT_EQ(serial.control_points, threaded.control_points);

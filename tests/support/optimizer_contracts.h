@@ -48,7 +48,7 @@ void expect_cancellation_honoured(Minimize minimize) {
   CancellationToken cancel;
   std::atomic<long> calls{0};
   const OptimizationProblem p = cancelling_problem(40, cancel, calls);
-  OptimizerControl control;
+  RunControl control;
   control.cancel = &cancel;
   const OptimizerResult r = minimize(p, control);
   EXPECT_EQ(calls.load(), 40);  // before expect_cancelled_at evaluates once more

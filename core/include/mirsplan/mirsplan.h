@@ -13,6 +13,7 @@
 #include <mirsplan/penetration.h>
 #include <mirsplan/planner.h>
 #include <mirsplan/probe.h>
+#include <mirsplan/run_control.h>
 #include <mirsplan/scene.h>
 #include <mirsplan/task_runner.h>
 #include <mirsplan/version.h>

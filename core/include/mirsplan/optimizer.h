@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <mirsplan/cancellation.h>
-#include <mirsplan/task_runner.h>
+#include <mirsplan/run_control.h>
 
 namespace mirsplan {
 
@@ -39,13 +38,6 @@ struct ConvergencePoint {
   double cost = 0.0;
 };
 
-struct Progress {
-  long evaluations = 0;
-  double best_cost = 0.0;
-  int restarts = 0;
-  double elapsed_ms = 0.0;
-};
-
 struct OptimizationProblem {
   int dimension = 0;
   std::function<double(const double*)> objective;
@@ -66,13 +58,6 @@ struct OptimizationProblem {
   void clamp_into_box(std::vector<double>& x) const;
 };
 
-struct OptimizerControl {
-  // Called after every evaluation, never from two threads at once.
-  std::function<void(const Progress&)> progress;
-  const CancellationToken* cancel = nullptr;
-  const TaskRunner* runner = nullptr;  // for parallel starts; none = serial
-};
-
 struct OptimizerResult {
   std::vector<double> x;
   double cost = 0.0;
@@ -91,7 +76,7 @@ class Optimizer {
   // Never returns a cost above f(x0); keeps every trial point inside the box.
   virtual OptimizerResult minimize(const OptimizationProblem& problem,
                                    const OptimizerOptions& options,
-                                   const OptimizerControl& control) const = 0;
+                                   const RunControl& control) const = 0;
 };
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name);  // nullptr if unknown
@@ -106,7 +91,7 @@ class EvaluationTracker {
  public:
   // `start` is when the time limit began to run (by default: now).
   EvaluationTracker(const OptimizationProblem& problem, const OptimizerOptions& options,
-                    const OptimizerControl& control,
+                    const RunControl& control,
                     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now());
   // Evaluates f(x); returns +inf without evaluating once a budget is spent.
   double operator()(const double* x) { return evaluate(x, nullptr); }
@@ -124,7 +109,7 @@ class EvaluationTracker {
 
   const OptimizationProblem& problem_;
   const OptimizerOptions options_;  // copies: a tracker may outlive the caller's temporaries
-  const OptimizerControl control_;
+  const RunControl control_;
   std::chrono::steady_clock::time_point start_;
   long evaluations_ = 0;
   int restarts_ = 0;

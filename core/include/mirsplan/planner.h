@@ -2,7 +2,6 @@
 // and the evaluation of a given trajectory without optimisation.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +12,7 @@
 #include <mirsplan/objective.h>
 #include <mirsplan/optimizer.h>
 #include <mirsplan/probe.h>
+#include <mirsplan/run_control.h>
 #include <mirsplan/scene.h>
 
 namespace mirsplan {
@@ -82,16 +82,10 @@ struct EvaluateResult {
   std::vector<TraceSample> trace;
 };
 
-struct PlanCallbacks {
-  std::function<void(const Progress&)> progress;  // never called from two threads at once
-  const CancellationToken* cancel = nullptr;
-  const TaskRunner* runner = nullptr;  // threads for one plan; none = the calling thread only
-};
-
 // Throws std::invalid_argument for an unknown engine or method, an engine
 // that does not support the probe shape, or initial_control_points of the
 // wrong count or ends (the api validates these first).
-PlanResult plan(const Scene& scene, const PlanRequest& request, const PlanCallbacks& callbacks = {});
+PlanResult plan(const Scene& scene, const PlanRequest& request, const RunControl& control = {});
 EvaluateResult evaluate(const Scene& scene, const EvaluateRequest& request);
 
 // Feasibility (item 9): no object's largest PD exceeds its max_penetration.
