@@ -51,9 +51,17 @@ target_compile_features(mirsplan_core PUBLIC cxx_std_17)
 # Eigen is in the public headers (Vec3, Box); libccd, qhull and NLopt are not.
 target_link_libraries(mirsplan_core PUBLIC Eigen3::Eigen PRIVATE ccd Qhull::qhull_r NLopt::nlopt)
 
-add_library(mirsplan_synthetic synthetic/synthetic_scene.cpp)
+add_library(mirsplan_synthetic
+  synthetic/portable_random.cpp
+  synthetic/lobe.cpp
+  synthetic/anatomy.cpp
+  synthetic/generic_organs.cpp
+  synthetic/approach.cpp
+  synthetic/clutter.cpp
+  synthetic/synthetic_scene.cpp)
 add_library(mirsplan::synthetic ALIAS mirsplan_synthetic)
 set_target_properties(mirsplan_synthetic PROPERTIES EXPORT_NAME synthetic)
+target_include_directories(mirsplan_synthetic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mirsplan_synthetic PUBLIC mirsplan_core)
 
 add_library(mirsplan_thread_pool thread_pool/thread_pool.cpp)
