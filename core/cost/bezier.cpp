@@ -25,13 +25,6 @@ Vec3 bezier_point(const std::vector<Vec3>& control_points, double u) {
   return p;
 }
 
-Vec3 de_casteljau(const std::vector<Vec3>& control_points, double u) {
-  std::vector<Vec3> points = control_points;
-  for (std::size_t level = points.size() - 1; level > 0; --level)
-    for (std::size_t i = 0; i < level; ++i) points[i] = (1.0 - u) * points[i] + u * points[i + 1];
-  return points[0];
-}
-
 std::vector<double> sample_parameters(int steps) {
   std::vector<double> u(steps);
   for (int i = 0; i < steps; ++i) u[i] = static_cast<double>(i) / (steps - 1);

@@ -2,9 +2,12 @@
 
 #include <mirsplan/bezier.h>
 #include <mirsplan/random.h>
+#include "tests/support/de_casteljau.h"
 
 namespace mirsplan {
 namespace {
+
+using test::de_casteljau;
 
 std::vector<Vec3> random_points(int n, std::uint64_t seed) {
   Random r(seed);

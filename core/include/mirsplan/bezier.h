@@ -12,8 +12,6 @@ constexpr int kMaxDegree = 15;
 
 // C(u) = sum_i B_i^d(u) P_i in the Bernstein form, d = control_points.size()-1.
 Vec3 bezier_point(const std::vector<Vec3>& control_points, double u);
-// The same by de Casteljau's construction (a reference for tests).
-Vec3 de_casteljau(const std::vector<Vec3>& control_points, double u);
 // u_i = i/(steps-1), i = 0..steps-1 (steps >= 2).
 std::vector<double> sample_parameters(int steps);
 // Bernstein weights B_i^d(u) for i = 0..degree, into `weights` (size degree+1).

@@ -42,7 +42,7 @@ class PenetrationEngine {
 // Engine names: "exact" (default; own GJK + EPA with horizon expansion),
 // "ccd-epa" (libccd's EPA, as the paper used), "ccd-mpr" (libccd's MPR: fast,
 // approximate), "reference" (hull of the Minkowski difference by qhull; prism
-// only, slow: for tests). Returns nullptr for an unknown name.
+// only, slow: the yardstick for the others). Returns nullptr for an unknown name.
 std::unique_ptr<PenetrationEngine> make_engine(const std::string& name);
 const std::vector<std::string>& engine_names();
 constexpr const char* kDefaultEngine = "exact";

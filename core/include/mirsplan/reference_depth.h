@@ -1,7 +1,7 @@
 // The exact reference for penetration depth between two convex polytopes:
 // PD = min over the facets of hull(B ⊖ A) of the facet's distance to the
 // origin (0 when the origin is not inside), the hull built by qhull. Slow
-// (|A|·|B| points): for tests and the "reference" engine.
+// (|A|·|B| points): for the "reference" engine, `bench pd` and the tests.
 #pragma once
 
 #include <vector>
