@@ -6,8 +6,9 @@
 // r = 1 mm pushed 5 mm in along 60 random radii.
 //
 // "exact" must match the reference to 1e-6 mm on every pose. The libccd
-// baselines are measured and printed, not held to that; what is asserted
-// about them is what holds by construction (see each test).
+// baselines are not held to that; what is asserted about them is what holds
+// by construction (see each test), and that they are no worse than the
+// figures the README quotes (section "Penetration depth engines").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +32,17 @@ namespace mirsplan {
 namespace {
 
 constexpr double kExactTolerance = 1e-6;  // mm
+
+// The README's figures, as bounds a little above them (mm): a change that
+// makes an engine worse than documented fails here.
+constexpr double kExactMaxError = 1e-11;      // quoted: 1.2e-13 (other compilers round differently)
+constexpr double kCcdEpaMaxError = 7.0;       // quoted: 6.8 (6.80901)
+constexpr double kCcdMprMaxError = 40.0;      // quoted: 38 (38.3521)
+// On the 60 sphere poses: how many are off by more than 1e-3 mm, and the worst.
+constexpr int kCcdEpaSphereOff = 12;          // quoted: 12 of 60
+constexpr double kCcdEpaSphereWorst = 1.9;    // quoted: 1.8 (1.80455)
+constexpr int kCcdMprSphereOff = 0;           // quoted: 0 of 60
+constexpr double kCcdMprSphereWorst = 1e-5;   // quoted: 6.94498e-06
 
 Part make_part(const std::vector<Vec3>& points) {
   SceneSpec spec;
@@ -332,6 +344,7 @@ TEST(PenetrationAccuracy, ExactMatchesTheReference) {
   const Pool& p = pool();
   const Measurement m = measure("exact");
   report("exact", m);
+  EXPECT_LE(m.max_error, kExactMaxError);
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     EXPECT_LE(m.error[i], kExactTolerance)
         << describe(p, p.poses[i]) << ": reference " << p.reference[i] << ", exact " << m.results[i].depth;
@@ -367,6 +380,7 @@ TEST(PenetrationAccuracy, CcdEpaAgainstTheReference) {
   const Pool& p = pool();
   const Measurement m = measure("ccd-epa");
   report("ccd-epa", m);
+  EXPECT_LE(m.max_error, kCcdEpaMaxError) << "worse than the README's figure";
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const Pose& pose = p.poses[i];
     // libccd's GJK decides separation correctly: 0 when apart.
@@ -389,6 +403,7 @@ TEST(PenetrationAccuracy, CcdMprAgainstTheReference) {
   const Pool& p = pool();
   const Measurement m = measure("ccd-mpr");
   report("ccd-mpr", m);
+  EXPECT_LE(m.max_error, kCcdMprMaxError) << "worse than the README's figure";
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const Pose& pose = p.poses[i];
     if (pose.category == Category::separated) {
@@ -480,6 +495,12 @@ TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
     ::testing::Test::RecordProperty(std::string("sphere_") + name, line.str());
     if (std::string(name) == "exact") {
       EXPECT_EQ(off, 0);
+    } else if (std::string(name) == "ccd-epa") {
+      EXPECT_LE(off, kCcdEpaSphereOff) << "worse than the README's figure";
+      EXPECT_LE(worst, kCcdEpaSphereWorst) << "worse than the README's figure";
+    } else {
+      EXPECT_LE(off, kCcdMprSphereOff) << "worse than the README's figure";
+      EXPECT_LE(worst, kCcdMprSphereWorst) << "worse than the README's figure";
     }
   }
 }
