@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -195,7 +196,7 @@ TEST_F(Cli, BenchTable1PrintsFifteenRowsAsJson) {
       EXPECT_EQ(rows[i]["method"], "multistart");  // the default
       EXPECT_LE(rows[i]["evaluations"].get<double>(), 30.0);
       EXPECT_LE(rows[i]["cost"].get<double>(), rows[i]["initial_cost"].get<double>());
-      EXPECT_GE(rows[i]["time_ms"].get<double>(), 0.0);
+      EXPECT_GT(rows[i]["time_ms"].get<double>(), 0.0);  // measured: at least one evaluation ran
     }
 }
 
@@ -278,7 +279,9 @@ TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {
     // 40 samples of at least {"pd", "pd_by_object", "tip"} against the totals alone.
     EXPECT_GT(row["trace_answer_mb"].get<double>(), row["no_trace_answer_mb"].get<double>() + 40 * 50e-6);
     EXPECT_GT(row["no_trace_answer_mb"].get<double>(), 0.0);
-    EXPECT_GE(row["cost"].get<double>(), 0.0);
+    EXPECT_GT(row["cost"].get<double>(), 0.0);  // the trajectories cross the organs
+    // libccd's EPA stops short of PD, never beyond it (PenetrationAccuracy), so its G is no larger.
+    EXPECT_LE(row["baseline_cost"].get<double>(), row["cost"].get<double>() + 1e-6) << row.dump();
   }
   EXPECT_EQ(run("bench evaluate --poses 1").exit_code, 2);
   EXPECT_EQ(run("bench evaluate --scene s.json").exit_code, 2);
@@ -312,7 +315,7 @@ TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
     EXPECT_GT(row["engine_ms_per_g"].get<double>(), 0.0);
     EXPECT_GT(row["baseline_ms_per_g"].get<double>(), 0.0);
     EXPECT_GT(row["ratio"].get<double>(), 0.0);
-    EXPECT_GE(row["max_abs_g_diff"].get<double>(), 0.0);
+    EXPECT_TRUE(std::isfinite(row["max_abs_g_diff"].get<double>())) << row.dump();
     EXPECT_GT(row["reference_pairs"].get<int>(), 0) << row.dump();
     ASSERT_TRUE(row["max_error"].is_number()) << row.dump();
     EXPECT_LE(row["max_error"].get<double>(), 1e-6) << row.dump();
