@@ -39,10 +39,32 @@ json progress_to_json(const PlanProgress& p) {
           {"elapsed_ms", p.elapsed_ms}};
 }
 
+const char* plan_state_name(PlanState state) {
+  switch (state) {
+    case PlanState::queued: return "queued";
+    case PlanState::running: return "running";
+    case PlanState::succeeded: return "succeeded";
+    case PlanState::failed: return "failed";
+    case PlanState::cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+std::optional<PlanState> parse_plan_state(const std::string& name) {
+  for (PlanState state : kPlanStates) {
+    if (name == plan_state_name(state)) return state;
+  }
+  return std::nullopt;
+}
+
+bool is_final(PlanState state) {
+  return state == PlanState::succeeded || state == PlanState::failed || state == PlanState::cancelled;
+}
+
 json plan_resource_to_json(const PlanResource& p) {
   return {{"id", p.id},
           {"scene_id", p.scene_id},
-          {"status", p.status},
+          {"status", plan_state_name(p.status)},
           {"request", p.request},
           {"progress", progress_to_json(p.progress)},
           {"created_at", p.created_at},

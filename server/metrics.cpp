@@ -41,9 +41,10 @@ std::string Metrics::render(PlanService& plans, Store& store) const {
   }
   const auto counts = store.plan_counts();
   out << "# HELP mirsplan_plans Plans known to the store, by status.\n# TYPE mirsplan_plans gauge\n";
-  for (const char* status : {"queued", "running", "succeeded", "failed", "cancelled"}) {
-    const auto it = counts.find(status);
-    out << "mirsplan_plans{status=\"" << status << "\"} " << (it == counts.end() ? 0 : it->second) << "\n";
+  for (const api::PlanState state : api::kPlanStates) {
+    const auto it = counts.find(state);
+    out << "mirsplan_plans{status=\"" << api::plan_state_name(state) << "\"} "
+        << (it == counts.end() ? 0 : it->second) << "\n";
   }
   out << "# HELP mirsplan_queue_depth Plans waiting for a worker.\n# TYPE mirsplan_queue_depth gauge\n"
       << "mirsplan_queue_depth " << plans.queue_depth() << "\n"

@@ -7,15 +7,10 @@
 #include "server/log.h"
 
 namespace mirsplan::server {
-namespace {
 
-bool is_final(const std::string& status) {
-  return status == "succeeded" || status == "failed" || status == "cancelled";
-}
+using api::PlanState;
 
-}  // namespace
-
-bool LivePlan::finished() const { return is_final(resource.status); }
+bool LivePlan::finished() const { return api::is_final(resource.status); }
 
 PlanService::PlanService(Store& store, SceneRegistry& scenes, JobQueue& queue, PlanServiceOptions options)
     : store_(store), scenes_(scenes), queue_(queue), options_(options) {}
@@ -25,11 +20,11 @@ PlanService::~PlanService() { shutdown(std::chrono::seconds(0)); }
 void PlanService::recover_interrupted() {
   for (StoredPlan& p : store_.unfinished_plans()) {
     api::json resource = api::parse_json_text(p.resource);
-    resource["status"] = "failed";
+    resource["status"] = api::plan_state_name(PlanState::failed);
     resource["finished_at"] = now_rfc3339();
     resource["error"] = {{"reason", "interrupted"},
-                         {"message", "the server stopped while this plan was " + p.status}};
-    p.status = "failed";
+                         {"message", "the server stopped while this plan was " + std::string(api::plan_state_name(p.status))}};
+    p.status = PlanState::failed;
     p.resource = resource.dump();
     store_.put_plan(p);
   }
@@ -63,7 +58,7 @@ PlanService::Submitted PlanService::submit(const std::shared_ptr<LivePlan>& plan
     return stopping_ ? Submitted::shutting_down : Submitted::queue_full;
   }
   persist(*plan);
-  log_job(id, "queued", "scene " + plan->resource.scene_id);
+  log_job(id, api::plan_state_name(PlanState::queued), "scene " + plan->resource.scene_id);
   return Submitted::ok;
 }
 
@@ -92,14 +87,14 @@ PlanService::CancelOutcome PlanService::cancel(const std::string& id) {
     std::lock_guard lock(plan->mutex);
     if (!plan->finished()) {
       plan->cancel.cancel();
-      was_queued = plan->resource.status == "queued";
+      was_queued = plan->resource.status == PlanState::queued;
     }
   }
   // A queued plan ends now; a running one ends within one cost evaluation.
   if (was_queued && queue_.remove(id)) {
     {
       std::lock_guard lock(plan->mutex);
-      plan->resource.status = "cancelled";
+      plan->resource.status = PlanState::cancelled;
       plan->resource.finished_at = now_rfc3339();
     }
     finish(plan);
@@ -134,7 +129,7 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
       log_error("plan " + plan->resource.id + ": cannot store its final record: " + e.what());
     }
     ++plan->version;
-    status = plan->resource.status;
+    status = api::plan_state_name(plan->resource.status);
     if (plan->resource.error) detail = plan->resource.error->reason + ": " + plan->resource.error->message;
     else if (plan->resource.result) detail = "cost " + std::to_string((*plan->resource.result)["cost"].get<double>());
   }
@@ -190,7 +185,7 @@ void PlanService::work(const std::string& id) {
       {
         std::lock_guard lock(plan->mutex);
         if (!plan->finished()) {
-          plan->resource.status = "failed";
+          plan->resource.status = PlanState::failed;
           plan->resource.finished_at = now_rfc3339();
           plan->resource.error = api::PlanError{"internal", e.what()};
         }
@@ -203,21 +198,21 @@ void PlanService::work(const std::string& id) {
 void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   {
     std::unique_lock lock(plan->mutex);
-    if (plan->resource.status != "queued") return;
+    if (plan->resource.status != PlanState::queued) return;
     // DELETE came between the pop and here, or the server is stopping.
     if (plan->cancel.cancelled() || stopping_) {
-      plan->resource.status = "cancelled";
+      plan->resource.status = PlanState::cancelled;
       plan->resource.finished_at = now_rfc3339();
       lock.unlock();
       finish(plan);
       return;
     }
-    plan->resource.status = "running";
+    plan->resource.status = PlanState::running;
     plan->resource.started_at = now_rfc3339();
     ++plan->version;
     persist(*plan);
   }
-  log_job(plan->resource.id, "running", "");
+  log_job(plan->resource.id, api::plan_state_name(PlanState::running), "");
   plan->changed.notify_all();
   PlanRequest request = plan->request;
   // The server's cap bounds every plan's wall time, whatever the request says.
@@ -254,11 +249,12 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
     std::lock_guard lock(plan->mutex);
     plan->resource.finished_at = now_rfc3339();
     if (result) {
-      plan->resource.status = result->status == PlanStatus::cancelled ? "cancelled" : "succeeded";
+      plan->resource.status =
+          result->status == PlanStatus::cancelled ? PlanState::cancelled : PlanState::succeeded;
       plan->resource.result = api::plan_result_to_json(*result, *scene);
       plan->resource.progress = {result->evaluations, result->cost, result->restarts, result->elapsed_ms};
     } else {
-      plan->resource.status = "failed";
+      plan->resource.status = PlanState::failed;
       plan->resource.error = error;
     }
   }
@@ -281,7 +277,7 @@ void PlanService::shutdown(std::chrono::duration<double> grace) {
       {
         std::lock_guard lock(plan->mutex);
         plan->cancel.cancel();
-        plan->resource.status = "cancelled";
+        plan->resource.status = PlanState::cancelled;
         plan->resource.finished_at = now_rfc3339();
       }
       finish(plan);

@@ -15,7 +15,6 @@ namespace mirsplan::server {
 namespace {
 
 constexpr const char* kPlan = R"(/v1/plans/(pl_[0-9a-f]{32}))";
-const std::vector<std::string> kStatuses = {"queued", "running", "succeeded", "failed", "cancelled"};
 
 // ?wait= calls and event streams each hold an HTTP thread (64 in the pool);
 // past this many, /healthz and everything else would queue behind them.
@@ -83,7 +82,7 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   const std::string id = random_id("pl_");
   plan->resource.id = id;
   plan->resource.scene_id = scene_id;
-  plan->resource.status = "queued";
+  plan->resource.status = api::PlanState::queued;
   plan->resource.request = api::plan_request_to_json(plan->request);
   plan->resource.created_at = now_rfc3339();
   switch (s.plans.submit(plan)) {
@@ -117,8 +116,8 @@ void list_plans(Services& s, const httplib::Request& req, httplib::Response& res
   PlanFilter filter;
   if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
   if (req.has_param("status")) {
-    filter.status = req.get_param_value("status");
-    if (std::find(kStatuses.begin(), kStatuses.end(), *filter.status) == kStatuses.end())
+    filter.status = api::parse_plan_state(req.get_param_value("status"));
+    if (!filter.status)
       return send_problem(res, 400, "bad-request", "Bad query parameter",
                           "status must be one of queued, running, succeeded, failed, cancelled");
   }
@@ -172,7 +171,7 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
     const auto stored = s.store.get_plan(id);
     if (!stored) return plan_not_found(res, id);
     res.set_header("Cache-Control", "no-store");
-    res.set_content(sse_event("end", {{"id", id}, {"status", stored->status}}), "text/event-stream");
+    res.set_content(sse_event("end", {{"id", id}, {"status", api::plan_state_name(stored->status)}}), "text/event-stream");
     return;
   }
   auto slot = std::make_shared<LongRequestSlot>();
@@ -205,10 +204,10 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
     {
       std::lock_guard lock(plan->mutex);
       if (plan->finished()) {
-        text = sse_event("end", {{"id", plan->resource.id}, {"status", plan->resource.status}});
+        text = sse_event("end", {{"id", plan->resource.id}, {"status", api::plan_state_name(plan->resource.status)}});
       } else if (!state->started || plan->version != state->version) {
         api::json data = api::progress_to_json(plan->resource.progress);
-        data["status"] = plan->resource.status;
+        data["status"] = api::plan_state_name(plan->resource.status);
         text = sse_event("progress", data);
         state->version = plan->version;
       }

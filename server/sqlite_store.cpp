@@ -41,6 +41,12 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// The status column holds plan_state_name(); anything else is a corrupt row.
+api::PlanState stored_state(const std::string& name) {
+  if (const auto state = api::parse_plan_state(name)) return *state;
+  throw std::runtime_error("sqlite: a plan row has an unknown status '" + name + "'");
+}
+
 class SqliteStore final : public Store {
  public:
   explicit SqliteStore(const std::string& data_dir) {
@@ -101,7 +107,7 @@ class SqliteStore final : public Store {
     Statement(db_,
               "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?) "
               "ON CONFLICT(id) DO UPDATE SET status = excluded.status, resource = excluded.resource")
-        .bind(1, p.id).bind(2, p.scene_id).bind(3, p.status).bind(4, p.resource).step();
+        .bind(1, p.id).bind(2, p.scene_id).bind(3, api::plan_state_name(p.status)).bind(4, p.resource).step();
     Statement q(db_, "SELECT seq FROM plans WHERE id = ?");
     q.bind(1, p.id);
     if (q.step()) p.seq = q.integer(0);
@@ -112,7 +118,7 @@ class SqliteStore final : public Store {
     Statement q(db_, "SELECT id, seq, scene_id, status, resource FROM plans WHERE id = ?");
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
-    return StoredPlan{q.text(0), q.integer(1), q.text(2), q.text(3), q.text(4)};
+    return StoredPlan{q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)};
   }
 
   std::vector<StoredPlan> list_plans(const PlanFilter& f, std::int64_t before, int limit) override {
@@ -120,11 +126,12 @@ class SqliteStore final : public Store {
     Statement q(db_,
                 "SELECT id, seq, scene_id, status, resource FROM plans WHERE (? = 0 OR seq < ?)"
                 " AND (? = '' OR scene_id = ?) AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?");
-    const std::string scene = f.scene_id.value_or(""), status = f.status.value_or("");
+    const std::string scene = f.scene_id.value_or("");
+    const std::string status = f.status ? api::plan_state_name(*f.status) : "";
     q.bind(1, before).bind(2, before).bind(3, scene).bind(4, scene).bind(5, status).bind(6, status);
     q.bind(7, static_cast<std::int64_t>(limit));
     std::vector<StoredPlan> out;
-    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), q.text(3), q.text(4)});
+    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
     return out;
   }
 
@@ -138,15 +145,15 @@ class SqliteStore final : public Store {
     std::lock_guard lock(mutex_);
     Statement q(db_, "SELECT id, seq, scene_id, status, resource FROM plans WHERE status IN ('queued', 'running')");
     std::vector<StoredPlan> out;
-    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), q.text(3), q.text(4)});
+    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
     return out;
   }
 
-  std::map<std::string, long> plan_counts() override {
+  std::map<api::PlanState, long> plan_counts() override {
     std::lock_guard lock(mutex_);
     Statement q(db_, "SELECT status, COUNT(*) FROM plans GROUP BY status");
-    std::map<std::string, long> out;
-    while (q.step()) out[q.text(0)] = static_cast<long>(q.integer(1));
+    std::map<api::PlanState, long> out;
+    while (q.step()) out[stored_state(q.text(0))] = static_cast<long>(q.integer(1));
     return out;
   }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <mirsplan/api/resources.h>
+
 namespace mirsplan::server {
 
 struct StoredScene {
@@ -24,13 +26,13 @@ struct StoredPlan {
   std::string id;
   std::int64_t seq = 0;
   std::string scene_id;
-  std::string status;
+  api::PlanState status = api::PlanState::queued;  // stored as its name
   std::string resource;  // the Plan JSON text
 };
 
 struct PlanFilter {
   std::optional<std::string> scene_id;
-  std::optional<std::string> status;
+  std::optional<api::PlanState> status;
 };
 
 class Store {
@@ -48,7 +50,7 @@ class Store {
   virtual bool delete_plan(const std::string& id) = 0;
   // Plans whose stored status is queued or running.
   virtual std::vector<StoredPlan> unfinished_plans() = 0;
-  virtual std::map<std::string, long> plan_counts() = 0;  // by status
+  virtual std::map<api::PlanState, long> plan_counts() = 0;  // by status
 };
 
 // Opens (creating) DIR/mirsplan.db in WAL mode, or an in-memory database for

@@ -74,11 +74,11 @@ TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {
     store->put_scene(b);
     first_seq = a.seq;
     EXPECT_GT(b.seq, a.seq);
-    StoredPlan p{"pl_1", 0, "sc_a", "queued", R"({"status":"queued"})"};
+    StoredPlan p{"pl_1", 0, "sc_a", api::PlanState::queued, R"({"status":"queued"})"};
     store->put_plan(p);
-    p.status = "succeeded", p.resource = R"({"status":"succeeded","result":{}})";
+    p.status = api::PlanState::succeeded, p.resource = R"({"status":"succeeded","result":{}})";
     store->put_plan(p);  // replaces, keeps its place
-    StoredPlan q{"pl_2", 0, "sc_b", "running", "{}"};
+    StoredPlan q{"pl_2", 0, "sc_b", api::PlanState::running, "{}"};
     store->put_plan(q);
   }
   auto store = open_sqlite_store(dir.string());
@@ -92,9 +92,10 @@ TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {
   EXPECT_EQ(older[0].id, "sc_a");
   EXPECT_EQ(store->get_plan("pl_1")->resource, R"({"status":"succeeded","result":{}})");
   EXPECT_EQ(store->list_plans({std::string("sc_a"), std::nullopt}, 0, 10).size(), 1u);
-  EXPECT_EQ(store->list_plans({std::nullopt, std::string("running")}, 0, 10)[0].id, "pl_2");
+  EXPECT_EQ(store->list_plans({std::nullopt, api::PlanState::running}, 0, 10)[0].id, "pl_2");
   EXPECT_EQ(store->unfinished_plans().size(), 1u);
-  EXPECT_EQ(store->plan_counts()["succeeded"], 1);
+  EXPECT_EQ(store->plan_counts()[api::PlanState::succeeded], 1);
+  EXPECT_EQ(store->get_plan("pl_2")->status, api::PlanState::running);
   EXPECT_TRUE(store->delete_scene("sc_a"));
   EXPECT_FALSE(store->delete_scene("sc_a"));
   EXPECT_TRUE(store->get_plan("pl_1"));  // a plan outlives its scene
@@ -189,3 +190,19 @@ TEST(ThreadPool, TasksUseTheOtherThreads) {
 
 }  // namespace
 }  // namespace mirsplan::server
+
+TEST(PlanState, NamesRoundTripAndUnknownNamesAreRefused) {
+  const char* names[] = {"queued", "running", "succeeded", "failed", "cancelled"};
+  int i = 0;
+  for (const api::PlanState state : api::kPlanStates) {
+    EXPECT_STREQ(api::plan_state_name(state), names[i++]);
+    EXPECT_EQ(api::parse_plan_state(api::plan_state_name(state)), state);
+  }
+  EXPECT_EQ(api::parse_plan_state("done"), std::nullopt);
+  EXPECT_EQ(api::parse_plan_state("Queued"), std::nullopt);
+  EXPECT_FALSE(api::is_final(api::PlanState::queued));
+  EXPECT_FALSE(api::is_final(api::PlanState::running));
+  EXPECT_TRUE(api::is_final(api::PlanState::succeeded));
+  EXPECT_TRUE(api::is_final(api::PlanState::failed));
+  EXPECT_TRUE(api::is_final(api::PlanState::cancelled));
+}

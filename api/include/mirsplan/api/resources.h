@@ -28,8 +28,18 @@ struct PlanError {
   std::string message;
 };
 
+// A plan job's state. The wire and the store spell it plan_state_name().
+enum class PlanState { queued, running, succeeded, failed, cancelled };
+constexpr PlanState kPlanStates[] = {PlanState::queued, PlanState::running, PlanState::succeeded,
+                                     PlanState::failed, PlanState::cancelled};
+const char* plan_state_name(PlanState state);
+std::optional<PlanState> parse_plan_state(const std::string& name);
+// succeeded, failed and cancelled: the job will not change again.
+bool is_final(PlanState state);
+
 struct PlanResource {
-  std::string id, scene_id, status;
+  std::string id, scene_id;
+  PlanState status = PlanState::queued;
   json request;  // as run (plan_request_to_json)
   PlanProgress progress;
   std::string created_at;
