@@ -17,13 +17,15 @@ struct Frame {
 
 std::string pointer_of(const std::vector<Frame>& stack) {
   std::string pointer;
-  for (const Frame& f : stack) pointer = f.object ? child_pointer(pointer, f.key) : child_pointer(pointer, f.index);
+  for (const Frame& f : stack)
+    pointer = f.object ? child_pointer(pointer, f.key) : child_pointer(pointer, f.index);
   return pointer;
 }
 
 }  // namespace
 
-nlohmann::json parse_rejecting_duplicate_keys(const std::string& text, std::vector<FieldError>* errors) {
+nlohmann::json parse_rejecting_duplicate_keys(const std::string& text,
+                                              std::vector<FieldError>* errors) {
   using event = nlohmann::json::parse_event_t;
   std::vector<Frame> stack;
   auto enter_element = [&] {
@@ -50,7 +52,8 @@ nlohmann::json parse_rejecting_duplicate_keys(const std::string& text, std::vect
         Frame& object = stack.back();
         object.key = parsed.get<std::string>();
         if (!object.keys.insert(object.key).second)
-          errors->push_back({pointer_of(stack), "duplicate key: \"" + object.key + "\" is given twice"});
+          errors->push_back(
+              {pointer_of(stack), "duplicate key: \"" + object.key + "\" is given twice"});
         break;
       }
       case event::value:

@@ -13,6 +13,7 @@ namespace mirsplan::api {
 
 // Parses `text` like nlohmann::json::parse and collects one error per
 // duplicated key, at the pointer of its second occurrence.
-nlohmann::json parse_rejecting_duplicate_keys(const std::string& text, std::vector<FieldError>* errors);
+nlohmann::json parse_rejecting_duplicate_keys(const std::string& text,
+                                              std::vector<FieldError>* errors);
 
 }  // namespace mirsplan::api

@@ -10,8 +10,9 @@ void ErrorList::add(std::string pointer, std::string message) {
 std::vector<FieldError> ErrorList::errors() const {
   std::vector<FieldError> all = listed_;
   if (count_ > listed_.size()) {
-    all.push_back({"", std::to_string(count_ - listed_.size()) + " more errors omitted (only the first " +
-                           std::to_string(kMaxListed) + " are listed)"});
+    all.push_back({"", std::to_string(count_ - listed_.size()) +
+                           " more errors omitted (only the first " + std::to_string(kMaxListed) +
+                           " are listed)"});
   }
   return all;
 }

@@ -4,12 +4,13 @@
 #include <vector>
 
 #include <mirsplan/api/documents.h>
+#include <mirsplan/bezier.h>
+
 #include "json_pointer.h"
 #include "json_reader.h"
 #include "json_writer.h"
 #include "probe_document.h"
 #include "request_limits.h"
-#include <mirsplan/bezier.h>
 
 namespace mirsplan::api {
 
@@ -21,8 +22,8 @@ std::vector<Vec3> read_point_list(const json& value, const std::string& pointer,
   std::vector<Vec3> points;
   if (!read_array(value, pointer, errors)) return points;
   if (value.size() < min || value.size() > max) {
-    errors.add(pointer, std::to_string(value.size()) + " " + what + ", must be " + std::to_string(min) +
-                            " to " + std::to_string(max));
+    errors.add(pointer, std::to_string(value.size()) + " " + what + ", must be " +
+                            std::to_string(min) + " to " + std::to_string(max));
   }
   points.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
@@ -42,8 +43,9 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
                                        const std::vector<std::string>& extra_fields) {
   (void)scene;  // nothing in the request depends on the scene yet; kept for symmetry with plans
   ErrorList errors;
-  ObjectReader reader(doc, "", errors, {"entry_point", "probe", "engine", "control_points", "steps", "tips", "trace"},
-                      extra_fields);
+  ObjectReader reader(
+      doc, "", errors,
+      {"entry_point", "probe", "engine", "control_points", "steps", "tips", "trace"}, extra_fields);
   EvaluateRequest request;
   if (const json* v = reader.require("entry_point")) {
     if (auto p = read_vec3(*v, "/entry_point", errors)) request.entry_point = *p;
@@ -80,7 +82,8 @@ EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
   }
 
   bool shape_known = true;
-  if (const json* v = reader.get("probe")) shape_known = read_probe(*v, "/probe", errors, &request.probe);
+  if (const json* v = reader.get("probe"))
+    shape_known = read_probe(*v, "/probe", errors, &request.probe);
   read_engine(reader.get("engine"), "/engine", errors, shape_known ? &request.probe.shape : nullptr,
               &request.engine);
 

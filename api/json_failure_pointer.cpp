@@ -36,7 +36,8 @@ class PathTracker : public nlohmann::json_sax<json> {
   bool start_array(std::size_t) override { return open(true); }
   bool end_array() override { return close(); }
 
-  bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception&) override {
+  bool parse_error(std::size_t, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
     // Inner containers hold their element count-1; the innermost one is
     // about to start element `count`, the value that failed.
     std::string pointer;
@@ -49,8 +50,9 @@ class PathTracker : public nlohmann::json_sax<json> {
       }
     }
     failure.pointer = pointer;
-    failure.token =
-        last_token.size() > kMaxTokenLength ? last_token.substr(0, kMaxTokenLength) + "..." : last_token;
+    failure.token = last_token.size() > kMaxTokenLength
+                        ? last_token.substr(0, kMaxTokenLength) + "..."
+                        : last_token;
     return false;
   }
 

@@ -39,12 +39,15 @@ ObjectReader::ObjectReader(const json& value, std::string pointer, ErrorList& er
   accepted.insert(accepted.end(), ignored.begin(), ignored.end());
   for (const auto& member : value_.items()) {
     if (std::find(accepted.begin(), accepted.end(), member.key()) == accepted.end()) {
-      errors_.add(pointer_to(member.key()), "unknown field; allowed here: " + allowed_list(accepted));
+      errors_.add(pointer_to(member.key()),
+                  "unknown field; allowed here: " + allowed_list(accepted));
     }
   }
 }
 
-std::string ObjectReader::pointer_to(const std::string& key) const { return child_pointer(pointer_, key); }
+std::string ObjectReader::pointer_to(const std::string& key) const {
+  return child_pointer(pointer_, key);
+}
 
 const json* ObjectReader::get(const std::string& key) const {
   if (!value_.is_object()) return nullptr;
@@ -84,39 +87,42 @@ std::optional<double> read_number(const json& value, const std::string& pointer,
     return std::nullopt;
   }
   if (limits.min && (limits.min_exclusive ? d <= *limits.min : d < *limits.min)) {
-    errors.add(pointer, std::string("must be ") + (limits.min_exclusive ? "greater than " : "at least ") +
+    errors.add(pointer, std::string("must be ") +
+                            (limits.min_exclusive ? "greater than " : "at least ") +
                             format_number(*limits.min) + " (got " + format_number(d) + ")");
     return std::nullopt;
   }
   if (limits.max && d > *limits.max) {
-    errors.add(pointer, "must be at most " + format_number(*limits.max) + " (got " + format_number(d) + ")");
+    errors.add(pointer,
+               "must be at most " + format_number(*limits.max) + " (got " + format_number(d) + ")");
     return std::nullopt;
   }
   return d;
 }
 
-std::optional<long long> read_integer(const json& value, const std::string& pointer, ErrorList& errors,
-                                      long long min, long long max) {
+std::optional<long long> read_integer(const json& value, const std::string& pointer,
+                                      ErrorList& errors, long long min, long long max) {
   if (!value.is_number()) {
     errors.add(pointer, "must be an integer");
     return std::nullopt;
   }
   double d = 0;
   if (!integral_value(value, &d)) {
-    errors.add(pointer,
-               std::isfinite(value.get<double>()) ? "must be an integer" : "must be a finite number");
+    errors.add(pointer, std::isfinite(value.get<double>()) ? "must be an integer"
+                                                           : "must be a finite number");
     return std::nullopt;
   }
   // Compared as doubles so that huge values cannot overflow a conversion.
   if (d < static_cast<double>(min) || d > static_cast<double>(max)) {
-    errors.add(pointer, "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) +
-                            " (got " + format_number(d) + ")");
+    errors.add(pointer, "must be an integer from " + std::to_string(min) + " to " +
+                            std::to_string(max) + " (got " + format_number(d) + ")");
     return std::nullopt;
   }
   return value.is_number_float() ? static_cast<long long>(d) : value.get<long long>();
 }
 
-std::optional<std::uint64_t> read_unsigned(const json& value, const std::string& pointer, ErrorList& errors) {
+std::optional<std::uint64_t> read_unsigned(const json& value, const std::string& pointer,
+                                           ErrorList& errors) {
   if (value.is_number_unsigned()) return value.get<std::uint64_t>();
   double d = 0;
   // 2^64 is exact as a double; anything from there on does not fit.
@@ -128,7 +134,8 @@ std::optional<std::uint64_t> read_unsigned(const json& value, const std::string&
                                    : static_cast<std::uint64_t>(d);
 }
 
-std::optional<std::string> read_string(const json& value, const std::string& pointer, ErrorList& errors) {
+std::optional<std::string> read_string(const json& value, const std::string& pointer,
+                                       ErrorList& errors) {
   if (!value.is_string()) {
     errors.add(pointer, "must be a string");
     return std::nullopt;
@@ -144,7 +151,8 @@ bool is_valid_name(const std::string& name) {
   });
 }
 
-std::optional<std::string> read_name(const json& value, const std::string& pointer, ErrorList& errors) {
+std::optional<std::string> read_name(const json& value, const std::string& pointer,
+                                     ErrorList& errors) {
   std::optional<std::string> name = read_string(value, pointer, errors);
   if (name && !is_valid_name(*name)) {
     errors.add(pointer, "must match [A-Za-z0-9_.-]{1,64}");
@@ -153,8 +161,9 @@ std::optional<std::string> read_name(const json& value, const std::string& point
   return name;
 }
 
-std::optional<std::string> read_choice(const json& value, const std::string& pointer, ErrorList& errors,
-                                       const std::vector<std::string>& choices, const std::string& what) {
+std::optional<std::string> read_choice(const json& value, const std::string& pointer,
+                                       ErrorList& errors, const std::vector<std::string>& choices,
+                                       const std::string& what) {
   std::optional<std::string> name = read_string(value, pointer, errors);
   if (name && std::find(choices.begin(), choices.end(), *name) == choices.end()) {
     // The given name is not echoed: it may be arbitrarily long or odd.
@@ -187,7 +196,8 @@ std::optional<Vec3> read_vec3(const json& value, const std::string& pointer, Err
   if (!value.is_array()) {
     errors.add(pointer, "must be an array of 3 numbers [x, y, z]");
   } else if (value.size() != 3) {
-    errors.add(pointer, "has " + std::to_string(value.size()) + " values, a point needs exactly 3 [x, y, z]");
+    errors.add(pointer, "has " + std::to_string(value.size()) +
+                            " values, a point needs exactly 3 [x, y, z]");
   } else {
     for (std::size_t i = 0; i < 3; ++i) read_number(value[i], child_pointer(pointer, i), errors);
   }

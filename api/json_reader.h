@@ -11,8 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "error_list.h"
 #include <mirsplan/geometry.h>
+
+#include "error_list.h"
 
 namespace mirsplan::api {
 
@@ -24,8 +25,8 @@ class ObjectReader {
  public:
   // Records an error when `value` is not an object, and one per unknown field.
   // `ignored` are further names accepted without being read (handled by the caller).
-  ObjectReader(const json& value, std::string pointer, ErrorList& errors, std::vector<std::string> fields,
-               const std::vector<std::string>& ignored = {});
+  ObjectReader(const json& value, std::string pointer, ErrorList& errors,
+               std::vector<std::string> fields, const std::vector<std::string>& ignored = {});
 
   bool valid() const { return value_.is_object(); }
   const std::string& pointer() const { return pointer_; }
@@ -54,16 +55,20 @@ NumberLimits at_least(double min);      // [min, inf)
 std::optional<double> read_number(const json& value, const std::string& pointer, ErrorList& errors,
                                   const NumberLimits& limits = {});
 // An integer in [min, max]; 5.0 is accepted, 5.5, true and "5" are not.
-std::optional<long long> read_integer(const json& value, const std::string& pointer, ErrorList& errors,
-                                      long long min, long long max);
+std::optional<long long> read_integer(const json& value, const std::string& pointer,
+                                      ErrorList& errors, long long min, long long max);
 // A non-negative integer up to 2^64-1.
-std::optional<std::uint64_t> read_unsigned(const json& value, const std::string& pointer, ErrorList& errors);
-std::optional<std::string> read_string(const json& value, const std::string& pointer, ErrorList& errors);
+std::optional<std::uint64_t> read_unsigned(const json& value, const std::string& pointer,
+                                           ErrorList& errors);
+std::optional<std::string> read_string(const json& value, const std::string& pointer,
+                                       ErrorList& errors);
 // A name: [A-Za-z0-9_.-]{1,64}, safe in paths, URLs and logs.
-std::optional<std::string> read_name(const json& value, const std::string& pointer, ErrorList& errors);
+std::optional<std::string> read_name(const json& value, const std::string& pointer,
+                                     ErrorList& errors);
 // One of `choices`; the message lists them. `what` names the kind ("method").
-std::optional<std::string> read_choice(const json& value, const std::string& pointer, ErrorList& errors,
-                                       const std::vector<std::string>& choices, const std::string& what);
+std::optional<std::string> read_choice(const json& value, const std::string& pointer,
+                                       ErrorList& errors, const std::vector<std::string>& choices,
+                                       const std::string& what);
 // Records an error unless `value` is an array.
 bool read_array(const json& value, const std::string& pointer, ErrorList& errors);
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include <mirsplan/api/documents.h>
+
 #include "duplicate_keys.h"
 #include "json_failure_pointer.h"
 
@@ -69,8 +70,9 @@ std::string readable_parse_message(const char* what) {
 
 json parse_json_text(const std::string& text) {
   if (const std::size_t byte = too_deep_at(text)) {
-    throw ValidationError({{"", "invalid JSON at byte " + std::to_string(byte) + ": nested deeper than " +
-                                    std::to_string(kMaxDepth) + " levels"}});
+    throw ValidationError(
+        {{"", "invalid JSON at byte " + std::to_string(byte) + ": nested deeper than " +
+                  std::to_string(kMaxDepth) + " levels"}});
   }
   try {
     std::vector<FieldError> duplicates;
@@ -78,8 +80,8 @@ json parse_json_text(const std::string& text) {
     if (!duplicates.empty()) throw ValidationError(std::move(duplicates));
     return doc;
   } catch (const json::parse_error& e) {
-    throw ValidationError(
-        {{"", "invalid JSON at byte " + std::to_string(e.byte) + ": " + readable_parse_message(e.what())}});
+    throw ValidationError({{"", "invalid JSON at byte " + std::to_string(e.byte) + ": " +
+                                    readable_parse_message(e.what())}});
   } catch (const json::out_of_range& e) {
     // A number beyond a double's range (1e400): not finite, so reported like
     // any other non-finite number, at the field it is in.

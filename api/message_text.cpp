@@ -13,7 +13,8 @@ std::string format_number(double value) {
 }
 
 std::string format_vec3(const Vec3& p) {
-  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) + ")";
+  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) +
+         ")";
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {

@@ -4,14 +4,15 @@
 #include <vector>
 
 #include <mirsplan/api/documents.h>
+#include <mirsplan/bezier.h>
+#include <mirsplan/optimizer.h>
+
 #include "json_pointer.h"
 #include "json_reader.h"
 #include "json_writer.h"
 #include "message_text.h"
 #include "probe_document.h"
 #include "request_limits.h"
-#include <mirsplan/bezier.h>
-#include <mirsplan/optimizer.h>
 
 namespace mirsplan::api {
 
@@ -33,7 +34,8 @@ bool read_box(const json& value, ErrorList& errors, Box* box) {
     if ((*min)[k] > (*max)[k]) {
       errors.add(reader.pointer_to("min"), std::string("min.") + axis_name(k) + " (" +
                                                format_number((*min)[k]) + ") is greater than max." +
-                                               axis_name(k) + " (" + format_number((*max)[k]) + ")");
+                                               axis_name(k) + " (" + format_number((*max)[k]) +
+                                               ")");
       ordered = false;
     }
   }
@@ -48,30 +50,34 @@ constexpr double kEndpointTolerance = 1e-9;
 
 // `initial` is a name or {"control_points": [...]}; the points are returned in
 // *warm_points, to be checked once degree, start, goal and box are known.
-void read_initial(const json& value, const std::string& pointer, ErrorList& errors, OptimizerOptions* options,
-                  const json** warm_points) {
+void read_initial(const json& value, const std::string& pointer, ErrorList& errors,
+                  OptimizerOptions* options, const json** warm_points) {
   if (value.is_object()) {
     ObjectReader reader(value, pointer, errors, {"control_points"});
     *warm_points = reader.require("control_points");
     return;
   }
   if (!value.is_string()) {
-    errors.add(pointer, "must be \"random\", \"straight\" or {\"control_points\": [[x, y, z], ...]}");
+    errors.add(pointer,
+               "must be \"random\", \"straight\" or {\"control_points\": [[x, y, z], ...]}");
     return;
   }
   const std::vector<std::string> names = {initial_name(InitialTrajectory::random),
                                           initial_name(InitialTrajectory::straight)};
   if (auto name = read_choice(value, pointer, errors, names, "initial trajectory")) {
-    options->initial = *name == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
+    options->initial =
+        *name == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
   }
 }
 
-void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* options, const json** warm_points) {
+void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* options,
+                    const json** warm_points) {
   ObjectReader reader(
       value, "/optimizer", errors,
       {"method", "initial", "seed", "max_evaluations", "restarts", "tolerance", "time_limit_ms"});
   if (const json* v = reader.get("method")) {
-    if (auto name = read_choice(*v, reader.pointer_to("method"), errors, optimizer_names(), "method")) {
+    if (auto name =
+            read_choice(*v, reader.pointer_to("method"), errors, optimizer_names(), "method")) {
       options->method = *name;
     }
   }
@@ -82,7 +88,8 @@ void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* opti
     if (auto seed = read_unsigned(*v, reader.pointer_to("seed"), errors)) options->seed = *seed;
   }
   if (const json* v = reader.get("max_evaluations")) {
-    if (auto n = read_integer(*v, reader.pointer_to("max_evaluations"), errors, 1, kMaxEvaluations)) {
+    if (auto n =
+            read_integer(*v, reader.pointer_to("max_evaluations"), errors, 1, kMaxEvaluations)) {
       options->max_evaluations = static_cast<long>(*n);
     }
   }
@@ -96,19 +103,20 @@ void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* opti
       options->tolerance = *t;
   }
   if (const json* v = reader.get("time_limit_ms")) {
-    options->time_limit_ms = read_number(*v, reader.pointer_to("time_limit_ms"), errors, greater_than(0.0));
+    options->time_limit_ms =
+        read_number(*v, reader.pointer_to("time_limit_ms"), errors, greater_than(0.0));
   }
 }
 
 // Start and goal are P_0 and P_d; the box bounds the whole path (model item 7).
-void check_inside(const std::optional<Vec3>& p, const std::string& pointer, const Box& box, bool default_box,
-                  ErrorList& errors) {
+void check_inside(const std::optional<Vec3>& p, const std::string& pointer, const Box& box,
+                  bool default_box, ErrorList& errors) {
   if (!p || box.contains(*p)) return;
   const std::string which =
       default_box ? "the default box (scene bounds + " + format_number(kDefaultBoxMargin) + " mm)"
                   : std::string("the given bounding box");
-  errors.add(pointer, format_vec3(*p) + " is outside " + which + ", min " + format_vec3(box.min) + ", max " +
-                          format_vec3(box.max));
+  errors.add(pointer, format_vec3(*p) + " is outside " + which + ", min " + format_vec3(box.min) +
+                          ", max " + format_vec3(box.max));
 }
 
 // What the warm start's points are checked against; a field that failed to
@@ -161,11 +169,10 @@ std::vector<Vec3> read_warm_start(const json& value, const WarmStartContext& c, 
 PlanRequest parse_plan_request(const json& doc, const Scene& scene,
                                const std::vector<std::string>& extra_fields) {
   ErrorList errors;
-  ObjectReader reader(
-      doc, "", errors,
-      {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe", "optimizer", "engine",
-       "safety_margin", "length_weight"},
-      extra_fields);
+  ObjectReader reader(doc, "", errors,
+                      {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe",
+                       "optimizer", "engine", "safety_margin", "length_weight"},
+                      extra_fields);
   PlanRequest request;
   std::optional<Vec3> entry, start, goal;
   if (const json* v = reader.require("entry_point")) entry = read_vec3(*v, "/entry_point", errors);
@@ -205,17 +212,22 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
 
   // Optional terms of the objective beyond G (core/objective.h); 0 = off.
   if (const json* v = reader.get("safety_margin")) {
-    if (auto m = read_number(*v, "/safety_margin", errors, at_least(0.0))) request.terms.safety_margin = *m;
+    if (auto m = read_number(*v, "/safety_margin", errors, at_least(0.0)))
+      request.terms.safety_margin = *m;
   }
   if (const json* v = reader.get("length_weight")) {
-    if (auto w = read_number(*v, "/length_weight", errors, at_least(0.0))) request.terms.length_weight = *w;
+    if (auto w = read_number(*v, "/length_weight", errors, at_least(0.0)))
+      request.terms.length_weight = *w;
   }
 
   bool shape_known = true;
-  if (const json* v = reader.get("probe")) shape_known = read_probe(*v, "/probe", errors, &request.probe);
+  if (const json* v = reader.get("probe"))
+    shape_known = read_probe(*v, "/probe", errors, &request.probe);
   const json* warm_points = nullptr;
-  if (const json* v = reader.get("optimizer")) read_optimizer(*v, errors, &request.optimizer, &warm_points);
-  if (warm_points) request.initial_control_points = read_warm_start(*warm_points, warm_context, errors);
+  if (const json* v = reader.get("optimizer"))
+    read_optimizer(*v, errors, &request.optimizer, &warm_points);
+  if (warm_points)
+    request.initial_control_points = read_warm_start(*warm_points, warm_context, errors);
   read_engine(reader.get("engine"), "/engine", errors, shape_known ? &request.probe.shape : nullptr,
               &request.engine);
 
@@ -231,17 +243,17 @@ json plan_request_to_json(const PlanRequest& request) {
   if (!request.initial_control_points.empty())
     optimizer["initial"] = {{"control_points", vec3_list_to_json(request.initial_control_points)}};
   if (o.time_limit_ms) optimizer["time_limit_ms"] = *o.time_limit_ms;
-  json doc = {
-      {"entry_point", vec3_to_json(request.entry_point)},
-      {"start", vec3_to_json(request.start)},
-      {"goal", vec3_to_json(request.goal)},
-      {"degree", request.degree},
-      {"steps", request.steps},
-      {"bounding_box",
-       {{"min", vec3_to_json(request.bounding_box.min)}, {"max", vec3_to_json(request.bounding_box.max)}}},
-      {"probe", probe_to_json(request.probe)},
-      {"optimizer", std::move(optimizer)},
-      {"engine", request.engine}};
+  json doc = {{"entry_point", vec3_to_json(request.entry_point)},
+              {"start", vec3_to_json(request.start)},
+              {"goal", vec3_to_json(request.goal)},
+              {"degree", request.degree},
+              {"steps", request.steps},
+              {"bounding_box",
+               {{"min", vec3_to_json(request.bounding_box.min)},
+                {"max", vec3_to_json(request.bounding_box.max)}}},
+              {"probe", probe_to_json(request.probe)},
+              {"optimizer", std::move(optimizer)},
+              {"engine", request.engine}};
   // Written only when set, so a request without them reads back unchanged.
   if (request.terms.safety_margin > 0.0) doc["safety_margin"] = request.terms.safety_margin;
   if (request.terms.length_weight > 0.0) doc["length_weight"] = request.terms.length_weight;

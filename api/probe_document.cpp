@@ -3,10 +3,11 @@
 #include <memory>
 #include <vector>
 
+#include <mirsplan/penetration.h>
+
 #include "json_reader.h"
 #include "message_text.h"
 #include "request_limits.h"
-#include <mirsplan/penetration.h>
 
 namespace mirsplan::api {
 
@@ -22,7 +23,8 @@ std::vector<std::string> shape_names() {
 
 }  // namespace
 
-bool read_probe(const json& value, const std::string& pointer, ErrorList& errors, ProbeSpec* probe) {
+bool read_probe(const json& value, const std::string& pointer, ErrorList& errors,
+                ProbeSpec* probe) {
   ObjectReader reader(value, pointer, errors, {"shape", "sides", "radius"});
   bool shape_known = true;
   if (const json* shape = reader.get("shape")) {
@@ -42,15 +44,17 @@ bool read_probe(const json& value, const std::string& pointer, ErrorList& errors
   if (const json* radius = reader.get("radius")) {
     NumberLimits limits = greater_than(0.0);
     limits.max = kMaxProbeRadius;
-    if (auto r = read_number(*radius, reader.pointer_to("radius"), errors, limits)) probe->radius = *r;
+    if (auto r = read_number(*radius, reader.pointer_to("radius"), errors, limits))
+      probe->radius = *r;
   }
   return shape_known;
 }
 
-void read_engine(const json* value, const std::string& pointer, ErrorList& errors, const ProbeShape* shape,
-                 std::string* engine) {
+void read_engine(const json* value, const std::string& pointer, ErrorList& errors,
+                 const ProbeShape* shape, std::string* engine) {
   if (value != nullptr) {
-    std::optional<std::string> name = read_choice(*value, pointer, errors, engine_names(), "engine");
+    std::optional<std::string> name =
+        read_choice(*value, pointer, errors, engine_names(), "engine");
     if (!name) return;
     *engine = *name;
   }
@@ -59,8 +63,8 @@ void read_engine(const json* value, const std::string& pointer, ErrorList& error
   if (!made) {
     errors.add(pointer, "unknown engine; valid: " + quoted_list(engine_names()));
   } else if (!made->supports(*shape)) {
-    errors.add(pointer,
-               "engine \"" + *engine + "\" does not support the " + probe_shape_name(*shape) + " probe");
+    errors.add(pointer, "engine \"" + *engine + "\" does not support the " +
+                            probe_shape_name(*shape) + " probe");
   }
 }
 

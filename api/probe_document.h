@@ -5,14 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "error_list.h"
 #include <mirsplan/probe.h>
+
+#include "error_list.h"
 
 namespace mirsplan::api {
 
 // Reads a "probe" object at `pointer` over the defaults already in *probe.
 // Returns false when the shape is unknown (so the engine check is skipped).
-bool read_probe(const nlohmann::json& value, const std::string& pointer, ErrorList& errors, ProbeSpec* probe);
+bool read_probe(const nlohmann::json& value, const std::string& pointer, ErrorList& errors,
+                ProbeSpec* probe);
 // Reads an engine name (when `value` is given) over *engine, then checks that
 // the engine supports `shape`; errors at `pointer` either way.
 void read_engine(const nlohmann::json* value, const std::string& pointer, ErrorList& errors,

@@ -5,30 +5,39 @@
 namespace mirsplan::api {
 namespace {
 
-json box_to_json(const Box& b) { return {{"min", vec3_to_json(b.min)}, {"max", vec3_to_json(b.max)}}; }
+json box_to_json(const Box& b) {
+  return {{"min", vec3_to_json(b.min)}, {"max", vec3_to_json(b.max)}};
+}
 
 json optional_text(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
 }  // namespace
 
-json scene_summary_to_json(const std::string& id, const std::string& created_at, const Scene& scene) {
+json scene_summary_to_json(const std::string& id, const std::string& created_at,
+                           const Scene& scene) {
   json objects = json::array();
   std::size_t total_parts = 0, total_points = 0;
   for (const Object& o : scene.objects()) {
     std::size_t points = 0, hull_vertices = 0;
-    for (const Part& p : o.parts) points += p.point_count, hull_vertices += p.hull.vertices().size();
-    objects.push_back({{"name", o.name},
-                       {"stiffness", o.stiffness},
-                       {"max_penetration", o.max_penetration ? json(*o.max_penetration) : json(nullptr)},
-                       {"parts", o.parts.size()},
-                       {"points", points},
-                       {"hull_vertices", hull_vertices},
-                       {"bounds", box_to_json(o.bounds)}});
+    for (const Part& p : o.parts)
+      points += p.point_count, hull_vertices += p.hull.vertices().size();
+    objects.push_back(
+        {{"name", o.name},
+         {"stiffness", o.stiffness},
+         {"max_penetration", o.max_penetration ? json(*o.max_penetration) : json(nullptr)},
+         {"parts", o.parts.size()},
+         {"points", points},
+         {"hull_vertices", hull_vertices},
+         {"bounds", box_to_json(o.bounds)}});
     total_parts += o.parts.size();
     total_points += points;
   }
-  return {{"id", id},           {"name", scene.name()},         {"created_at", created_at},
-          {"objects", objects}, {"parts", total_parts},        {"points", total_points},
+  return {{"id", id},
+          {"name", scene.name()},
+          {"created_at", created_at},
+          {"objects", objects},
+          {"parts", total_parts},
+          {"points", total_points},
           {"bounds", box_to_json(scene.bounds())}};
 }
 
@@ -41,11 +50,16 @@ json progress_to_json(const PlanProgress& p) {
 
 const char* plan_state_name(PlanState state) {
   switch (state) {
-    case PlanState::queued: return "queued";
-    case PlanState::running: return "running";
-    case PlanState::succeeded: return "succeeded";
-    case PlanState::failed: return "failed";
-    case PlanState::cancelled: return "cancelled";
+    case PlanState::queued:
+      return "queued";
+    case PlanState::running:
+      return "running";
+    case PlanState::succeeded:
+      return "succeeded";
+    case PlanState::failed:
+      return "failed";
+    case PlanState::cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -58,7 +72,8 @@ std::optional<PlanState> parse_plan_state(const std::string& name) {
 }
 
 bool is_final(PlanState state) {
-  return state == PlanState::succeeded || state == PlanState::failed || state == PlanState::cancelled;
+  return state == PlanState::succeeded || state == PlanState::failed ||
+         state == PlanState::cancelled;
 }
 
 json plan_resource_to_json(const PlanResource& p) {
@@ -71,11 +86,13 @@ json plan_resource_to_json(const PlanResource& p) {
           {"started_at", optional_text(p.started_at)},
           {"finished_at", optional_text(p.finished_at)},
           {"result", p.result ? *p.result : json(nullptr)},
-          {"error", p.error ? json{{"reason", p.error->reason}, {"message", p.error->message}} : json(nullptr)}};
+          {"error", p.error ? json{{"reason", p.error->reason}, {"message", p.error->message}}
+                            : json(nullptr)}};
 }
 
-json problem_to_json(const std::string& kind, const std::string& title, int status, const std::string& detail,
-                     const std::vector<FieldError>& errors, const std::string& request_id) {
+json problem_to_json(const std::string& kind, const std::string& title, int status,
+                     const std::string& detail, const std::vector<FieldError>& errors,
+                     const std::string& request_id) {
   json problem = {{"type", "urn:mirsplan:problem:" + kind},
                   {"title", title},
                   {"status", status},
@@ -83,7 +100,8 @@ json problem_to_json(const std::string& kind, const std::string& title, int stat
                   {"request_id", request_id}};
   if (!errors.empty()) {
     json list = json::array();
-    for (const FieldError& e : errors) list.push_back({{"pointer", e.pointer}, {"message", e.message}});
+    for (const FieldError& e : errors)
+      list.push_back({{"pointer", e.pointer}, {"message", e.message}});
     problem["errors"] = list;
   }
   return problem;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <mirsplan/api/documents.h>
+
 #include "json_text_writer.h"
 #include "json_writer.h"
 
@@ -18,8 +19,8 @@ void check_size(const std::vector<double>& values, const Scene& scene) {
   const std::size_t objects = scene.objects().size();
   if (!values.empty() && values.size() != objects) {
     // Keying by position would silently attach depths to the wrong organs.
-    throw std::invalid_argument("per-object result has " + std::to_string(values.size()) + " values for " +
-                                std::to_string(objects) + " scene objects");
+    throw std::invalid_argument("per-object result has " + std::to_string(values.size()) +
+                                " values for " + std::to_string(objects) + " scene objects");
   }
 }
 
@@ -90,18 +91,18 @@ json plan_result_to_json(const PlanResult& result, const Scene& scene) {
     convergence.push_back({{"evaluation", point.evaluation}, {"cost", point.cost}});
   }
   json doc = {{"status", result.status == PlanStatus::cancelled ? "cancelled" : "succeeded"},
-          {"timed_out", result.timed_out},
-          {"control_points", vec3_list_to_json(result.control_points)},
-          {"initial_cost", result.initial_cost},
-          {"cost", result.cost},
-          {"cost_per_step", result.cost_per_step},
-          {"evaluations", result.evaluations},
-          {"restarts", result.restarts},
-          {"elapsed_ms", result.elapsed_ms},
-          {"feasible", result.feasible},
-          {"max_penetration_by_object", by_object(result.max_penetration_by_object, scene)},
-          {"trace", trace_to_json(result.trace, scene)},
-          {"convergence", std::move(convergence)}};
+              {"timed_out", result.timed_out},
+              {"control_points", vec3_list_to_json(result.control_points)},
+              {"initial_cost", result.initial_cost},
+              {"cost", result.cost},
+              {"cost_per_step", result.cost_per_step},
+              {"evaluations", result.evaluations},
+              {"restarts", result.restarts},
+              {"elapsed_ms", result.elapsed_ms},
+              {"feasible", result.feasible},
+              {"max_penetration_by_object", by_object(result.max_penetration_by_object, scene)},
+              {"trace", trace_to_json(result.trace, scene)},
+              {"convergence", std::move(convergence)}};
   // With optional terms, the minimised objective J differs from G: report it beside G.
   if (result.terms.any())
     doc["objective"] = {{"safety_margin", result.terms.safety_margin},

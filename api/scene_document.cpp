@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include <mirsplan/api/documents.h>
+
 #include "json_pointer.h"
 #include "json_reader.h"
 #include "json_writer.h"
@@ -32,7 +33,8 @@ PartSpec parse_points(const json& value, const std::string& pointer, ErrorList& 
   return part;
 }
 
-void parse_parts(const json& value, const std::string& pointer, ErrorList& errors, ObjectSpec* object) {
+void parse_parts(const json& value, const std::string& pointer, ErrorList& errors,
+                 ObjectSpec* object) {
   if (!read_array(value, pointer, errors)) return;
   if (value.empty()) errors.add(pointer, "at least one part is required");
   for (std::size_t j = 0; j < value.size(); ++j) {
@@ -53,15 +55,17 @@ ObjectSpec parse_object(const json& value, std::size_t index, ErrorList& errors,
     if (std::optional<std::string> n = read_name(*name, reader.pointer_to("name"), errors)) {
       const auto [it, inserted] = first_index->emplace(*n, index);
       if (!inserted) {
-        errors.add(reader.pointer_to("name"),
-                   "duplicate name \"" + *n + "\", already used by object " + std::to_string(it->second));
+        errors.add(
+            reader.pointer_to("name"),
+            "duplicate name \"" + *n + "\", already used by object " + std::to_string(it->second));
       }
       object.name = *n;
     }
   }
   if (const json* stiffness = reader.require("stiffness")) {
     // e_o > 0: a zero weight would hide the organ from the cost (eq. 3).
-    if (auto e = read_number(*stiffness, reader.pointer_to("stiffness"), errors, greater_than(0.0))) {
+    if (auto e =
+            read_number(*stiffness, reader.pointer_to("stiffness"), errors, greater_than(0.0))) {
       object.stiffness = *e;
     }
   }
@@ -100,7 +104,8 @@ SceneSpec parse_scene(const json& doc) {
   ObjectReader reader(doc, "", errors, {"name", "objects"});
   SceneSpec spec;
   if (const json* name = reader.get("name")) {
-    if (std::optional<std::string> n = read_name(*name, reader.pointer_to("name"), errors)) spec.name = *n;
+    if (std::optional<std::string> n = read_name(*name, reader.pointer_to("name"), errors))
+      spec.name = *n;
   }
   if (const json* objects = reader.require("objects")) {
     if (read_array(*objects, "/objects", errors)) {
@@ -145,7 +150,8 @@ json scene_to_json(const SceneSpec& spec) {
     json o = {{"name", object.name}, {"stiffness", object.stiffness}};
     if (object.max_penetration) o["max_penetration"] = *object.max_penetration;
     json parts = json::array();
-    for (const PartSpec& part : object.parts) parts.push_back({{"points", vec3_list_to_json(part.points)}});
+    for (const PartSpec& part : object.parts)
+      parts.push_back({{"points", vec3_list_to_json(part.points)}});
     o["parts"] = std::move(parts);
     objects.push_back(std::move(o));
   }

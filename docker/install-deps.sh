@@ -10,10 +10,12 @@ packages=(
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev
 )
 # The test suites: GoogleTest, Google Benchmark, and the HTTP integration
-# tests (Debian's python3 with jsonschema and yaml, curl for the scripts).
+# tests (Debian's python3 with jsonschema and yaml, curl for the scripts), and
+# clang-format for the format test.
 # MIRSPLAN_NO_TEST_DEPS=1 (the Dockerfile's build stage) leaves them out.
 if [ "${MIRSPLAN_NO_TEST_DEPS:-0}" != 1 ]; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema python3-yaml curl)
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema python3-yaml curl
+             clang-format)
 fi
 
 missing=()

@@ -36,7 +36,8 @@ Authenticator Authenticator::from_file(const std::string& path) {
     line = trimmed(line);
     if (!line.empty() && line[0] != '#') auth.tokens_.push_back(line);
   }
-  if (auth.tokens_.empty()) throw std::runtime_error("the auth token file '" + path + "' holds no token");
+  if (auth.tokens_.empty())
+    throw std::runtime_error("the auth token file '" + path + "' holds no token");
   return auth;
 }
 

@@ -34,7 +34,8 @@ bool to_double(const std::string& s, double min, double max, double* out) {
 
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> table = {
-      {"host", "MIRSPLAN_HOST", "address to listen on (default 127.0.0.1; 0.0.0.0 in the container)",
+      {"host", "MIRSPLAN_HOST",
+       "address to listen on (default 127.0.0.1; 0.0.0.0 in the container)",
        [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.host = v, true); }},
       {"port", "MIRSPLAN_PORT", "TCP port (default 8080; 0 picks a free one)",
        [](ServerConfig& c, const std::string& v) {
@@ -46,23 +47,32 @@ const std::vector<Flag>& flags() {
          long n;
          return to_long(v, 1, 256, &n) && (c.workers = static_cast<int>(n), true);
        }},
-      {"queue-limit", "MIRSPLAN_QUEUE_LIMIT", "queued plans before POST /v1/plans answers 429 (default 64)",
+      {"queue-limit", "MIRSPLAN_QUEUE_LIMIT",
+       "queued plans before POST /v1/plans answers 429 (default 64)",
        [](ServerConfig& c, const std::string& v) {
          long n;
          return to_long(v, 1, 1000000, &n) && (c.queue_limit = static_cast<std::size_t>(n), true);
        }},
       {"max-plan-seconds", "MIRSPLAN_MAX_PLAN_SECONDS", "wall-time cap of one plan (default 600)",
-       [](ServerConfig& c, const std::string& v) { return to_double(v, 0.001, 86400, &c.max_plan_seconds); }},
+       [](ServerConfig& c, const std::string& v) {
+         return to_double(v, 0.001, 86400, &c.max_plan_seconds);
+       }},
       {"max-wait-seconds", "MIRSPLAN_MAX_WAIT_SECONDS", "cap of POST /v1/plans?wait= (default 60)",
-       [](ServerConfig& c, const std::string& v) { return to_double(v, 0, 3600, &c.max_wait_seconds); }},
-      {"max-body-bytes", "MIRSPLAN_MAX_BODY_BYTES", "largest request body (default 67108864 = 64 MiB)",
+       [](ServerConfig& c, const std::string& v) {
+         return to_double(v, 0, 3600, &c.max_wait_seconds);
+       }},
+      {"max-body-bytes", "MIRSPLAN_MAX_BODY_BYTES",
+       "largest request body (default 67108864 = 64 MiB)",
        [](ServerConfig& c, const std::string& v) {
          long n;
-         return to_long(v, 1024, 1L << 34, &n) && (c.max_body_bytes = static_cast<std::size_t>(n), true);
+         return to_long(v, 1024, 1L << 34, &n) &&
+                (c.max_body_bytes = static_cast<std::size_t>(n), true);
        }},
-      {"data-dir", "MIRSPLAN_DATA_DIR", "folder of the SQLite store (default ./data; :memory: keeps nothing)",
+      {"data-dir", "MIRSPLAN_DATA_DIR",
+       "folder of the SQLite store (default ./data; :memory: keeps nothing)",
        [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},
-      {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE", "file of bearer tokens, one a line; /v1 then needs one",
+      {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE",
+       "file of bearer tokens, one a line; /v1 then needs one",
        [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},
       {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json",
        [](ServerConfig& c, const std::string& v) {
@@ -70,7 +80,9 @@ const std::vector<Flag>& flags() {
        }},
       {"shutdown-grace-seconds", "MIRSPLAN_SHUTDOWN_GRACE_SECONDS",
        "on SIGTERM, how long running plans may go on before they are cancelled (default 10)",
-       [](ServerConfig& c, const std::string& v) { return to_double(v, 0, 3600, &c.shutdown_grace_seconds); }},
+       [](ServerConfig& c, const std::string& v) {
+         return to_double(v, 0, 3600, &c.shutdown_grace_seconds);
+       }},
   };
   return table;
 }

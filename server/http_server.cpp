@@ -14,24 +14,37 @@ const char* const kMethods[] = {"GET", "POST", "PUT", "PATCH", "DELETE"};
 
 const char* title_for(int status) {
   switch (status) {
-    case 400: return "Bad request";
-    case 404: return "Not found";
-    case 405: return "Method not allowed";
-    case 413: return "Payload too large";
-    case 414: return "URI too long";
-    case 415: return "Unsupported media type";
-    default: return status >= 500 ? "Internal error" : "Request failed";
+    case 400:
+      return "Bad request";
+    case 404:
+      return "Not found";
+    case 405:
+      return "Method not allowed";
+    case 413:
+      return "Payload too large";
+    case 414:
+      return "URI too long";
+    case 415:
+      return "Unsupported media type";
+    default:
+      return status >= 500 ? "Internal error" : "Request failed";
   }
 }
 
 const char* kind_for(int status) {
   switch (status) {
-    case 400: return "bad-request";
-    case 404: return "not-found";
-    case 405: return "method-not-allowed";
-    case 413: return "payload-too-large";
-    case 415: return "unsupported-media-type";
-    default: return status >= 500 ? "internal" : "bad-request";
+    case 400:
+      return "bad-request";
+    case 404:
+      return "not-found";
+    case 405:
+      return "method-not-allowed";
+    case 413:
+      return "payload-too-large";
+    case 415:
+      return "unsupported-media-type";
+    default:
+      return status >= 500 ? "internal" : "bad-request";
   }
 }
 
@@ -43,7 +56,8 @@ HttpServer::HttpServer(Services& services) : s_(services) {
   server_.set_payload_max_length(s_.config.max_body_bytes);
   server_.set_read_timeout(30, 0);
   server_.set_write_timeout(30, 0);
-  server_.set_keep_alive_max_count(1000);  // clients that keep a connection should not redial every 5 requests
+  server_.set_keep_alive_max_count(
+      1000);  // clients that keep a connection should not redial every 5 requests
   // httplib writes headers and body separately; with Nagle on, each answer
   // then waits out the client's delayed ACK (~40 ms).
   server_.set_tcp_nodelay(true);
@@ -67,7 +81,8 @@ void HttpServer::install_routes() {
   for (const Route& route : routes) {
     labels_.emplace_back(std::regex(route.pattern), route.label);
     std::string allow;
-    for (const auto& [method, handler] : route.methods) allow += (allow.empty() ? "" : ", ") + method;
+    for (const auto& [method, handler] : route.methods)
+      allow += (allow.empty() ? "" : ", ") + method;
     for (const char* method : kMethods) {
       RouteHandler handler;
       for (const auto& [m, h] : route.methods)
@@ -75,8 +90,9 @@ void HttpServer::install_routes() {
       if (!handler) {
         handler = [allow, method](const httplib::Request& req, httplib::Response& res) {
           res.set_header("Allow", allow);
-          send_problem(res, 405, "method-not-allowed", "Method not allowed",
-                       std::string(method) + " is not allowed on " + req.path + "; allowed: " + allow);
+          send_problem(
+              res, 405, "method-not-allowed", "Method not allowed",
+              std::string(method) + " is not allowed on " + req.path + "; allowed: " + allow);
         };
       }
       const std::string m = method;
@@ -101,7 +117,8 @@ void HttpServer::install_hooks() {
     const bool api = req.path.rfind("/v1/", 0) == 0 || req.path == "/v1";
     if (api && s_.auth.enabled() && !s_.auth.allows(req.get_header_value("Authorization"))) {
       res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");
-      send_problem(res, 401, "unauthorized", "Unauthorized", "this route needs Authorization: Bearer <token>");
+      send_problem(res, 401, "unauthorized", "Unauthorized",
+                   "this route needs Authorization: Bearer <token>");
       return Handled::Handled;
     }
     if (api && req.method != "GET" && !s_.plans.accepting()) {
@@ -112,18 +129,20 @@ void HttpServer::install_hooks() {
   });
   // Every error answer httplib writes itself (no route, body too large,
   // unparsable request) becomes problem+json too.
-  server_.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
+  server_.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
+                                                                    httplib::Response& res) {
     if (!res.body.empty()) return Handled::Unhandled;
     if (current_request().request_id.empty()) current_request().request_id = random_id("rq_");
-    if (!res.has_header("X-Request-Id")) res.set_header("X-Request-Id", current_request().request_id);
-    const std::string detail =
-        res.status == 404 ? "no route for " + req.method + " " + req.path
-        : res.status == 413 ? "the body is larger than the server accepts"
-                            : std::string(title_for(res.status));
+    if (!res.has_header("X-Request-Id"))
+      res.set_header("X-Request-Id", current_request().request_id);
+    const std::string detail = res.status == 404   ? "no route for " + req.method + " " + req.path
+                               : res.status == 413 ? "the body is larger than the server accepts"
+                                                   : std::string(title_for(res.status));
     send_problem(res, res.status, kind_for(res.status), title_for(res.status), detail);
     return Handled::Handled;
   }));
-  server_.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+  server_.set_exception_handler([](const httplib::Request&, httplib::Response& res,
+                                   std::exception_ptr e) {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(e);
@@ -139,7 +158,8 @@ void HttpServer::install_hooks() {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
     s_.metrics.observe(context.route, req.method, res.status, seconds);
-    log_request(context.request_id, req.method, req.path, res.status, res.body.size(), seconds * 1000.0);
+    log_request(context.request_id, req.method, req.path, res.status, res.body.size(),
+                seconds * 1000.0);
     context = RequestContext{};
   });
 }
@@ -157,7 +177,8 @@ void HttpServer::serve() {
 void HttpServer::stop() {
   // httplib's stop() is a no-op until the listen loop runs; a SIGTERM that
   // comes right after bind() would otherwise be lost.
-  while (!server_.is_running() && !serving_done_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (!server_.is_running() && !serving_done_)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   server_.stop();
 }
 

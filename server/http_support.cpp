@@ -18,13 +18,18 @@ void send_json(httplib::Response& res, int status, const std::string& body) {
   res.set_content(body, "application/json");
 }
 
-void send_json(httplib::Response& res, int status, const api::json& body) { send_json(res, status, body.dump()); }
+void send_json(httplib::Response& res, int status, const api::json& body) {
+  send_json(res, status, body.dump());
+}
 
-void send_problem(httplib::Response& res, int status, const std::string& kind, const std::string& title,
-                  const std::string& detail, const std::vector<api::FieldError>& errors) {
+void send_problem(httplib::Response& res, int status, const std::string& kind,
+                  const std::string& title, const std::string& detail,
+                  const std::vector<api::FieldError>& errors) {
   res.status = status;
-  res.set_content(api::problem_to_json(kind, title, status, detail, errors, current_request().request_id).dump(-1, ' ', false, api::json::error_handler_t::replace),
-                  "application/problem+json");
+  res.set_content(
+      api::problem_to_json(kind, title, status, detail, errors, current_request().request_id)
+          .dump(-1, ' ', false, api::json::error_handler_t::replace),
+      "application/problem+json");
 }
 
 void send_validation_problem(httplib::Response& res, const api::ValidationError& e) {
@@ -32,21 +37,27 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
                std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
 }
 
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res, std::size_t max_bytes) {
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
+                                   std::size_t max_bytes) {
   // httplib enforces the limit only for bodies with a Content-Length; a
   // chunked one arrives whole and is refused here.
   if (req.body.size() > max_bytes) {
-    send_problem(res, 413, "payload-too-large", "Payload too large",
-                 "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
+    send_problem(
+        res, 413, "payload-too-large", "Payload too large",
+        "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
     return std::nullopt;
   }
   std::string type = req.get_header_value("Content-Type");
   type = type.substr(0, type.find(';'));
-  type.erase(std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }), type.end());
-  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+  type.erase(
+      std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }),
+      type.end());
+  std::transform(type.begin(), type.end(), type.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (type != "application/json") {
-    send_problem(res, 415, "unsupported-media-type", "Unsupported media type",
-                 "the body must be application/json, got '" + req.get_header_value("Content-Type") + "'");
+    send_problem(
+        res, 415, "unsupported-media-type", "Unsupported media type",
+        "the body must be application/json, got '" + req.get_header_value("Content-Type") + "'");
     return std::nullopt;
   }
   try {
@@ -64,15 +75,16 @@ std::optional<api::json> json_body(const httplib::Request& req, httplib::Respons
   }
 }
 
-std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res, const std::string& name,
-                                      long fallback, long min, long max) {
+std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res,
+                                      const std::string& name, long fallback, long min, long max) {
   if (!req.has_param(name.c_str())) return fallback;
   const std::string text = req.get_param_value(name.c_str());
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || value < min || value > max) {
-    send_problem(res, 400, "bad-request", "Bad query parameter",
-                 name + " must be an integer from " + std::to_string(min) + " to " + std::to_string(max));
+    send_problem(
+        res, 400, "bad-request", "Bad query parameter",
+        name + " must be an integer from " + std::to_string(min) + " to " + std::to_string(max));
     return std::nullopt;
   }
   return value;

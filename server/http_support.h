@@ -8,16 +8,17 @@
 
 // Eigen before httplib: <resolv.h>, which httplib pulls in, defines a macro
 // `_res` that breaks Eigen's headers when they come after it.
+#include <httplib.h>
+
 #include <mirsplan/api/documents.h>
 #include <mirsplan/api/errors.h>
+
 #include "server/auth.h"
 #include "server/config.h"
 #include "server/metrics.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
-
-#include <httplib.h>
 
 namespace mirsplan::server {
 
@@ -40,20 +41,22 @@ RequestContext& current_request();
 
 void send_json(httplib::Response& res, int status, const std::string& body);
 void send_json(httplib::Response& res, int status, const api::json& body);
-void send_problem(httplib::Response& res, int status, const std::string& kind, const std::string& title,
-                  const std::string& detail, const std::vector<api::FieldError>& errors = {});
+void send_problem(httplib::Response& res, int status, const std::string& kind,
+                  const std::string& title, const std::string& detail,
+                  const std::vector<api::FieldError>& errors = {});
 void send_validation_problem(httplib::Response& res, const api::ValidationError& e);
 
 // The body as JSON, after the checks every JSON body gets (413 over
 // `max_bytes`, 415 without an application/json Content-Type, 400 when it
 // does not parse). nullopt when
 // an error answer has been written.
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res, std::size_t max_bytes);
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
+                                   std::size_t max_bytes);
 
 // A query parameter as an integer in [min, max], or the fallback; nullopt
 // (and a 400 written) when it is malformed.
-std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res, const std::string& name,
-                                      long fallback, long min, long max);
+std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res,
+                                      const std::string& name, long fallback, long min, long max);
 
 using RouteHandler = std::function<void(const httplib::Request&, httplib::Response&)>;
 struct Route {

@@ -1,9 +1,8 @@
 #include "server/log.h"
 
+#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
-
-#include <nlohmann/json.hpp>
 
 namespace mirsplan::server {
 namespace {
@@ -27,24 +26,31 @@ void configure_logging(const std::string& format) {
   // Logs go to stderr; stdout carries only the "listening on" line.
   auto logger = spdlog::stderr_logger_mt("mirsplan");
   spdlog::set_default_logger(logger);
-  spdlog::set_pattern(g_json ? "{\"time\":\"%Y-%m-%dT%H:%M:%S.%eZ\",\"log\":%v}" : "[%Y-%m-%dT%H:%M:%S.%eZ] [%l] %v",
+  spdlog::set_pattern(g_json ? "{\"time\":\"%Y-%m-%dT%H:%M:%S.%eZ\",\"log\":%v}"
+                             : "[%Y-%m-%dT%H:%M:%S.%eZ] [%l] %v",
                       spdlog::pattern_time_type::utc);
   spdlog::flush_on(spdlog::level::info);
 }
 
-void log_request(const std::string& request_id, const std::string& method, const std::string& path, int status,
-                 std::size_t bytes, double ms) {
+void log_request(const std::string& request_id, const std::string& method, const std::string& path,
+                 int status, std::size_t bytes, double ms) {
   char text[64];
   std::snprintf(text, sizeof text, "%.1f ms", ms);
   emit(spdlog::level::info,
-       {{"event", "request"}, {"request_id", request_id}, {"method", method}, {"path", path},
-        {"status", status}, {"bytes", bytes}, {"ms", ms}},
+       {{"event", "request"},
+        {"request_id", request_id},
+        {"method", method},
+        {"path", path},
+        {"status", status},
+        {"bytes", bytes},
+        {"ms", ms}},
        "request " + request_id + " " + method + " " + path + " " + std::to_string(status) + " " +
            std::to_string(bytes) + " B " + text);
 }
 
 void log_job(const std::string& plan_id, const std::string& status, const std::string& detail) {
-  emit(spdlog::level::info, {{"event", "job"}, {"plan_id", plan_id}, {"status", status}, {"detail", detail}},
+  emit(spdlog::level::info,
+       {{"event", "job"}, {"plan_id", plan_id}, {"status", status}, {"detail", detail}},
        "job " + plan_id + " " + status + (detail.empty() ? "" : " (" + detail + ")"));
 }
 

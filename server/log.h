@@ -7,8 +7,8 @@
 namespace mirsplan::server {
 
 void configure_logging(const std::string& format);  // "text" | "json"
-void log_request(const std::string& request_id, const std::string& method, const std::string& path, int status,
-                 std::size_t bytes, double ms);
+void log_request(const std::string& request_id, const std::string& method, const std::string& path,
+                 int status, std::size_t bytes, double ms);
 void log_job(const std::string& plan_id, const std::string& status, const std::string& detail);
 void log_info(const std::string& message);
 void log_error(const std::string& message);

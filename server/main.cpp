@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
   HttpServer http(services);
   const int port = http.bind();
   if (port < 0) {
-    std::fprintf(stderr, "mirsplan-server: cannot listen on %s:%d\n", config->host.c_str(), config->port);
+    std::fprintf(stderr, "mirsplan-server: cannot listen on %s:%d\n", config->host.c_str(),
+                 config->port);
     return 1;
   }
   plans.start();
@@ -64,7 +65,8 @@ int main(int argc, char** argv) {
   std::thread stopper([&] {
     int signal = 0;
     sigwait(&signals, &signal);
-    log_info(std::string("received ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") + ", shutting down");
+    log_info(std::string("received ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") +
+             ", shutting down");
     // A second signal during the grace period ends the process at once.
     std::signal(SIGTERM, SIG_DFL);
     std::signal(SIGINT, SIG_DFL);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <mirsplan/api/documents.h>
+
 #include "server/clock.h"
 #include "server/log.h"
 
@@ -12,7 +13,8 @@ using api::PlanState;
 
 bool LivePlan::finished() const { return api::is_final(resource.status); }
 
-PlanService::PlanService(Store& store, SceneRegistry& scenes, JobQueue& queue, PlanServiceOptions options)
+PlanService::PlanService(Store& store, SceneRegistry& scenes, JobQueue& queue,
+                         PlanServiceOptions options)
     : store_(store), scenes_(scenes), queue_(queue), options_(options) {}
 
 PlanService::~PlanService() { shutdown(std::chrono::seconds(0)); }
@@ -23,7 +25,8 @@ void PlanService::recover_interrupted() {
     resource["status"] = api::plan_state_name(PlanState::failed);
     resource["finished_at"] = now_rfc3339();
     resource["error"] = {{"reason", "interrupted"},
-                         {"message", "the server stopped while this plan was " + std::string(api::plan_state_name(p.status))}};
+                         {"message", "the server stopped while this plan was " +
+                                         std::string(api::plan_state_name(p.status))}};
     p.status = PlanState::failed;
     p.resource = resource.dump();
     store_.put_plan(p);
@@ -113,7 +116,8 @@ void PlanService::cancel_scene(const std::string& scene_id) {
   for (const std::string& id : ids) (void)cancel(id);
 }
 
-bool PlanService::wait(const std::shared_ptr<LivePlan>& plan, std::chrono::steady_clock::time_point deadline) {
+bool PlanService::wait(const std::shared_ptr<LivePlan>& plan,
+                       std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(plan->mutex);
   return plan->ended.wait_until(lock, deadline, [&] { return plan->finished(); });
 }
@@ -130,8 +134,10 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
     }
     ++plan->version;
     status = api::plan_state_name(plan->resource.status);
-    if (plan->resource.error) detail = plan->resource.error->reason + ": " + plan->resource.error->message;
-    else if (plan->resource.result) detail = "cost " + std::to_string((*plan->resource.result)["cost"].get<double>());
+    if (plan->resource.error)
+      detail = plan->resource.error->reason + ": " + plan->resource.error->message;
+    else if (plan->resource.result)
+      detail = "cost " + std::to_string((*plan->resource.result)["cost"].get<double>());
   }
   log_job(plan->resource.id, status, detail);
   {
@@ -217,7 +223,8 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
   PlanRequest request = plan->request;
   // The server's cap bounds every plan's wall time, whatever the request says.
   const double cap_ms = options_.max_plan_seconds * 1000.0;
-  request.optimizer.time_limit_ms = std::min(request.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  request.optimizer.time_limit_ms =
+      std::min(request.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
   long counted = 0;
   RunControl callbacks;
   callbacks.cancel = &plan->cancel;
@@ -252,7 +259,8 @@ void PlanService::run(const std::shared_ptr<LivePlan>& plan) {
       plan->resource.status =
           result->status == PlanStatus::cancelled ? PlanState::cancelled : PlanState::succeeded;
       plan->resource.result = api::plan_result_to_json(*result, *scene);
-      plan->resource.progress = {result->evaluations, result->cost, result->restarts, result->elapsed_ms};
+      plan->resource.progress = {result->evaluations, result->cost, result->restarts,
+                                 result->elapsed_ms};
     } else {
       plan->resource.status = PlanState::failed;
       plan->resource.error = error;

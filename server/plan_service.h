@@ -16,10 +16,11 @@
 #include <mirsplan/api/resources.h>
 #include <mirsplan/cancellation.h>
 #include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
+
 #include "server/job_queue.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
-#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::server {
 
@@ -29,10 +30,10 @@ struct LivePlan {
   std::condition_variable changed;  // progress or status moved
   std::condition_variable ended;    // the plan finished (for ?wait=)
   std::uint64_t version = 0;
-  api::PlanResource resource;       // under `mutex`
-  PlanRequest request;              // as run; read-only once queued
+  api::PlanResource resource;  // under `mutex`
+  PlanRequest request;         // as run; read-only once queued
   CancellationToken cancel;
-  bool finished() const;            // call under `mutex`
+  bool finished() const;  // call under `mutex`
 };
 
 struct PlanServiceOptions {

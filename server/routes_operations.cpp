@@ -8,8 +8,14 @@ std::vector<Route> operation_routes(Services& s) {
   using R = const httplib::Request&;
   using W = httplib::Response&;
   return {
-      {"/healthz", "/healthz", {{"GET", [](R, W res) { send_json(res, 200, api::json{{"status", "ok"}}); }}}},
-      {"/readyz", "/readyz",
+      {"/healthz",
+       "/healthz",
+       {{"GET",
+         [](R, W res) {
+           send_json(res, 200, api::json{{"status", "ok"}});
+         }}}},
+      {"/readyz",
+       "/readyz",
        {{"GET",
          [&s](R, W res) {
            api::json reasons = api::json::array();
@@ -23,12 +29,15 @@ std::vector<Route> operation_routes(Services& s) {
            if (reasons.empty()) return send_json(res, 200, api::json{{"status", "ready"}});
            send_json(res, 503, api::json{{"status", "not ready"}, {"reasons", reasons}});
          }}}},
-      {"/metrics", "/metrics",
+      {"/metrics",
+       "/metrics",
        {{"GET",
          [&s](R, W res) {
-           res.set_content(s.metrics.render(s.plans, s.store), "text/plain; version=0.0.4; charset=utf-8");
+           res.set_content(s.metrics.render(s.plans, s.store),
+                           "text/plain; version=0.0.4; charset=utf-8");
          }}}},
-      {"/openapi.yaml", "/openapi.yaml",
+      {"/openapi.yaml",
+       "/openapi.yaml",
        {{"GET", [](R, W res) { res.set_content(openapi_text(), "application/yaml"); }}}},
   };
 }

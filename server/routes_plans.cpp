@@ -7,6 +7,7 @@
 #include <thread>
 
 #include <mirsplan/api/resources.h>
+
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"
@@ -43,13 +44,15 @@ void plan_not_found(httplib::Response& res, const std::string& id) {
 }
 
 // ?wait=SECONDS: a non-negative number, capped by the server.
-std::optional<double> wait_parameter(Services& s, const httplib::Request& req, httplib::Response& res) {
+std::optional<double> wait_parameter(Services& s, const httplib::Request& req,
+                                     httplib::Response& res) {
   if (!req.has_param("wait")) return 0.0;
   const std::string text = req.get_param_value("wait");
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(value >= 0) || !std::isfinite(value)) {
-    send_problem(res, 400, "bad-request", "Bad query parameter", "wait must be a number of seconds >= 0");
+    send_problem(res, 400, "bad-request", "Bad query parameter",
+                 "wait must be a number of seconds >= 0");
     return std::nullopt;
   }
   return std::min(value, s.config.max_wait_seconds);
@@ -68,11 +71,15 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   }
   if (!doc->contains("scene_id") || !(*doc)["scene_id"].is_string()) {
     return send_validation_problem(
-        res, api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "required: the id of an uploaded scene (a string)"}}));
+        res, api::ValidationError(std::vector<api::FieldError>{
+                 {"/scene_id", "required: the id of an uploaded scene (a string)"}}));
   }
   scene_id = (*doc)["scene_id"].get<std::string>();
   scene = s.scenes.get(scene_id);
-  if (!scene) return send_validation_problem(res, api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "no scene with this id"}}));
+  if (!scene)
+    return send_validation_problem(
+        res,
+        api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "no scene with this id"}}));
   auto plan = std::make_shared<LivePlan>();
   try {
     plan->request = api::parse_plan_request(*doc, *scene, {"scene_id"});
@@ -88,8 +95,9 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   switch (s.plans.submit(plan)) {
     case PlanService::Submitted::queue_full:
       res.set_header("Retry-After", "5");
-      return send_problem(res, 429, "queue-full", "Too many plans queued",
-                          "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
+      return send_problem(
+          res, 429, "queue-full", "Too many plans queued",
+          "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
     case PlanService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
     case PlanService::Submitted::ok:
@@ -99,9 +107,10 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   // With every slot taken the call answers at once (202), as without wait.
   const LongRequestSlot slot;
   const bool ended =
-      *wait > 0 && slot.held() && s.plans.wait(plan, std::chrono::steady_clock::now() +
-                                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                              std::chrono::duration<double>(*wait)));
+      *wait > 0 && slot.held() &&
+      s.plans.wait(plan, std::chrono::steady_clock::now() +
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(*wait)));
   // The plan may be gone already if another client removed it meanwhile.
   const auto text = s.plans.resource_text(id);
   if (!text) return plan_not_found(res, id);
@@ -111,7 +120,8 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
 void list_plans(Services& s, const httplib::Request& req, httplib::Response& res) {
   const auto limit = integer_parameter(req, res, "limit", 50, 1, 200);
   if (!limit) return;
-  const auto before = integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
+  const auto before =
+      integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
   if (!before) return;
   PlanFilter filter;
   if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
@@ -131,8 +141,10 @@ void list_plans(Services& s, const httplib::Request& req, httplib::Response& res
     items.push_back(std::move(item));
   }
   const bool more = static_cast<long>(plans.size()) == *limit;
-  send_json(res, 200, api::json{{"items", items},
-                                {"next_page_token", more ? api::json(std::to_string(plans.back().seq)) : api::json(nullptr)}});
+  send_json(res, 200,
+            api::json{{"items", items},
+                      {"next_page_token",
+                       more ? api::json(std::to_string(plans.back().seq)) : api::json(nullptr)}});
 }
 
 void get_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -171,7 +183,9 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
     const auto stored = s.store.get_plan(id);
     if (!stored) return plan_not_found(res, id);
     res.set_header("Cache-Control", "no-store");
-    res.set_content(sse_event("end", {{"id", id}, {"status", api::plan_state_name(stored->status)}}), "text/event-stream");
+    res.set_content(
+        sse_event("end", {{"id", id}, {"status", api::plan_state_name(stored->status)}}),
+        "text/event-stream");
     return;
   }
   auto slot = std::make_shared<LongRequestSlot>();
@@ -191,38 +205,43 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
   auto state = std::make_shared<State>();
   state->slot = slot;
   PlanService& plans = s.plans;
-  res.set_chunked_content_provider("text/event-stream", [plan, state, &plans](std::size_t, httplib::DataSink& sink) {
-    using clock = std::chrono::steady_clock;
-    if (state->started) {
-      // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
-      std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
-      std::unique_lock lock(plan->mutex);
-      const auto deadline = clock::now() + std::chrono::seconds(1);
-      plan->changed.wait_until(lock, deadline, [&] { return plan->version != state->version || plan->finished(); });
-    }
-    std::string text;
-    {
-      std::lock_guard lock(plan->mutex);
-      if (plan->finished()) {
-        text = sse_event("end", {{"id", plan->resource.id}, {"status", api::plan_state_name(plan->resource.status)}});
-      } else if (!state->started || plan->version != state->version) {
-        api::json data = api::progress_to_json(plan->resource.progress);
-        data["status"] = api::plan_state_name(plan->resource.status);
-        text = sse_event("progress", data);
-        state->version = plan->version;
-      }
-    }
-    state->started = true;
-    const bool end = text.rfind("event: end", 0) == 0;
-    if (text.empty()) {
-      if (!plans.accepting()) text = ": the server is stopping\n\n";
-      else text = ": keep-alive\n\n";
-    }
-    if (!sink.write(text.data(), text.size())) return false;
-    state->last_sent = clock::now();
-    if (end) sink.done();
-    return true;
-  });
+  res.set_chunked_content_provider(
+      "text/event-stream", [plan, state, &plans](std::size_t, httplib::DataSink& sink) {
+        using clock = std::chrono::steady_clock;
+        if (state->started) {
+          // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
+          std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
+          std::unique_lock lock(plan->mutex);
+          const auto deadline = clock::now() + std::chrono::seconds(1);
+          plan->changed.wait_until(
+              lock, deadline, [&] { return plan->version != state->version || plan->finished(); });
+        }
+        std::string text;
+        {
+          std::lock_guard lock(plan->mutex);
+          if (plan->finished()) {
+            text = sse_event("end", {{"id", plan->resource.id},
+                                     {"status", api::plan_state_name(plan->resource.status)}});
+          } else if (!state->started || plan->version != state->version) {
+            api::json data = api::progress_to_json(plan->resource.progress);
+            data["status"] = api::plan_state_name(plan->resource.status);
+            text = sse_event("progress", data);
+            state->version = plan->version;
+          }
+        }
+        state->started = true;
+        const bool end = text.rfind("event: end", 0) == 0;
+        if (text.empty()) {
+          if (!plans.accepting())
+            text = ": the server is stopping\n\n";
+          else
+            text = ": keep-alive\n\n";
+        }
+        if (!sink.write(text.data(), text.size())) return false;
+        state->last_sent = clock::now();
+        if (end) sink.done();
+        return true;
+      });
 }
 
 }  // namespace
@@ -231,13 +250,16 @@ std::vector<Route> plan_routes(Services& s) {
   using R = const httplib::Request&;
   using W = httplib::Response&;
   return {
-      {"/v1/plans", "/v1/plans",
+      {"/v1/plans",
+       "/v1/plans",
        {{"POST", [&s](R req, W res) { create_plan(s, req, res); }},
         {"GET", [&s](R req, W res) { list_plans(s, req, res); }}}},
-      {kPlan, "/v1/plans/{id}",
+      {kPlan,
+       "/v1/plans/{id}",
        {{"GET", [&s](R req, W res) { get_plan(s, req, res); }},
         {"DELETE", [&s](R req, W res) { delete_plan(s, req, res); }}}},
-      {std::string(kPlan) + "/events", "/v1/plans/{id}/events",
+      {std::string(kPlan) + "/events",
+       "/v1/plans/{id}/events",
        {{"GET", [&s](R req, W res) { plan_events(s, req, res); }}}},
   };
 }

@@ -2,6 +2,7 @@
 #include <limits>
 
 #include <mirsplan/api/resources.h>
+
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"
@@ -37,14 +38,17 @@ void create_scene(Services& s, const httplib::Request& req, httplib::Response& r
 void list_scenes(Services& s, const httplib::Request& req, httplib::Response& res) {
   const auto limit = integer_parameter(req, res, "limit", 50, 1, 200);
   if (!limit) return;
-  const auto before = integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
+  const auto before =
+      integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
   if (!before) return;
   api::json items = api::json::array();
   const auto scenes = s.store.list_scenes(*before, static_cast<int>(*limit));
   for (const StoredScene& scene : scenes) items.push_back(api::json::parse(scene.summary));
   const bool more = static_cast<long>(scenes.size()) == *limit;
-  send_json(res, 200, api::json{{"items", items},
-                                {"next_page_token", more ? api::json(std::to_string(scenes.back().seq)) : api::json(nullptr)}});
+  send_json(res, 200,
+            api::json{{"items", items},
+                      {"next_page_token",
+                       more ? api::json(std::to_string(scenes.back().seq)) : api::json(nullptr)}});
 }
 
 void get_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -77,7 +81,8 @@ void evaluate_on_scene(Services& s, const httplib::Request& req, httplib::Respon
   if (!doc) return;
   try {
     const EvaluateRequest request = api::parse_evaluate_request(*doc, *scene);
-    send_json(res, 200, api::evaluate_result_text(evaluate(*scene, request), *scene, request.trace));
+    send_json(res, 200,
+              api::evaluate_result_text(evaluate(*scene, request), *scene, request.trace));
   } catch (const api::ValidationError& e) {
     send_validation_problem(res, e);
   }
@@ -89,13 +94,16 @@ std::vector<Route> scene_routes(Services& s) {
   using R = const httplib::Request&;
   using W = httplib::Response&;
   return {
-      {"/v1/scenes", "/v1/scenes",
+      {"/v1/scenes",
+       "/v1/scenes",
        {{"POST", [&s](R req, W res) { create_scene(s, req, res); }},
         {"GET", [&s](R req, W res) { list_scenes(s, req, res); }}}},
-      {kScene, "/v1/scenes/{id}",
+      {kScene,
+       "/v1/scenes/{id}",
        {{"GET", [&s](R req, W res) { get_scene(s, req, res); }},
         {"DELETE", [&s](R req, W res) { delete_scene(s, req, res); }}}},
-      {std::string(kScene) + "/evaluate", "/v1/scenes/{id}/evaluate",
+      {std::string(kScene) + "/evaluate",
+       "/v1/scenes/{id}/evaluate",
        {{"POST", [&s](R req, W res) { evaluate_on_scene(s, req, res); }}}},
   };
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <mirsplan/scene.h>
+
 #include "server/store.h"
 
 namespace mirsplan::server {
@@ -26,7 +27,8 @@ class SceneRegistry {
   Store& store_;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const Scene>> scenes_;
-  std::set<std::string> deleted_;  // ids are never reused: a rebuild in flight must not bring one back
+  std::set<std::string>
+      deleted_;  // ids are never reused: a rebuild in flight must not bring one back
 };
 
 }  // namespace mirsplan::server

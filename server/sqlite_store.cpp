@@ -1,8 +1,8 @@
-#include <sqlite3.h>
-
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
+
+#include <sqlite3.h>
 
 #include "server/store.h"
 
@@ -55,7 +55,8 @@ class SqliteStore final : public Store {
       std::filesystem::create_directories(data_dir);
       path = (std::filesystem::path(data_dir) / "mirsplan.db").string();
     }
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+        SQLITE_OK) {
       const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
       sqlite3_close(db_);
       throw std::runtime_error("cannot open " + path + ": " + message);
@@ -63,10 +64,14 @@ class SqliteStore final : public Store {
     sqlite3_busy_timeout(db_, 5000);
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=NORMAL");  // with WAL: durable across a crash of the process
-    exec("CREATE TABLE IF NOT EXISTS scenes (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE NOT NULL,"
-         " summary TEXT NOT NULL, document TEXT NOT NULL)");
-    exec("CREATE TABLE IF NOT EXISTS plans (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE NOT NULL,"
-         " scene_id TEXT NOT NULL, status TEXT NOT NULL, resource TEXT NOT NULL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS scenes (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE "
+        "NOT NULL,"
+        " summary TEXT NOT NULL, document TEXT NOT NULL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS plans (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE "
+        "NOT NULL,"
+        " scene_id TEXT NOT NULL, status TEXT NOT NULL, resource TEXT NOT NULL)");
     exec("CREATE INDEX IF NOT EXISTS plans_by_scene ON plans (scene_id, seq)");
     exec("CREATE INDEX IF NOT EXISTS plans_by_status ON plans (status, seq)");
   }
@@ -75,7 +80,10 @@ class SqliteStore final : public Store {
   void put_scene(StoredScene& s) override {
     std::lock_guard lock(mutex_);
     Statement(db_, "INSERT INTO scenes (id, summary, document) VALUES (?, ?, ?)")
-        .bind(1, s.id).bind(2, s.summary).bind(3, s.document).step();
+        .bind(1, s.id)
+        .bind(2, s.summary)
+        .bind(3, s.document)
+        .step();
     s.seq = sqlite3_last_insert_rowid(db_);
   }
 
@@ -89,7 +97,9 @@ class SqliteStore final : public Store {
 
   std::vector<StoredScene> list_scenes(std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
-    Statement q(db_, "SELECT id, seq, summary FROM scenes WHERE (? = 0 OR seq < ?) ORDER BY seq DESC LIMIT ?");
+    Statement q(
+        db_,
+        "SELECT id, seq, summary FROM scenes WHERE (? = 0 OR seq < ?) ORDER BY seq DESC LIMIT ?");
     q.bind(1, before).bind(2, before).bind(3, static_cast<std::int64_t>(limit));
     std::vector<StoredScene> out;
     while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), {}});
@@ -104,10 +114,15 @@ class SqliteStore final : public Store {
 
   void put_plan(StoredPlan& p) override {
     std::lock_guard lock(mutex_);
-    Statement(db_,
-              "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?) "
-              "ON CONFLICT(id) DO UPDATE SET status = excluded.status, resource = excluded.resource")
-        .bind(1, p.id).bind(2, p.scene_id).bind(3, api::plan_state_name(p.status)).bind(4, p.resource).step();
+    Statement(
+        db_,
+        "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?) "
+        "ON CONFLICT(id) DO UPDATE SET status = excluded.status, resource = excluded.resource")
+        .bind(1, p.id)
+        .bind(2, p.scene_id)
+        .bind(3, api::plan_state_name(p.status))
+        .bind(4, p.resource)
+        .step();
     Statement q(db_, "SELECT seq FROM plans WHERE id = ?");
     q.bind(1, p.id);
     if (q.step()) p.seq = q.integer(0);
@@ -123,15 +138,17 @@ class SqliteStore final : public Store {
 
   std::vector<StoredPlan> list_plans(const PlanFilter& f, std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
-    Statement q(db_,
-                "SELECT id, seq, scene_id, status, resource FROM plans WHERE (? = 0 OR seq < ?)"
-                " AND (? = '' OR scene_id = ?) AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?");
+    Statement q(
+        db_,
+        "SELECT id, seq, scene_id, status, resource FROM plans WHERE (? = 0 OR seq < ?)"
+        " AND (? = '' OR scene_id = ?) AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?");
     const std::string scene = f.scene_id.value_or("");
     const std::string status = f.status ? api::plan_state_name(*f.status) : "";
     q.bind(1, before).bind(2, before).bind(3, scene).bind(4, scene).bind(5, status).bind(6, status);
     q.bind(7, static_cast<std::int64_t>(limit));
     std::vector<StoredPlan> out;
-    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
+    while (q.step())
+      out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
     return out;
   }
 
@@ -143,9 +160,12 @@ class SqliteStore final : public Store {
 
   std::vector<StoredPlan> unfinished_plans() override {
     std::lock_guard lock(mutex_);
-    Statement q(db_, "SELECT id, seq, scene_id, status, resource FROM plans WHERE status IN ('queued', 'running')");
+    Statement q(db_,
+                "SELECT id, seq, scene_id, status, resource FROM plans WHERE status IN ('queued', "
+                "'running')");
     std::vector<StoredPlan> out;
-    while (q.step()) out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
+    while (q.step())
+      out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
     return out;
   }
 

@@ -17,9 +17,9 @@ namespace mirsplan::server {
 
 struct StoredScene {
   std::string id;
-  std::int64_t seq = 0;   // insertion order, for pagination (set by the store)
-  std::string summary;    // the SceneSummary JSON text
-  std::string document;   // the scene document JSON text
+  std::int64_t seq = 0;  // insertion order, for pagination (set by the store)
+  std::string summary;   // the SceneSummary JSON text
+  std::string document;  // the scene document JSON text
 };
 
 struct StoredPlan {
@@ -27,7 +27,7 @@ struct StoredPlan {
   std::int64_t seq = 0;
   std::string scene_id;
   api::PlanState status = api::PlanState::queued;  // stored as its name
-  std::string resource;  // the Plan JSON text
+  std::string resource;                            // the Plan JSON text
 };
 
 struct PlanFilter {
@@ -46,7 +46,8 @@ class Store {
 
   virtual void put_plan(StoredPlan& plan) = 0;  // insert or replace; sets plan.seq
   virtual std::optional<StoredPlan> get_plan(const std::string& id) = 0;
-  virtual std::vector<StoredPlan> list_plans(const PlanFilter& filter, std::int64_t before, int limit) = 0;
+  virtual std::vector<StoredPlan> list_plans(const PlanFilter& filter, std::int64_t before,
+                                             int limit) = 0;
   virtual bool delete_plan(const std::string& id) = 0;
   // Plans whose stored status is queued or running.
   virtual std::vector<StoredPlan> unfinished_plans() = 0;

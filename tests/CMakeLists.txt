@@ -69,3 +69,6 @@ set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
 
 # The layers point one way and the core's private headers stay private.
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
+
+# Every C++ file follows .clang-format.
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)

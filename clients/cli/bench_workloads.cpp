@@ -4,7 +4,8 @@ namespace mirsplan::cli {
 
 std::optional<WorkloadFiles> workload_files(Arguments& args) {
   std::optional<std::string> scene = args.value("scene"), request = args.value("request");
-  if (scene.has_value() != request.has_value()) throw UsageError("--scene and --request go together");
+  if (scene.has_value() != request.has_value())
+    throw UsageError("--scene and --request go together");
   if (!scene) return std::nullopt;
   return WorkloadFiles{*scene, *request};
 }

@@ -5,14 +5,15 @@
 #include <exception>
 #include <iostream>
 
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
+
 #include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/method_spec.h"
 #include "clients/cli/optima.h"
 #include "clients/cli/statistics.h"
-#include <mirsplan/planner.h>
-#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -36,8 +37,9 @@ Row run_cell(const Scene& scene, PlanRequest request, int degree, int steps, int
     evaluations.push_back(static_cast<double>(r.evaluations));
     time.push_back(r.elapsed_ms);
   }
-  return {degree, steps, request.optimizer.method, median(initial), median(cost),
-          median(evaluations), median(time)};
+  return {degree,          steps,        request.optimizer.method,
+          median(initial), median(cost), median(evaluations),
+          median(time)};
 }
 
 int table1(Arguments& args) {
@@ -75,8 +77,9 @@ int table1(Arguments& args) {
     const ThreadPool pool(hardware_threads());
     RunControl callbacks;
     callbacks.runner = &pool;
-    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n", label.c_str(),
-                 seeds, request.optimizer.method.c_str(), request.engine.c_str(), pool.concurrency());
+    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n",
+                 label.c_str(), seeds, request.optimizer.method.c_str(), request.engine.c_str(),
+                 pool.concurrency());
     if (!as_json)
       std::printf("%4s %6s %6s %-12s %12s %12s %9s %9s %9s %10s\n", "num", "degree", "steps",
                   "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
@@ -86,16 +89,21 @@ int table1(Arguments& args) {
       const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
       ++num;
       if (as_json) {
-        rows.push_back({{"degree", row.degree}, {"steps", row.steps}, {"method", row.method},
-                        {"initial_cost", row.initial_cost}, {"cost", row.cost},
+        rows.push_back({{"degree", row.degree},
+                        {"steps", row.steps},
+                        {"method", row.method},
+                        {"initial_cost", row.initial_cost},
+                        {"cost", row.cost},
                         {"initial_cost_per_step", row.initial_cost / row.steps},
                         {"cost_per_step", row.cost / row.steps},
-                        {"evaluations", row.evaluations}, {"time_ms", row.time_ms}});
+                        {"evaluations", row.evaluations},
+                        {"time_ms", row.time_ms}});
         std::fprintf(stderr, "  row %d/%zu done\n", num, cells.size());
       } else {
         std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num, row.degree,
                     row.steps, row.method.c_str(), row.initial_cost, row.cost,
-                    row.initial_cost / row.steps, row.cost / row.steps, row.evaluations, row.time_ms);
+                    row.initial_cost / row.steps, row.cost / row.steps, row.evaluations,
+                    row.time_ms);
         std::fflush(stdout);
       }
     }
@@ -118,15 +126,17 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "evaluate") return bench_evaluate(args);
   if (!words.empty() && words[0] == "replan") return bench_replan(args);
   if (!words.empty() && words[0] == "optimum") return bench_optimum(args);
-  std::fprintf(stderr, "usage: mirsplan bench table1 [--scene S.json --request R.json] "
-                       "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
-                       "       mirsplan bench optimum [--scene S.json --request R.json] [--cells DxS,...] "
-                       "[--seeds N] [--methods A,B,...]\n"
-                       "       mirsplan bench pd [--scene S.json --request R.json] "
-                       "[--trajectories N] [--repeats K] [--json]\n"
-                       "       mirsplan bench evaluate [--scene S.json --request R.json] "
-                       "[--poses N] [--repeats K] [--json]\n"
-                       "       mirsplan bench replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n");
+  std::fprintf(stderr,
+               "usage: mirsplan bench table1 [--scene S.json --request R.json] "
+               "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
+               "       mirsplan bench optimum [--scene S.json --request R.json] [--cells DxS,...] "
+               "[--seeds N] [--methods A,B,...]\n"
+               "       mirsplan bench pd [--scene S.json --request R.json] "
+               "[--trajectories N] [--repeats K] [--json]\n"
+               "       mirsplan bench evaluate [--scene S.json --request R.json] "
+               "[--poses N] [--repeats K] [--json]\n"
+               "       mirsplan bench replan [--scene S.json --request R.json] [--seeds N] "
+               "[--moves M] [--json]\n");
   return 2;
 }
 

@@ -8,13 +8,14 @@
 #include <cstdio>
 #include <iostream>
 
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
+
 #include "clients/cli/commands.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/method_spec.h"
 #include "clients/cli/optima.h"
 #include "clients/cli/statistics.h"
-#include <mirsplan/planner.h>
-#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {
@@ -58,17 +59,19 @@ int compare_methods(const Workload& workload, const std::vector<MethodSpec>& met
   callbacks.runner = &pool;
   const int n = static_cast<int>(methods.size());
   std::fprintf(stderr, "Table I on %s: %d method(s), seeds 1..%d, engine %s, %d thread(s)\n",
-               workload.label.c_str(), n, seeds, workload.request.engine.c_str(), pool.concurrency());
+               workload.label.c_str(), n, seeds, workload.request.engine.c_str(),
+               pool.concurrency());
   std::fprintf(stderr, "G >= PD(start) + PD(goal) = %.3f for any method (the ends are pinned)\n",
                cost_floor(workload));
-  std::fprintf(stderr, "best-known G: %s (%zu cell(s) on record)\n", optima.path.c_str(), optima.cells.size());
+  std::fprintf(stderr, "best-known G: %s (%zu cell(s) on record)\n", optima.path.c_str(),
+               optima.cells.size());
   int reference = -1;
   for (int m = 0; m < n; ++m)
     if (methods[m].label == kTimeReference) reference = m;
   if (!as_json)
-    std::printf("%6s %5s %-34s %10s %10s %10s %10s %10s %7s %7s %8s %7s %s\n", "degree", "steps", "method",
-                "lowest", "median", "p90", "worst", "best_known", "gap_p90", "gap_max", "ms", "evals",
-                reference >= 0 ? "ms/ms_nm" : "");
+    std::printf("%6s %5s %-34s %10s %10s %10s %10s %10s %7s %7s %8s %7s %s\n", "degree", "steps",
+                "method", "lowest", "median", "p90", "worst", "best_known", "gap_p90", "gap_max",
+                "ms", "evals", reference >= 0 ? "ms/ms_nm" : "");
   std::vector<Tally> tally(n);
   api::json rows = api::json::array();
   for (const auto& [degree, steps] : cells) {
@@ -104,8 +107,9 @@ int compare_methods(const Workload& workload, const std::vector<MethodSpec>& met
     const double reference_time = reference >= 0 ? median(runs[reference].time) : NAN;
     for (int m = 0; m < n; ++m) {
       const Runs& run = runs[m];
-      const double lowest = quantile(run.cost, 0.0), mid = median(run.cost), p90 = quantile(run.cost, 0.9),
-                   worst = quantile(run.cost, 1.0), time = median(run.time);
+      const double lowest = quantile(run.cost, 0.0), mid = median(run.cost),
+                   p90 = quantile(run.cost, 0.9), worst = quantile(run.cost, 1.0),
+                   time = median(run.time);
       const double p90_gap = gap(p90, best), worst_gap = gap(worst, best);
       const double time_ratio = time / reference_time;
       Tally& t = tally[m];
@@ -119,16 +123,24 @@ int compare_methods(const Workload& workload, const std::vector<MethodSpec>& met
         t.worst_time_ratio = std::max(t.worst_time_ratio, time_ratio);
       }
       if (as_json) {
-        rows.push_back({{"degree", degree}, {"steps", steps}, {"method", methods[m].label},
-                        {"seeds", seeds}, {"lowest", lowest}, {"median", mid}, {"p90", p90},
-                        {"worst", worst}, {"best_known", best}, {"p90_gap", p90_gap},
-                        {"worst_gap", worst_gap}, {"time_ms", time},
+        rows.push_back({{"degree", degree},
+                        {"steps", steps},
+                        {"method", methods[m].label},
+                        {"seeds", seeds},
+                        {"lowest", lowest},
+                        {"median", mid},
+                        {"p90", p90},
+                        {"worst", worst},
+                        {"best_known", best},
+                        {"p90_gap", p90_gap},
+                        {"worst_gap", worst_gap},
+                        {"time_ms", time},
                         {"evaluations", median(run.evaluations)}});
         if (reference >= 0) rows.back()["time_ratio_to_nelder_mead"] = time_ratio;
       } else {
-        std::printf("%6d %5d %-34s %10.3f %10.3f %10.3f %10.3f %10.3f %6.1f%% %6.1f%% %8.1f %7.0f", degree,
-                    steps, methods[m].label.c_str(), lowest, mid, p90, worst, best, 100 * p90_gap,
-                    100 * worst_gap, time, median(run.evaluations));
+        std::printf("%6d %5d %-34s %10.3f %10.3f %10.3f %10.3f %10.3f %6.1f%% %6.1f%% %8.1f %7.0f",
+                    degree, steps, methods[m].label.c_str(), lowest, mid, p90, worst, best,
+                    100 * p90_gap, 100 * worst_gap, time, median(run.evaluations));
         if (reference >= 0) std::printf(" %8.3f", time_ratio);
         std::printf("\n");
       }
@@ -140,16 +152,22 @@ int compare_methods(const Workload& workload, const std::vector<MethodSpec>& met
     return 0;
   }
   const int count = static_cast<int>(cells.size());
-  std::printf("\nper method over %d cell(s), %d seed(s): reliable = p90 within %.0f%% and worst within %.0f%% "
-              "of the best-known G\n", count, seeds, 100 * kP90Gap, 100 * kWorstGap);
+  std::printf(
+      "\nper method over %d cell(s), %d seed(s): reliable = p90 within %.0f%% and worst within "
+      "%.0f%% "
+      "of the best-known G\n",
+      count, seeds, 100 * kP90Gap, 100 * kWorstGap);
   for (int m = 0; m < n; ++m) {
     const Tally& t = tally[m];
-    std::printf("  %-34s reliable in %2d of %d; worst p90 gap %6.2f%%, worst gap %6.2f%%", methods[m].label.c_str(),
-                t.reliable, count, 100 * t.worst_p90_gap, 100 * t.worst_gap);
-    if (m > 0) std::printf("; median G not above %s's in %d of %d", methods[0].label.c_str(), t.not_above_first, count);
+    std::printf("  %-34s reliable in %2d of %d; worst p90 gap %6.2f%%, worst gap %6.2f%%",
+                methods[m].label.c_str(), t.reliable, count, 100 * t.worst_p90_gap,
+                100 * t.worst_gap);
+    if (m > 0)
+      std::printf("; median G not above %s's in %d of %d", methods[0].label.c_str(),
+                  t.not_above_first, count);
     if (t.timed && m != reference)
-      std::printf("; time <= %.1f x nelder-mead's in %d of %d (worst %.3f x)", kTimeGoal, t.faster, count,
-                  t.worst_time_ratio);
+      std::printf("; time <= %.1f x nelder-mead's in %d of %d (worst %.3f x)", kTimeGoal, t.faster,
+                  count, t.worst_time_ratio);
     std::printf("\n");
   }
   return 0;

@@ -7,12 +7,6 @@
 // times (user + system), the process's own and this one's: everything here
 // is single-threaded, and on a shared machine the wall clock also counts the
 // others' work.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <ctime>
@@ -25,13 +19,20 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <mirsplan/planner.h>
+
 #include "clients/cli/bench_workloads.h"
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
-#include "pd_baseline.h"
 #include "clients/cli/statistics.h"
-#include <mirsplan/planner.h>
+#include "pd_baseline.h"
 
 extern char** environ;
 
@@ -84,7 +85,8 @@ std::string this_executable() {
 // shown when it fails.
 double time_evaluate(const std::string& exe, const std::string& scene, const std::string& request,
                      const std::string& answer, const std::string& log) {
-  std::vector<std::string> words = {exe, "evaluate", "--scene", scene, "--request", request, "--out", answer};
+  std::vector<std::string> words = {exe,         "evaluate", "--scene", scene,
+                                    "--request", request,    "--out",   answer};
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -92,7 +94,8 @@ double time_evaluate(const std::string& exe, const std::string& scene, const std
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0600);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
@@ -135,11 +138,11 @@ struct Row {
   std::size_t objects = 0, parts = 0;
   int poses = 0, repeats = 0;
   // Microseconds per pose, medians over the repeats.
-  double baseline_us = 0;                 // (b), in process
-  double no_trace_us = 0, trace_us = 0;   // processes, N poses minus one pose
+  double baseline_us = 0;                // (b), in process
+  double no_trace_us = 0, trace_us = 0;  // processes, N poses minus one pose
   double core_no_trace_us = 0, core_trace_us = 0, writing_us = 0;  // in process, for information
-  double no_trace_mb = 0, trace_mb = 0;   // the N-pose answers
-  double engine_g = 0, baseline_g = 0;    // G over all poses, for information
+  double no_trace_mb = 0, trace_mb = 0;                            // the N-pose answers
+  double engine_g = 0, baseline_g = 0;  // G over all poses, for information
 };
 
 Row measure(const Workload& w, const std::string& scene_file, int poses, int repeats,
@@ -158,10 +161,12 @@ Row measure(const Workload& w, const std::string& scene_file, int poses, int rep
     const std::string tag = variant.trace ? "trace" : "no-trace";
     variant.one = dir.file("one-" + tag + ".json");
     variant.many = dir.file("many-" + tag + ".json");
-    write_file_atomically(variant.one,
-                          api::evaluate_request_to_json(evaluate_request(w.request, {tips[0]}, variant.trace)).dump());
-    write_file_atomically(variant.many,
-                          api::evaluate_request_to_json(evaluate_request(w.request, tips, variant.trace)).dump());
+    write_file_atomically(variant.one, api::evaluate_request_to_json(
+                                           evaluate_request(w.request, {tips[0]}, variant.trace))
+                                           .dump());
+    write_file_atomically(
+        variant.many,
+        api::evaluate_request_to_json(evaluate_request(w.request, tips, variant.trace)).dump());
   }
 
   const EvaluateRequest core_request = evaluate_request(w.request, tips, true);
@@ -201,7 +206,8 @@ Row measure(const Workload& w, const std::string& scene_file, int poses, int rep
     // The same evaluation four ways: the trace must change neither G nor the text.
     if (no_trace.cost != full.cost || costs[0] != full.cost || costs[1] != full.cost ||
         text.size() + 1 != answer_bytes[1])
-      throw std::runtime_error("the answers with and without trace, in and out of process, disagree");
+      throw std::runtime_error(
+          "the answers with and without trace, in and out of process, disagree");
   }
 
   Row row;
@@ -226,8 +232,8 @@ Row measure(const Workload& w, const std::string& scene_file, int poses, int rep
 }
 
 void print_row(const Row& r) {
-  std::printf("%s: %zu objects, %zu parts, engine %s, %d poses\n", r.scene.c_str(), r.objects, r.parts,
-              r.engine.c_str(), r.poses);
+  std::printf("%s: %zu objects, %zu parts, engine %s, %d poses\n", r.scene.c_str(), r.objects,
+              r.parts, r.engine.c_str(), r.poses);
   std::printf("  %-42s %10s %8s %10s\n", "", "us/pose", "b/x", "answer MB");
   std::printf("  %-42s %10.2f %8.2f\n", "(b) plain libccd, in process", r.baseline_us, 1.0);
   std::printf("  %-42s %10.2f %8.2f %10.3f\n", "mirsplan evaluate, \"trace\": false", r.no_trace_us,
@@ -245,13 +251,24 @@ void print_row(const Row& r) {
 }
 
 api::json row_json(const Row& r) {
-  return {{"scene", r.scene}, {"engine", r.engine}, {"objects", r.objects}, {"parts", r.parts},
-          {"poses", r.poses}, {"repeats", r.repeats}, {"baseline_us_per_pose", r.baseline_us},
-          {"no_trace_us_per_pose", r.no_trace_us}, {"trace_us_per_pose", r.trace_us},
-          {"no_trace_ratio", r.baseline_us / r.no_trace_us}, {"trace_ratio", r.baseline_us / r.trace_us},
-          {"core_no_trace_us_per_pose", r.core_no_trace_us}, {"core_trace_us_per_pose", r.core_trace_us},
-          {"writing_us_per_pose", r.writing_us}, {"no_trace_answer_mb", r.no_trace_mb},
-          {"trace_answer_mb", r.trace_mb}, {"cost", r.engine_g}, {"baseline_cost", r.baseline_g}};
+  return {{"scene", r.scene},
+          {"engine", r.engine},
+          {"objects", r.objects},
+          {"parts", r.parts},
+          {"poses", r.poses},
+          {"repeats", r.repeats},
+          {"baseline_us_per_pose", r.baseline_us},
+          {"no_trace_us_per_pose", r.no_trace_us},
+          {"trace_us_per_pose", r.trace_us},
+          {"no_trace_ratio", r.baseline_us / r.no_trace_us},
+          {"trace_ratio", r.baseline_us / r.trace_us},
+          {"core_no_trace_us_per_pose", r.core_no_trace_us},
+          {"core_trace_us_per_pose", r.core_trace_us},
+          {"writing_us_per_pose", r.writing_us},
+          {"no_trace_answer_mb", r.no_trace_mb},
+          {"trace_answer_mb", r.trace_mb},
+          {"cost", r.engine_g},
+          {"baseline_cost", r.baseline_g}};
 }
 
 }  // namespace
@@ -279,12 +296,15 @@ int bench_evaluate(Arguments& args) {
     if (given) scene_files.push_back(given->scene);
 
     std::FILE* header = as_json ? stderr : stdout;
-    std::fprintf(header,
-                 "bench evaluate: %ld cores (nproc); %d poses of bench pd's random trajectories (seed %llu, "
-                 "degree %d, %d steps), %d repeat(s), median of CPU times; `mirsplan evaluate` per pose = (its "
-                 "process time on %d poses - on 1 pose) / %d; (b) = bench pd's plain-libccd baseline\n\n",
-                 ::sysconf(_SC_NPROCESSORS_ONLN), poses, static_cast<unsigned long long>(bench::kTrajectorySeed),
-                 bench::kTrajectoryDegree, bench::kTrajectorySteps, repeats, poses, poses - 1);
+    std::fprintf(
+        header,
+        "bench evaluate: %ld cores (nproc); %d poses of bench pd's random trajectories (seed %llu, "
+        "degree %d, %d steps), %d repeat(s), median of CPU times; `mirsplan evaluate` per pose = "
+        "(its "
+        "process time on %d poses - on 1 pose) / %d; (b) = bench pd's plain-libccd baseline\n\n",
+        ::sysconf(_SC_NPROCESSORS_ONLN), poses,
+        static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
+        bench::kTrajectorySteps, repeats, poses, poses - 1);
     std::fflush(header);
     api::json rows = api::json::array();
     for (std::size_t i = 0; i < workloads.size(); ++i) {

@@ -15,8 +15,7 @@
 namespace mirsplan::cli {
 namespace {
 
-constexpr const char* kExhaustiveMethods =
-    "DEFAULT/max_evaluations=40000/restarts=40";
+constexpr const char* kExhaustiveMethods = "DEFAULT/max_evaluations=40000/restarts=40";
 constexpr int kExhaustiveSeeds = 40;
 
 }  // namespace
@@ -41,14 +40,17 @@ int bench_optimum(Arguments& args) {
     Optima optima = load_optima(workload, optima_dir());
     const auto started = std::chrono::steady_clock::now();
     const int status = compare_methods(workload, methods, cells, seeds, false, optima);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::string methods_text;
     for (const MethodSpec& m : methods) methods_text += (methods_text.empty() ? "" : ",") + m.label;
     char line[160];
-    std::snprintf(line, sizeof line, "%zu cell(s), seeds 1..%d, %.0f s: ", cells.size(), seeds, seconds);
+    std::snprintf(line, sizeof line, "%zu cell(s), seeds 1..%d, %.0f s: ", cells.size(), seeds,
+                  seconds);
     optima.searches.push_back(line + methods_text);
     save_optima(optima);
-    std::printf("bench optimum: %s\nwrote %s\n", optima.searches.back().c_str(), optima.path.c_str());
+    std::printf("bench optimum: %s\nwrote %s\n", optima.searches.back().c_str(),
+                optima.path.c_str());
     return status;
   } catch (const InputError&) {
     return 2;

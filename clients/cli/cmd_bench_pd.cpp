@@ -3,8 +3,6 @@
 // baseline (clients/cli/pd_baseline.h), on fixed random trajectories; the
 // default engine's error against the exact reference; and how G's time grows
 // with points per organ and with the number of organs.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,14 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
-#include "clients/cli/statistics.h"
-#include "clients/cli/inputs.h"
-#include "pd_baseline.h"
+#include <unistd.h>
+
 #include <mirsplan/cost.h>
 #include <mirsplan/reference_depth.h>
 #include <mirsplan/synthetic_scene.h>
+
+#include "clients/cli/bench_workloads.h"
+#include "clients/cli/commands.h"
+#include "clients/cli/inputs.h"
+#include "clients/cli/statistics.h"
+#include "pd_baseline.h"
 
 namespace mirsplan::cli {
 namespace {
@@ -64,7 +65,8 @@ template <class Cost>
 double time_ms(const Cost& cost, const std::vector<std::vector<Vec3>>& trajectories,
                std::vector<double>* g) {
   const auto t0 = Clock::now();
-  for (std::size_t i = 0; i < trajectories.size(); ++i) (*g)[i] = cost.trajectory_cost(trajectories[i]);
+  for (std::size_t i = 0; i < trajectories.size(); ++i)
+    (*g)[i] = cost.trajectory_cost(trajectories[i]);
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
@@ -123,8 +125,8 @@ Reference check_reference(const Workload& w, const PenetrationEngine& engine,
     const ProbePose pose(w.request.probe, w.request.entry_point, pair.tip);
     std::vector<Vec3> prism;
     for (int k = 0; k < pose.vertex_count(); ++k) prism.push_back(pose.vertex(k));
-    const double exact = reference_penetration_depth(
-        prism, objects[pair.object].parts[pair.part].hull.vertices());
+    const double exact =
+        reference_penetration_depth(prism, objects[pair.object].parts[pair.part].hull.vertices());
     max_error = std::max(max_error, std::abs(pair.a - exact));
     baseline_max_error = std::max(baseline_max_error, std::abs(pair.b - exact));
     ++r.pairs;
@@ -154,7 +156,8 @@ CompareRow compare(const Workload& w, int n, int repeats) {
   row.repeats = repeats;
   row.engine_ms = median(ta) / n;
   row.baseline_ms = median(tb) / n;
-  for (int i = 0; i < n; ++i) row.max_abs_g_diff = std::max(row.max_abs_g_diff, std::abs(ga[i] - gb[i]));
+  for (int i = 0; i < n; ++i)
+    row.max_abs_g_diff = std::max(row.max_abs_g_diff, std::abs(ga[i] - gb[i]));
   const Reference ref = check_reference(w, *engine, baseline, trajectories);
   row.max_error = ref.max_error;
   row.baseline_max_error = ref.baseline_max_error;
@@ -182,8 +185,10 @@ std::vector<ScalingRow> scaling(const std::string& group, const std::vector<int>
   std::optional<double> first_ms;
   for (int value : values) {
     SyntheticAbdomenOptions options;
-    if (group == "points") options.points = value;
-    else options.organs = value, options.points = kScalingOrganPoints;
+    if (group == "points")
+      options.points = value;
+    else
+      options.organs = value, options.points = kScalingOrganPoints;
     ScalingRow row;
     row.group = group;
     row.organs = options.organs;
@@ -208,11 +213,11 @@ std::vector<ScalingRow> scaling(const std::string& group, const std::vector<int>
     }
     if (!as_json) {
       if (row.engine_ms)
-        std::printf("%-7s %7d %9d %6zu %12.4f %9.2f\n", group.c_str(), row.organs, row.points_per_organ,
-                    row.parts, *row.engine_ms, row.ratio_to_first);
+        std::printf("%-7s %7d %9d %6zu %12.4f %9.2f\n", group.c_str(), row.organs,
+                    row.points_per_organ, row.parts, *row.engine_ms, row.ratio_to_first);
       else
-        std::printf("%-7s %7d %9d   skipped (%s)\n", group.c_str(), row.organs, row.points_per_organ,
-                    row.skipped.c_str());
+        std::printf("%-7s %7d %9d   skipped (%s)\n", group.c_str(), row.organs,
+                    row.points_per_organ, row.skipped.c_str());
       std::fflush(stdout);
     } else {
       std::fprintf(stderr, "  %s row %d done\n", group.c_str(), value);
@@ -222,19 +227,25 @@ std::vector<ScalingRow> scaling(const std::string& group, const std::vector<int>
   return rows;
 }
 
-api::json optional_number(const std::optional<double>& v) { return v ? api::json(*v) : api::json(nullptr); }
+api::json optional_number(const std::optional<double>& v) {
+  return v ? api::json(*v) : api::json(nullptr);
+}
 
 void print_compare(const CompareRow& r) {
-  std::printf("%s: %zu objects, %zu parts, %zu points\n", r.scene.c_str(), r.objects, r.parts, r.points);
-  std::printf("  G time, ms per G (median of %d repeats over %d trajectories):\n", r.repeats, r.trajectories);
+  std::printf("%s: %zu objects, %zu parts, %zu points\n", r.scene.c_str(), r.objects, r.parts,
+              r.points);
+  std::printf("  G time, ms per G (median of %d repeats over %d trajectories):\n", r.repeats,
+              r.trajectories);
   std::printf("    (a) %-28s %12.4f\n", kDefaultEngine, r.engine_ms);
   std::printf("    (b) %-28s %12.4f\n", "plain libccd (raw points)", r.baseline_ms);
   std::printf("    ratio b/a                        %12.2f\n", r.baseline_ms / r.engine_ms);
   if (r.max_error)
-    std::printf("  max |PD_a - reference|  %.3g mm  (%d pose-part pairs, %d overlapping, first %d trajectories)\n"
-                "  max |PD_b - reference|  %.3g mm  (for information)\n",
-                *r.max_error, r.reference_pairs, r.reference_overlapping,
-                std::min(kReferenceTrajectories, r.trajectories), *r.baseline_max_error);
+    std::printf(
+        "  max |PD_a - reference|  %.3g mm  (%d pose-part pairs, %d overlapping, first %d "
+        "trajectories)\n"
+        "  max |PD_b - reference|  %.3g mm  (for information)\n",
+        *r.max_error, r.reference_pairs, r.reference_overlapping,
+        std::min(kReferenceTrajectories, r.trajectories), *r.baseline_max_error);
   else
     std::printf("  max |PD_a - reference|  n/a (the reference is for the prism probe only)\n");
   std::printf("  max |G_a - G_b|         %.3g  (over the %d trajectories, for information)\n\n",
@@ -243,21 +254,36 @@ void print_compare(const CompareRow& r) {
 }
 
 api::json compare_json(const CompareRow& r) {
-  return {{"kind", "engines"}, {"scene", r.scene}, {"objects", r.objects}, {"parts", r.parts},
-          {"points", r.points}, {"degree", bench::kTrajectoryDegree}, {"steps", bench::kTrajectorySteps},
-          {"trajectories", r.trajectories}, {"repeats", r.repeats}, {"engine", kDefaultEngine},
-          {"engine_ms_per_g", r.engine_ms}, {"baseline_ms_per_g", r.baseline_ms},
-          {"ratio", r.baseline_ms / r.engine_ms}, {"max_error", optional_number(r.max_error)},
+  return {{"kind", "engines"},
+          {"scene", r.scene},
+          {"objects", r.objects},
+          {"parts", r.parts},
+          {"points", r.points},
+          {"degree", bench::kTrajectoryDegree},
+          {"steps", bench::kTrajectorySteps},
+          {"trajectories", r.trajectories},
+          {"repeats", r.repeats},
+          {"engine", kDefaultEngine},
+          {"engine_ms_per_g", r.engine_ms},
+          {"baseline_ms_per_g", r.baseline_ms},
+          {"ratio", r.baseline_ms / r.engine_ms},
+          {"max_error", optional_number(r.max_error)},
           {"baseline_max_error", optional_number(r.baseline_max_error)},
-          {"reference_pairs", r.reference_pairs}, {"reference_overlapping", r.reference_overlapping},
+          {"reference_pairs", r.reference_pairs},
+          {"reference_overlapping", r.reference_overlapping},
           {"max_abs_g_diff", r.max_abs_g_diff}};
 }
 
 api::json scaling_json(const ScalingRow& r) {
-  api::json row = {{"kind", "scaling"}, {"group", r.group}, {"organs", r.organs},
-                   {"points_per_organ", r.points_per_organ}, {"parts", r.parts},
-                   {"engine", kDefaultEngine}, {"engine_ms_per_g", optional_number(r.engine_ms)},
-                   {"ratio_to_first", r.engine_ms ? api::json(r.ratio_to_first) : api::json(nullptr)}};
+  api::json row = {
+      {"kind", "scaling"},
+      {"group", r.group},
+      {"organs", r.organs},
+      {"points_per_organ", r.points_per_organ},
+      {"parts", r.parts},
+      {"engine", kDefaultEngine},
+      {"engine_ms_per_g", optional_number(r.engine_ms)},
+      {"ratio_to_first", r.engine_ms ? api::json(r.ratio_to_first) : api::json(nullptr)}};
   if (!r.skipped.empty()) row["skipped"] = r.skipped;
   return row;
 }
@@ -284,14 +310,16 @@ int bench_pd(Arguments& args) {
     const Machine m = machine();
     std::FILE* header = as_json ? stderr : stdout;
     std::fprintf(header, "machine: %ld cores (nproc), %s\n", m.cores, m.cpu.c_str());
-    std::fprintf(header,
-                 "bench pd: %d fixed random trajectories (seed %llu) of degree %d at %d steps, %d repeat(s), "
-                 "median; (a) engine \"%s\" vs (b) plain libccd: ccdGJKPenetration, brute-force support "
-                 "over every part's raw points, no culling, no warm start, libccd default tolerances, "
-                 "max_iterations %lu%s\n\n",
-                 n, static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
-                 bench::kTrajectorySteps, repeats, kDefaultEngine, bench::kBaselineMaxIterations,
-                 n == kDefaultTrajectories && repeats == kDefaultRepeats ? " (the defaults)" : "");
+    std::fprintf(
+        header,
+        "bench pd: %d fixed random trajectories (seed %llu) of degree %d at %d steps, %d "
+        "repeat(s), "
+        "median; (a) engine \"%s\" vs (b) plain libccd: ccdGJKPenetration, brute-force support "
+        "over every part's raw points, no culling, no warm start, libccd default tolerances, "
+        "max_iterations %lu%s\n\n",
+        n, static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
+        bench::kTrajectorySteps, repeats, kDefaultEngine, bench::kBaselineMaxIterations,
+        n == kDefaultTrajectories && repeats == kDefaultRepeats ? " (the defaults)" : "");
     std::fflush(header);
 
     api::json rows = api::json::array();
@@ -307,7 +335,9 @@ int bench_pd(Arguments& args) {
     }
 
     if (!as_json) {
-      std::printf("scaling, (a) only, synthetic abdomen; each group on its first row's request and trajectories\n");
+      std::printf(
+          "scaling, (a) only, synthetic abdomen; each group on its first row's request and "
+          "trajectories\n");
       std::printf("%-7s %7s %9s %6s %12s %9s\n", "group", "organs", "points/o", "parts", "ms_per_G",
                   "x_first");
       std::fflush(stdout);

@@ -13,18 +13,19 @@
 #include <string>
 #include <vector>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
-#include "clients/cli/inputs.h"
-#include "clients/cli/statistics.h"
 #include <mirsplan/planner.h>
 #include <mirsplan/random.h>
 #include <mirsplan/thread_pool.h>
 
+#include "clients/cli/bench_workloads.h"
+#include "clients/cli/commands.h"
+#include "clients/cli/inputs.h"
+#include "clients/cli/statistics.h"
+
 namespace mirsplan::cli {
 namespace {
 
-constexpr double kMove = 5.0;                      // mm, the goal's move (issue 8, item 6)
+constexpr double kMove = 5.0;                       // mm, the goal's move (issue 8, item 6)
 constexpr double kTimeGoal = 0.3, kCostGap = 0.02;  // warm/cold time; warm G over the best cold G
 
 // Move m (1, 2, ...) of the goal: kMove mm in a direction drawn uniformly on
@@ -43,12 +44,14 @@ Vec3 moved_goal(const PlanRequest& request, int m) {
 
 struct CellResult {
   int degree, steps;
-  double cold_ms, warm_ms;              // medians over seeds x moves
-  double cold_gap, warm_gap, warm_worst_gap;  // G / best cold G at the moved goal - 1: median, median, worst
+  double cold_ms, warm_ms;  // medians over seeds x moves
+  double cold_gap, warm_gap,
+      warm_worst_gap;  // G / best cold G at the moved goal - 1: median, median, worst
   double cold_evaluations, warm_evaluations;
 };
 
-CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int moves, const RunControl& callbacks) {
+CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int moves,
+                    const RunControl& callbacks) {
   std::vector<PlanResult> first;
   for (int seed = 1; seed <= seeds; ++seed) {
     request.optimizer.seed = static_cast<std::uint64_t>(seed);
@@ -79,15 +82,9 @@ CellResult run_cell(const Scene& scene, PlanRequest request, int seeds, int move
       warm_gap.push_back(gap(warm_cost[s], best));
     }
   }
-  return {request.degree,
-          request.steps,
-          median(cold_ms),
-          median(warm_ms),
-          median(cold_gap),
-          median(warm_gap),
-          quantile(warm_gap, 1.0),
-          median(cold_evals),
-          median(warm_evals)};
+  return {request.degree,          request.steps,      median(cold_ms),
+          median(warm_ms),         median(cold_gap),   median(warm_gap),
+          quantile(warm_gap, 1.0), median(cold_evals), median(warm_evals)};
 }
 
 }  // namespace
@@ -113,14 +110,16 @@ int bench_replan(Arguments& args) {
     const ThreadPool pool(hardware_threads());
     RunControl callbacks;
     callbacks.runner = &pool;
-    std::fprintf(stderr,
-                 "Warm re-planning on %s: goal moved %.0f mm, seeds 1..%d x %d move(s) per cell, method %s, "
-                 "engine %s, %d thread(s)\n",
-                 workload.label.c_str(), kMove, seeds, moves, request.optimizer.method.c_str(),
-                 request.engine.c_str(), pool.concurrency());
+    std::fprintf(
+        stderr,
+        "Warm re-planning on %s: goal moved %.0f mm, seeds 1..%d x %d move(s) per cell, method %s, "
+        "engine %s, %d thread(s)\n",
+        workload.label.c_str(), kMove, seeds, moves, request.optimizer.method.c_str(),
+        request.engine.c_str(), pool.concurrency());
     if (!as_json)
-      std::printf("%6s %6s %9s %9s %10s %9s %9s %11s %11s %11s\n", "degree", "steps", "cold_ms", "warm_ms",
-                  "warm/cold", "cold_ev", "warm_ev", "cold_gap", "warm_gap", "warm_worst");
+      std::printf("%6s %6s %9s %9s %10s %9s %9s %11s %11s %11s\n", "degree", "steps", "cold_ms",
+                  "warm_ms", "warm/cold", "cold_ev", "warm_ev", "cold_gap", "warm_gap",
+                  "warm_worst");
     api::json rows = api::json::array();
     std::vector<double> ratios;
     int fast = 0, close = 0, close_worst = 0, cells = 0;
@@ -136,15 +135,20 @@ int bench_replan(Arguments& args) {
         close += c.warm_gap <= kCostGap;
         close_worst += c.warm_worst_gap <= kCostGap;
         if (as_json) {
-          rows.push_back({{"degree", degree},           {"steps", steps},
-                          {"cold_ms", c.cold_ms},       {"warm_ms", c.warm_ms},
-                          {"time_ratio", ratio},        {"cold_evaluations", c.cold_evaluations},
-                          {"warm_evaluations", c.warm_evaluations}, {"cold_gap", c.cold_gap},
-                          {"warm_gap", c.warm_gap},     {"warm_worst_gap", c.warm_worst_gap}});
+          rows.push_back({{"degree", degree},
+                          {"steps", steps},
+                          {"cold_ms", c.cold_ms},
+                          {"warm_ms", c.warm_ms},
+                          {"time_ratio", ratio},
+                          {"cold_evaluations", c.cold_evaluations},
+                          {"warm_evaluations", c.warm_evaluations},
+                          {"cold_gap", c.cold_gap},
+                          {"warm_gap", c.warm_gap},
+                          {"warm_worst_gap", c.warm_worst_gap}});
         } else {
-          std::printf("%6d %6d %9.1f %9.1f %10.2f %9.0f %9.0f %10.2f%% %10.2f%% %10.2f%%\n", degree, steps,
-                      c.cold_ms, c.warm_ms, ratio, c.cold_evaluations, c.warm_evaluations, 100 * c.cold_gap,
-                      100 * c.warm_gap, 100 * c.warm_worst_gap);
+          std::printf("%6d %6d %9.1f %9.1f %10.2f %9.0f %9.0f %10.2f%% %10.2f%% %10.2f%%\n", degree,
+                      steps, c.cold_ms, c.warm_ms, ratio, c.cold_evaluations, c.warm_evaluations,
+                      100 * c.cold_gap, 100 * c.warm_gap, 100 * c.warm_worst_gap);
           std::fflush(stdout);
         }
       }
@@ -152,9 +156,10 @@ int bench_replan(Arguments& args) {
     if (as_json) {
       std::cout << rows.dump(1) << "\n";
     } else {
-      std::printf("median warm/cold time over the cells %.2f (goal <= %.1f: %d of %d cells); warm G within "
-                  "%.0f%% of the best cold G: median in %d, worst in %d of %d cells\n",
-                  median(ratios), kTimeGoal, fast, cells, 100 * kCostGap, close, close_worst, cells);
+      std::printf(
+          "median warm/cold time over the cells %.2f (goal <= %.1f: %d of %d cells); warm G within "
+          "%.0f%% of the best cold G: median in %d, worst in %d of %d cells\n",
+          median(ratios), kTimeGoal, fast, cells, 100 * kCostGap, close, close_worst, cells);
     }
     return 0;
   } catch (const InputError&) {

@@ -5,12 +5,13 @@
 #include <exception>
 #include <functional>
 
+#include <mirsplan/planner.h>
+#include <mirsplan/thread_pool.h>
+
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
 #include "clients/cli/summary.h"
-#include <mirsplan/planner.h>
-#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::cli {
 namespace {

@@ -2,9 +2,10 @@
 #include <cstdio>
 #include <exception>
 
+#include <mirsplan/synthetic_scene.h>
+
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
-#include <mirsplan/synthetic_scene.h>
 
 namespace mirsplan::cli {
 
@@ -14,7 +15,8 @@ int run_scene_gen(Arguments& args) {
   try {
     options.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 2147483647L));
     options.organs = static_cast<int>(args.integer("organs", options.organs, 2, 1000));
-    options.points = static_cast<int>(args.integer("points", options.points, kMinOrganPoints, kMaxOrganPoints));
+    options.points =
+        static_cast<int>(args.integer("points", options.points, kMinOrganPoints, kMaxOrganPoints));
     options.clutter = static_cast<int>(args.integer("clutter", 0, 0, kMaxClutter));
     scene_out = args.value("scene-out").value_or("scene.json");
     request_out = args.value("request-out").value_or("request.json");

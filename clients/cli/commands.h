@@ -14,7 +14,7 @@ class Arguments {
  public:
   Arguments(int argc, char** argv);
   std::optional<std::string> value(const std::string& name);  // marks it used
-  bool flag(const std::string& name);                          // marks it used
+  bool flag(const std::string& name);                         // marks it used
   std::string required(const std::string& name);
   long integer(const std::string& name, long fallback, long min, long max);
   const std::vector<std::string>& positional() const { return positional_; }
@@ -38,7 +38,8 @@ int run_scene_gen(Arguments& args);
 int run_bench(Arguments& args);
 // mirsplan bench pd (cmd_bench_pd.cpp), dispatched by run_bench.
 int bench_pd(Arguments& args);
-// mirsplan bench evaluate (cmd_bench_evaluate.cpp): `mirsplan evaluate` end to end against bench pd's baseline.
+// mirsplan bench evaluate (cmd_bench_evaluate.cpp): `mirsplan evaluate` end to end against bench
+// pd's baseline.
 int bench_evaluate(Arguments& args);
 // mirsplan bench replan (cmd_bench_replan.cpp): warm re-planning after a 5 mm goal move.
 int bench_replan(Arguments& args);
@@ -49,7 +50,8 @@ struct Optima;
 // several methods side by side, with the spread over the seeds and the gap
 // to the best-known G, which it updates when a run beats it.
 int compare_methods(const Workload& workload, const std::vector<MethodSpec>& methods,
-                    const std::vector<std::pair<int, int>>& cells, int seeds, bool as_json, Optima& optima);
+                    const std::vector<std::pair<int, int>>& cells, int seeds, bool as_json,
+                    Optima& optima);
 // mirsplan bench optimum (cmd_bench_optimum.cpp): the exhaustive search that
 // records the best-known G of each cell.
 int bench_optimum(Arguments& args);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+
 #include <unistd.h>
 
 namespace mirsplan::cli {

@@ -28,7 +28,7 @@ void report(const std::string& what, const api::ValidationError& e);
 struct Workload {
   std::string label;
   std::string key;  // names its files: "example", or "<scene name>--<request file stem>"
-  SceneSpec spec;  // the points as given (the plain-libccd baseline needs them raw)
+  SceneSpec spec;   // the points as given (the plain-libccd baseline needs them raw)
   Scene scene;
   PlanRequest request;
 };

@@ -31,15 +31,21 @@ double number(const std::string& key, const std::string& value, double min, doub
 OptimizerOptions MethodSpec::apply(OptimizerOptions o) const {
   o.method = method;
   for (const auto& [key, value] : settings) {
-    if (key == "max_evaluations") o.max_evaluations = static_cast<long>(number(key, value, 1, 1e8));
-    else if (key == "restarts") o.restarts = static_cast<int>(number(key, value, 0, 1000));
-    else if (key == "tolerance") o.tolerance = number(key, value, 1e-9, 1e3);
-    else if (key == "time_limit_ms") o.time_limit_ms = number(key, value, 1, 1e9);
+    if (key == "max_evaluations")
+      o.max_evaluations = static_cast<long>(number(key, value, 1, 1e8));
+    else if (key == "restarts")
+      o.restarts = static_cast<int>(number(key, value, 0, 1000));
+    else if (key == "tolerance")
+      o.tolerance = number(key, value, 1e-9, 1e3);
+    else if (key == "time_limit_ms")
+      o.time_limit_ms = number(key, value, 1, 1e9);
     else if (key == "initial" && (value == "straight" || value == "random"))
       o.initial = value == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
-    else if (key == "initial") throw UsageError("method setting initial=" + value + ": expected straight or random");
-    else throw UsageError("method setting '" + key +
-                          "': known are max_evaluations, restarts, tolerance, time_limit_ms, initial");
+    else if (key == "initial")
+      throw UsageError("method setting initial=" + value + ": expected straight or random");
+    else
+      throw UsageError("method setting '" + key +
+                       "': known are max_evaluations, restarts, tolerance, time_limit_ms, initial");
   }
   return o;
 }
@@ -53,7 +59,8 @@ MethodSpec parse_method_spec(const std::string& text) {
   spec.label = spec.method;
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const auto eq = parts[i].find('=');
-    if (eq == std::string::npos) throw UsageError("method setting '" + parts[i] + "': expected key=value");
+    if (eq == std::string::npos)
+      throw UsageError("method setting '" + parts[i] + "': expected key=value");
     spec.settings.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
     spec.label += "/" + parts[i];
   }
@@ -78,11 +85,13 @@ std::vector<Cell> parse_cells(const std::string& list) {
   for (const std::string& text : split(list, ',')) {
     const auto x = text.find('x');
     char* end = nullptr;
-    const long degree = x == std::string::npos ? 0 : std::strtol(text.substr(0, x).c_str(), &end, 10);
+    const long degree =
+        x == std::string::npos ? 0 : std::strtol(text.substr(0, x).c_str(), &end, 10);
     const bool degree_ok = x != std::string::npos && *end == '\0';
     const long steps = degree_ok ? std::strtol(text.substr(x + 1).c_str(), &end, 10) : 0;
     if (!degree_ok || *end != '\0' || degree < 1 || degree > 15 || steps < 2 || steps > 10000)
-      throw UsageError("cell '" + text + "': expected DEGREExSTEPS, degree 1-15, steps 2-10000 (e.g. 5x100)");
+      throw UsageError("cell '" + text +
+                       "': expected DEGREExSTEPS, degree 1-15, steps 2-10000 (e.g. 5x100)");
     cells.emplace_back(static_cast<int>(degree), static_cast<int>(steps));
   }
   return cells;

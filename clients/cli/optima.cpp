@@ -48,7 +48,8 @@ std::string fingerprint(const Workload& w) {
       for (const Vec3& p : part.points) f.add(p);
   }
   const PlanRequest& r = w.request;
-  for (const Vec3& p : {r.entry_point, r.start, r.goal, r.bounding_box.min, r.bounding_box.max}) f.add(p);
+  for (const Vec3& p : {r.entry_point, r.start, r.goal, r.bounding_box.min, r.bounding_box.max})
+    f.add(p);
   f.add(probe_shape_name(r.probe.shape));
   f.add(r.probe.radius);
   f.add(static_cast<double>(r.probe.sides));
@@ -83,15 +84,17 @@ Optima load_optima(const Workload& workload, const std::string& dir) {
     doc = read_json_file(optima.path);
     if (doc.at("fingerprint").get<std::string>() != optima.fingerprint)
       throw std::runtime_error("it was measured on another scene or request (fingerprint " +
-                               doc.at("fingerprint").get<std::string>() + ", this one " + optima.fingerprint +
-                               "); move it away to start a new record");
-    for (const api::json& line : doc.value("searches", api::json::array())) optima.searches.push_back(line);
+                               doc.at("fingerprint").get<std::string>() + ", this one " +
+                               optima.fingerprint + "); move it away to start a new record");
+    for (const api::json& line : doc.value("searches", api::json::array()))
+      optima.searches.push_back(line);
     for (const api::json& c : doc.at("cells")) {
       CellOptimum cell;
       cell.cost = c.at("cost").get<double>();
       cell.method = c.at("method").get<std::string>();
       for (const api::json& p : c.at("control_points"))
-        cell.control_points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+        cell.control_points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(),
+                                         p.at(2).get<double>());
       optima.cells[{c.at("degree").get<int>(), c.at("steps").get<int>()}] = std::move(cell);
     }
   } catch (const api::ValidationError& e) {
@@ -104,15 +107,17 @@ Optima load_optima(const Workload& workload, const std::string& dir) {
   return optima;
 }
 
-bool offer_optimum(Optima& optima, int degree, int steps, double cost, const std::vector<Vec3>& control_points,
-                   const std::string& method) {
+bool offer_optimum(Optima& optima, int degree, int steps, double cost,
+                   const std::vector<Vec3>& control_points, const std::string& method) {
   const CellOptimum* known = optima.find(degree, steps);
   if (known && cost >= known->cost) return false;
   if (known)
     std::fprintf(stderr,
-                 "\n*** NEW BEST-KNOWN G for degree %d, %d steps: %.6f by %s, below the stored %.6f (by %s); "
+                 "\n*** NEW BEST-KNOWN G for degree %d, %d steps: %.6f by %s, below the stored "
+                 "%.6f (by %s); "
                  "%s is updated ***\n\n",
-                 degree, steps, cost, method.c_str(), known->cost, known->method.c_str(), optima.path.c_str());
+                 degree, steps, cost, method.c_str(), known->cost, known->method.c_str(),
+                 optima.path.c_str());
   optima.cells[{degree, steps}] = {cost, control_points, method};
   return true;
 }
@@ -122,11 +127,16 @@ void save_optima(const Optima& optima) {
   for (const auto& [key, cell] : optima.cells) {
     api::json points = api::json::array();
     for (const Vec3& p : cell.control_points) points.push_back(point_json(p));
-    cells.push_back({{"degree", key.first}, {"steps", key.second}, {"cost", cell.cost},
-                     {"method", cell.method}, {"control_points", points}});
+    cells.push_back({{"degree", key.first},
+                     {"steps", key.second},
+                     {"cost", cell.cost},
+                     {"method", cell.method},
+                     {"control_points", points}});
   }
-  const api::json doc = {{"workload", optima.workload}, {"fingerprint", optima.fingerprint},
-                         {"searches", optima.searches}, {"cells", cells}};
+  const api::json doc = {{"workload", optima.workload},
+                         {"fingerprint", optima.fingerprint},
+                         {"searches", optima.searches},
+                         {"cells", cells}};
   std::filesystem::create_directories(std::filesystem::path(optima.path).parent_path());
   write_file_atomically(optima.path, doc.dump(1) + "\n");
 }

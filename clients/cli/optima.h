@@ -25,7 +25,7 @@ struct Optima {
   std::string workload;     // what it was measured on (the workload's label)
   std::string fingerprint;  // of the scene and the request's fixed fields
   std::map<std::pair<int, int>, CellOptimum> cells;  // (degree, steps)
-  std::vector<std::string> searches;  // what bench optimum ran on it, and how long
+  std::vector<std::string> searches;                 // what bench optimum ran on it, and how long
   const CellOptimum* find(int degree, int steps) const;
 };
 
@@ -38,8 +38,8 @@ std::string optima_dir();
 Optima load_optima(const Workload& workload, const std::string& dir);
 // Takes the result if it beats the stored cell (or the cell has none);
 // true when it did. A beaten stored value is reported on stderr.
-bool offer_optimum(Optima& optima, int degree, int steps, double cost, const std::vector<Vec3>& control_points,
-                   const std::string& method);
+bool offer_optimum(Optima& optima, int degree, int steps, double cost,
+                   const std::vector<Vec3>& control_points, const std::string& method);
 void save_optima(const Optima& optima);
 
 }  // namespace mirsplan::cli

@@ -18,7 +18,8 @@ void print_depths(std::FILE* out, const std::vector<double>& max_by_object, cons
 }
 
 void print_summary(std::FILE* out, const PlanResult& r, const Scene& scene) {
-  const double change = r.initial_cost > 0 ? 100.0 * (r.cost - r.initial_cost) / r.initial_cost : 0.0;
+  const double change =
+      r.initial_cost > 0 ? 100.0 * (r.cost - r.initial_cost) / r.initial_cost : 0.0;
   std::fprintf(out,
                "plan %s%s: G = %.3f (initial %.3f, %+.1f %%), G/S = %.4f, %ld evaluations, "
                "%d restarts, %.0f ms\n",

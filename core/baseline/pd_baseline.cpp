@@ -1,12 +1,13 @@
 #include "pd_baseline.h"
 
-#include <ccd/ccd.h>
-
 #include <algorithm>
 
+#include <ccd/ccd.h>
+
 #include <mirsplan/bezier.h>
-#include "engines/ccd_adapter.h"
 #include <mirsplan/random.h>
+
+#include "engines/ccd_adapter.h"
 
 namespace mirsplan::bench {
 namespace {

@@ -1,6 +1,6 @@
-#include <mirsplan/bezier.h>
-
 #include <cmath>
+
+#include <mirsplan/bezier.h>
 
 namespace mirsplan {
 
@@ -32,7 +32,9 @@ std::vector<double> sample_parameters(int steps) {
 }
 
 BezierSampler::BezierSampler(int degree, int steps)
-    : degree_(degree), steps_(steps), u_(sample_parameters(steps)),
+    : degree_(degree),
+      steps_(steps),
+      u_(sample_parameters(steps)),
       weights_(static_cast<std::size_t>(steps) * (degree + 1)) {
   for (int i = 0; i < steps; ++i) bernstein_weights(degree, u_[i], &weights_[i * (degree + 1)]);
 }

@@ -1,6 +1,6 @@
-#include <mirsplan/cost.h>
-
 #include <algorithm>
+
+#include <mirsplan/cost.h>
 
 #include "narrow_phase/clearance.h"
 
@@ -65,16 +65,21 @@ void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Co
     const Part& part = objects[ref.object].parts[ref.part];
     // A part that cannot beat the deepest so far may stop once that is proved.
     const PenetrationResult r = engine_.penetration_depth_above(pose, part, contact.depth);
-    if (r.depth > contact.depth) contact.depth = r.depth, contact.normal = r.normal, contact.part = &part;
+    if (r.depth > contact.depth)
+      contact.depth = r.depth, contact.normal = r.normal, contact.part = &part;
   });
   if (safety_margin > 0.0) {
-    scene_.broad_phase().visit_overlapping(pose.bounds().grown(safety_margin), [&](const PartRef& ref) {
-      Contact& contact = listed(c, ref.object);
-      if (contact.part) return;  // penetrated: the margin term is the whole margin
-      const Part& part = objects[ref.object].parts[ref.part];
-      const auto near = clearance_below(pose, part, contact.near ? contact.clearance : safety_margin);
-      if (near) contact.clearance = near->distance, contact.direction = near->direction, contact.near = &part;
-    });
+    scene_.broad_phase().visit_overlapping(
+        pose.bounds().grown(safety_margin), [&](const PartRef& ref) {
+          Contact& contact = listed(c, ref.object);
+          if (contact.part) return;  // penetrated: the margin term is the whole margin
+          const Part& part = objects[ref.object].parts[ref.part];
+          const auto near =
+              clearance_below(pose, part, contact.near ? contact.clearance : safety_margin);
+          if (near)
+            contact.clearance = near->distance, contact.direction = near->direction,
+            contact.near = &part;
+        });
   }
   std::sort(c.listed.begin(), c.listed.end());  // sums in object order, as over all objects
 }
@@ -89,7 +94,7 @@ double CostFunction::pose_cost(const Vec3& tip, double* pd_by_object) const {
   double total = 0.0;
   for (int o : c.listed) {
     if (pd_by_object) pd_by_object[o] = c.by_object[o].depth;  // PD_o
-    total += objects[o].stiffness * c.by_object[o].depth;       // paper eq. 3
+    total += objects[o].stiffness * c.by_object[o].depth;      // paper eq. 3
   }
   return total;
 }
@@ -115,7 +120,8 @@ PoseTerms CostFunction::pose_terms(const Vec3& tip, double safety_margin) const 
     } else if (contact.near) {  // not penetrated, but nearer than the margin
       terms.margin += e * (safety_margin - contact.clearance);
       if (contact.clearance > 0.0)  // d(m - c)/dT: the signed depth here is -c
-        terms.gradient += e * contact_gradient(pose, *contact.near, contact.direction, -contact.clearance);
+        terms.gradient +=
+            e * contact_gradient(pose, *contact.near, contact.direction, -contact.clearance);
     }
   }
   return terms;

@@ -18,7 +18,8 @@ std::vector<Vec3> TrajectoryObjective::control_points(const double* x) const {
   std::vector<Vec3> points(degree + 1);
   points.front() = start_;
   points.back() = goal_;
-  for (int i = 1; i < degree; ++i) points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
+  for (int i = 1; i < degree; ++i)
+    points[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
   return points;
 }
 
@@ -30,7 +31,9 @@ std::vector<Vec3> TrajectoryObjective::tips(const double* x) const {
 
 double TrajectoryObjective::cost(const double* x) const { return cost_.trajectory_cost(tips(x)); }
 
-double TrajectoryObjective::path_length(const double* x) const { return mirsplan::path_length(tips(x)); }
+double TrajectoryObjective::path_length(const double* x) const {
+  return mirsplan::path_length(tips(x));
+}
 
 double TrajectoryObjective::operator()(const double* x, double* gradient) const {
   const std::vector<Vec3> t = tips(x);

@@ -96,7 +96,11 @@ class CcdMprEngine final : public PenetrationEngine {
 
 }  // namespace
 
-std::unique_ptr<PenetrationEngine> make_ccd_epa_engine() { return std::make_unique<CcdEpaEngine>(); }
-std::unique_ptr<PenetrationEngine> make_ccd_mpr_engine() { return std::make_unique<CcdMprEngine>(); }
+std::unique_ptr<PenetrationEngine> make_ccd_epa_engine() {
+  return std::make_unique<CcdEpaEngine>();
+}
+std::unique_ptr<PenetrationEngine> make_ccd_mpr_engine() {
+  return std::make_unique<CcdMprEngine>();
+}
 
 }  // namespace mirsplan

@@ -54,7 +54,8 @@ PenetrationResult depth_by_epa(const ProbeSide& probe_side, const HullSupport& h
 // The capsule is its axis segment grown by the radius r, so with d the
 // segment's distance to the hull: PD = r - d when d > 0, and PD = r + (the
 // segment's own depth) when the segment enters the hull. Exact either way.
-PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double scale, double floor) {
+PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double scale,
+                                double floor) {
   const ProbeAxisSupport axis{probe};
   const HullSupport hull(part.hull);
   const auto difference = minkowski_difference(axis, hull);
@@ -68,7 +69,8 @@ PenetrationResult capsule_depth(const ProbePose& probe, const Part& part, double
     result.normal = g.closest / g.distance;
     return result;
   }
-  result = depth_by_epa(axis, hull, scale, kPolytopeTolerance, kPolytopeIterations, floor - probe.radius());
+  result = depth_by_epa(axis, hull, scale, kPolytopeTolerance, kPolytopeIterations,
+                        floor - probe.radius());
   result.intersecting = true;
   result.depth += probe.radius();
   return result;
@@ -88,9 +90,11 @@ class ExactEngine final : public PenetrationEngine {
     const HullSupport hull(part.hull);
     switch (probe.shape()) {
       case ProbeShape::prism:
-        return depth_by_epa(PrismSupport{probe}, hull, scale, kPolytopeTolerance, kPolytopeIterations, floor);
+        return depth_by_epa(PrismSupport{probe}, hull, scale, kPolytopeTolerance,
+                            kPolytopeIterations, floor);
       case ProbeShape::cylinder:
-        return depth_by_epa(ProbeSupport{probe}, hull, scale, kCurvedTolerance, kCurvedIterations, floor);
+        return depth_by_epa(ProbeSupport{probe}, hull, scale, kCurvedTolerance, kCurvedIterations,
+                            floor);
       case ProbeShape::capsule:
         return capsule_depth(probe, part, scale, floor);
     }

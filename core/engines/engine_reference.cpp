@@ -4,8 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engines/engines.h"
 #include <mirsplan/reference_depth.h>
+
+#include "engines/engines.h"
 
 namespace mirsplan {
 namespace {
@@ -17,8 +18,9 @@ class ReferenceEngine final : public PenetrationEngine {
   bool exact() const override { return true; }
   PenetrationResult penetration_depth(const ProbePose& probe, const Part& part) const override {
     if (probe.shape() != ProbeShape::prism)
-      throw std::invalid_argument(std::string("the reference engine supports the prism probe only, not ") +
-                                  probe_shape_name(probe.shape()));
+      throw std::invalid_argument(
+          std::string("the reference engine supports the prism probe only, not ") +
+          probe_shape_name(probe.shape()));
     if (!may_overlap(probe, part)) return {};
     std::vector<Vec3> prism(probe.vertex_count());
     for (int i = 0; i < probe.vertex_count(); ++i) prism[i] = probe.vertex(i);
@@ -31,6 +33,8 @@ class ReferenceEngine final : public PenetrationEngine {
 
 }  // namespace
 
-std::unique_ptr<PenetrationEngine> make_reference_engine() { return std::make_unique<ReferenceEngine>(); }
+std::unique_ptr<PenetrationEngine> make_reference_engine() {
+  return std::make_unique<ReferenceEngine>();
+}
 
 }  // namespace mirsplan

@@ -1,6 +1,6 @@
-#include <mirsplan/penetration.h>
-
 #include <algorithm>
+
+#include <mirsplan/penetration.h>
 
 #include "engines/engines.h"
 

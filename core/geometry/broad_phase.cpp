@@ -1,7 +1,7 @@
-#include <mirsplan/broad_phase.h>
-
 #include <algorithm>
 #include <numeric>
+
+#include <mirsplan/broad_phase.h>
 
 namespace mirsplan {
 namespace {
@@ -25,7 +25,8 @@ int BroadPhase::build(std::vector<int>& order, int begin, int end, const std::ve
   const int index = static_cast<int>(nodes_.size());
   nodes_.push_back(Node{Box::empty(), begin, end - begin, -1});
   Box bounds = Box::empty(), centres = Box::empty();
-  for (int i = begin; i < end; ++i) bounds.extend(boxes[order[i]]), centres.extend(boxes[order[i]].center());
+  for (int i = begin; i < end; ++i)
+    bounds.extend(boxes[order[i]]), centres.extend(boxes[order[i]].center());
   nodes_[index].box = bounds;
   if (end - begin <= kLeafSize) return index;
   int axis = 0;
@@ -33,9 +34,8 @@ int BroadPhase::build(std::vector<int>& order, int begin, int end, const std::ve
   for (int k = 1; k < 3; ++k)
     if (extent[k] > extent[axis]) axis = k;
   const int middle = begin + (end - begin) / 2;
-  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end, [&](int a, int b) {
-    return boxes[a].center()[axis] < boxes[b].center()[axis];
-  });
+  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                   [&](int a, int b) { return boxes[a].center()[axis] < boxes[b].center()[axis]; });
   const int left = build(order, begin, middle, boxes);
   const int right = build(order, middle, end, boxes);
   nodes_[index].first = left;

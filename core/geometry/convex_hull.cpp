@@ -1,10 +1,11 @@
-#include <mirsplan/convex_hull.h>
-#include "geometry/qhull_errors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include <mirsplan/convex_hull.h>
+
+#include "geometry/qhull_errors.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -20,8 +21,7 @@ void check_input(const std::vector<Vec3>& points) {
   if (points.size() < 4)
     throw HullError(std::to_string(points.size()) + " points, a part needs at least 4");
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw HullError("point " + std::to_string(i) + " is not finite");
+    if (!points[i].allFinite()) throw HullError("point " + std::to_string(i) + " is not finite");
   // qhull's own precision handling accepts nearly flat input; reject the
   // truly degenerate cases ourselves with a message a user understands.
   const Vec3& p0 = points[0];
@@ -57,8 +57,8 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file());
   char flags[] = "qhull Qt";  // triangulated output: every facet has 3 vertices
-  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(),
-                                     False, flags, nullptr, errors.file());
+  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False,
+                                     flags, nullptr, errors.file());
   ConvexHull hull;
   if (exit_code == 0) {
     std::vector<int> hull_index(points.size(), -1);
@@ -91,8 +91,7 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
   qh_freeqhull(qh, !qh_ALL);
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);
-  if (exit_code != 0)
-    throw HullError("convex hull failed (points degenerate?): " + message);
+  if (exit_code != 0) throw HullError("convex hull failed (points degenerate?): " + message);
 
   // Vertex adjacency from the triangle edges, and the volume by the divergence theorem.
   std::vector<std::vector<int>> adjacent(hull.vertices_.size());
@@ -142,7 +141,9 @@ int ConvexHull::cell_of(const Vec3& d) const {
   if (!(a > 0.0)) return 0;
   const int n = cells_per_side_;
   const double half = 0.5 * n, to_grid = half / a;
-  const auto grid = [&](double x) { return std::clamp(static_cast<int>(x * to_grid + half), 0, n - 1); };
+  const auto grid = [&](double x) {
+    return std::clamp(static_cast<int>(x * to_grid + half), 0, n - 1);
+  };
   const int face = 2 * k + (d[k] < 0.0 ? 1 : 0);
   return (face * n + grid(d[k == 2 ? 0 : k + 1])) * n + grid(d[k == 0 ? 2 : k - 1]);
 }
@@ -182,7 +183,8 @@ int ConvexHull::support_index(const Vec3& d, int hint) const {
   // The caller's hint (its previous answer) is often the answer again: one
   // look at its neighbours settles that. Otherwise start from whichever is
   // higher in d: the best neighbour found, or the cube map's vertex for d's cell.
-  if (hint < 0 || hint >= static_cast<int>(vertices_.size())) return climb(d, cell_vertex_[cell_of(d)]);
+  if (hint < 0 || hint >= static_cast<int>(vertices_.size()))
+    return climb(d, cell_vertex_[cell_of(d)]);
   double hint_value = d.dot(vertices_[hint]);
   int next = hint;
   for (int k = neighbour_offsets_[hint]; k < neighbour_offsets_[hint + 1]; ++k) {

@@ -1,6 +1,6 @@
-#include <mirsplan/geometry.h>
-
 #include <limits>
+
+#include <mirsplan/geometry.h>
 
 namespace mirsplan {
 

@@ -1,14 +1,17 @@
-#include <mirsplan/probe.h>
-
 #include <cmath>
+
+#include <mirsplan/probe.h>
 
 namespace mirsplan {
 
 const char* probe_shape_name(ProbeShape shape) {
   switch (shape) {
-    case ProbeShape::prism: return "prism";
-    case ProbeShape::cylinder: return "cylinder";
-    case ProbeShape::capsule: return "capsule";
+    case ProbeShape::prism:
+      return "prism";
+    case ProbeShape::cylinder:
+      return "cylinder";
+    case ProbeShape::capsule:
+      return "capsule";
   }
   return "prism";
 }
@@ -62,9 +65,7 @@ ProbePose::ProbePose(const ProbeSpec& spec, const Vec3& entry, const Vec3& tip)
   }
 }
 
-Vec3 ProbePose::segment_support(const Vec3& d) const {
-  return d.dot(axis_) >= 0.0 ? tip_ : entry_;
-}
+Vec3 ProbePose::segment_support(const Vec3& d) const { return d.dot(axis_) >= 0.0 ? tip_ : entry_; }
 
 Vec3 ProbePose::support(const Vec3& d) const {
   switch (shape_) {

@@ -1,6 +1,6 @@
-#include <mirsplan/scene.h>
-
 #include <cmath>
+
+#include <mirsplan/scene.h>
 
 namespace mirsplan {
 

@@ -11,8 +11,8 @@
 namespace mirsplan {
 
 struct Clearance {
-  double distance = 0.0;         // mm, >= 0
-  Vec3 direction = Vec3::Zero(); // unit: moving the probe along it increases the distance
+  double distance = 0.0;          // mm, >= 0
+  Vec3 direction = Vec3::Zero();  // unit: moving the probe along it increases the distance
 };
 
 // The clearance when it is below `limit`; nothing when it is `limit` or more.

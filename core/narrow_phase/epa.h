@@ -6,8 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "narrow_phase/epa_polytope.h"
 #include <mirsplan/geometry.h>
+
+#include "narrow_phase/epa_polytope.h"
 #include "narrow_phase/gjk_simplex.h"
 
 namespace mirsplan {

@@ -27,7 +27,8 @@ bool EpaPolytope::reset(const Vec3 tetrahedron[4]) {
   static constexpr int kFace[4][3] = {{2, 3, 1}, {0, 3, 2}, {1, 3, 0}, {0, 2, 1}};
   static constexpr int kEdge[4][3] = {{2, 0, 0}, {2, 2, 0}, {2, 1, 0}, {1, 1, 1}};
   for (int i = 0; i < 4; ++i)
-    for (int e = 0; e < 3; ++e) faces_[i].adjacent[e] = kFace[i][e], faces_[i].adjacent_edge[e] = kEdge[i][e];
+    for (int e = 0; e < 3; ++e)
+      faces_[i].adjacent[e] = kFace[i][e], faces_[i].adjacent_edge[e] = kEdge[i][e];
   return true;
 }
 
@@ -105,9 +106,11 @@ bool EpaPolytope::expand(int seen, const Vec3& w) {
   bool ok = true;
   for (int i = first; i < last && ok; ++i) {
     const int j = new_face_from_[faces_[i].v[1]];
-    if (j < first || faces_[j].adjacent[2] >= 0) ok = false;
-    else faces_[i].adjacent[1] = j, faces_[i].adjacent_edge[1] = 2, faces_[j].adjacent[2] = i,
-         faces_[j].adjacent_edge[2] = 1;
+    if (j < first || faces_[j].adjacent[2] >= 0)
+      ok = false;
+    else
+      faces_[i].adjacent[1] = j, faces_[i].adjacent_edge[1] = 2, faces_[j].adjacent[2] = i,
+      faces_[j].adjacent_edge[2] = 1;
   }
   for (int i = first; i < last; ++i) new_face_from_[faces_[i].v[0]] = -1;
   return ok;

@@ -6,16 +6,18 @@
 #include <cmath>
 
 #include <mirsplan/geometry.h>
+
 #include "narrow_phase/gjk_simplex.h"
 
 namespace mirsplan {
 
 struct GjkResult {
   bool intersecting = false;
-  double distance = 0.0;  // origin to D when not intersecting (exact only in distance mode)
+  double distance = 0.0;        // origin to D when not intersecting (exact only in distance mode)
   Vec3 closest = Vec3::Zero();  // the point of D nearest the origin (distance mode)
-  Vec3 separating = Vec3::Zero();  // when separated: D lies on the side of the plane v.x = c > 0 this points to
-  Simplex simplex;        // contains the origin (or touches it) when intersecting
+  Vec3 separating =
+      Vec3::Zero();  // when separated: D lies on the side of the plane v.x = c > 0 this points to
+  Simplex simplex;   // contains the origin (or touches it) when intersecting
 };
 
 enum class GjkMode {

@@ -64,12 +64,18 @@ Vec3 Simplex::reduce_to_closest() {
   int n = 0;
   Vec3 closest;
   switch (size) {
-    case 1: return points[0];
-    case 2: closest = closest_on_segment(points[0], points[1], out, &n); break;
-    case 3: closest = closest_on_triangle(points[0], points[1], points[2], out, &n); break;
+    case 1:
+      return points[0];
+    case 2:
+      closest = closest_on_segment(points[0], points[1], out, &n);
+      break;
+    case 3:
+      closest = closest_on_triangle(points[0], points[1], points[2], out, &n);
+      break;
     default: {
       const Vec3 &a = points[0], &b = points[1], &c = points[2], &d = points[3];
-      const Vec3* faces[4][4] = {{&a, &b, &c, &d}, {&a, &c, &d, &b}, {&a, &d, &b, &c}, {&b, &d, &c, &a}};
+      const Vec3* faces[4][4] = {
+          {&a, &b, &c, &d}, {&a, &c, &d, &b}, {&a, &d, &b, &c}, {&b, &d, &c, &a}};
       // A flat tetrahedron has no inside: take the nearest of its faces.
       const double volume = std::abs((b - a).dot((c - a).cross(d - a)));
       const double scale = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm();

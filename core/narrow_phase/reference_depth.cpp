@@ -1,5 +1,3 @@
-#include <mirsplan/reference_depth.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -7,6 +5,8 @@
 #include <string>
 
 #include <mirsplan/convex_hull.h>
+#include <mirsplan/reference_depth.h>
+
 #include "geometry/qhull_errors.h"
 
 extern "C" {
@@ -32,7 +32,8 @@ std::vector<Vec3> polytope_vertices(const std::vector<Vec3>& points) {
 double reference_penetration_depth(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
                                    Vec3* normal) {
   if (normal) *normal = Vec3::Zero();
-  if (a.empty() || b.empty()) throw std::invalid_argument("reference_penetration_depth: empty polytope");
+  if (a.empty() || b.empty())
+    throw std::invalid_argument("reference_penetration_depth: empty polytope");
   const std::vector<Vec3> va = polytope_vertices(a);
   const std::vector<Vec3> vb = polytope_vertices(b);
 
@@ -50,7 +51,8 @@ double reference_penetration_depth(const std::vector<Vec3>& a, const std::vector
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file());
   char flags[] = "qhull";
-  const int exit_code = qh_new_qhull(qh, 3, count, coords.data(), False, flags, nullptr, errors.file());
+  const int exit_code =
+      qh_new_qhull(qh, 3, count, coords.data(), False, flags, nullptr, errors.file());
   // On every facet plane normal . x + offset = 0, < 0 inside; the origin's
   // signed distance to the plane (positive inside) is -offset.
   double nearest = std::numeric_limits<double>::infinity();
@@ -70,7 +72,8 @@ double reference_penetration_depth(const std::vector<Vec3>& a, const std::vector
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);
   if (exit_code != 0 || !(nearest < std::numeric_limits<double>::infinity()))
-    throw std::runtime_error("reference_penetration_depth: hull of the difference failed: " + message);
+    throw std::runtime_error("reference_penetration_depth: hull of the difference failed: " +
+                             message);
 
   if (!(nearest > 0.0)) return 0.0;  // the origin is outside D or on its boundary: no overlap
   // Moving A by -nearest * n puts the origin on the nearest facet of D.

@@ -1,11 +1,11 @@
 #include "optimizers/cmaes.h"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <numeric>
+
+#include <Eigen/Dense>
 
 #include <mirsplan/random.h>
 
@@ -51,7 +51,8 @@ struct UnitBox {
   VectorXd unit(const std::vector<double>& x) const {
     VectorXd y(static_cast<Eigen::Index>(x.size()));
     for (std::size_t j = 0; j < x.size(); ++j)
-      y[j] = upper[j] > lower[j] ? std::clamp((x[j] - lower[j]) / (upper[j] - lower[j]), 0.0, 1.0) : 0.0;
+      y[j] = upper[j] > lower[j] ? std::clamp((x[j] - lower[j]) / (upper[j] - lower[j]), 0.0, 1.0)
+                                 : 0.0;
     return y;
   }
   double side(int j) const { return upper[j] - lower[j]; }
@@ -78,7 +79,8 @@ struct Strategy {
 };
 
 // One CMA-ES run from `mean` until one of its stopping criteria or a budget.
-void run(const UnitBox& box, EvaluationTracker& f, Normal& normal, VectorXd mean, int lambda, double tolerance) {
+void run(const UnitBox& box, EvaluationTracker& f, Normal& normal, VectorXd mean, int lambda,
+         double tolerance) {
   const int n = static_cast<int>(mean.size());
   const Strategy s(n, lambda);
   double sigma = Cmaes::kInitialStep;
@@ -114,8 +116,8 @@ void run(const UnitBox& box, EvaluationTracker& f, Normal& normal, VectorXd mean
       const VectorXd d = (y[order[i]] - old) / sigma;
       rank_mu += s.weights[i] * d * d.transpose();
     }
-    C = (1 - s.c1 - s.cmu) * C + s.c1 * (pc * pc.transpose() + (hsig ? 0.0 : s.cc * (2 - s.cc)) * C) +
-        s.cmu * rank_mu;
+    C = (1 - s.c1 - s.cmu) * C +
+        s.c1 * (pc * pc.transpose() + (hsig ? 0.0 : s.cc * (2 - s.cc)) * C) + s.cmu * rank_mu;
     C = 0.5 * (C + C.transpose());
     sigma *= std::exp((s.cs / s.damps) * (ps.norm() / s.chi_n - 1));
 

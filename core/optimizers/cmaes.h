@@ -24,11 +24,11 @@ class Cmaes final : public Optimizer {
   OptimizerResult minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
                            const RunControl& control) const override;
 
-  static constexpr double kInitialStep = 0.3;      // sigma0, as a fraction of each box side
-  static constexpr double kMaxCondition = 1e14;    // of C: a run stops beyond it
-  static constexpr double kMaxSpread = 10.0;       // sigma * max D, in box sides: a run stops beyond it
-  static constexpr double kFlat = 1e-12;           // TolFun, relative to 1 + |best|
-  static constexpr int kMaxPopulation = 1 << 16;   // the doubling stops here
+  static constexpr double kInitialStep = 0.3;    // sigma0, as a fraction of each box side
+  static constexpr double kMaxCondition = 1e14;  // of C: a run stops beyond it
+  static constexpr double kMaxSpread = 10.0;  // sigma * max D, in box sides: a run stops beyond it
+  static constexpr double kFlat = 1e-12;      // TolFun, relative to 1 + |best|
+  static constexpr int kMaxPopulation = 1 << 16;  // the doubling stops here
 };
 
 }  // namespace mirsplan

@@ -6,9 +6,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <mirsplan/random.h>
+
 #include "optimizers/nelder_mead.h"
 #include "optimizers/projected_gradient.h"
-#include <mirsplan/random.h>
 
 namespace mirsplan {
 namespace {
@@ -28,7 +29,8 @@ std::vector<Point> latin_hypercube(const OptimizationProblem& p, int count, Rand
     std::iota(strata.begin(), strata.end(), 0);
     for (int i = count - 1; i > 0; --i) std::swap(strata[i], strata[random.next() % (i + 1)]);
     const double width = (p.upper[j] - p.lower[j]) / count;
-    for (int i = 0; i < count; ++i) points[i][j] = p.lower[j] + width * (strata[i] + random.uniform());
+    for (int i = 0; i < count; ++i)
+      points[i][j] = p.lower[j] + width * (strata[i] + random.uniform());
   }
   return points;
 }
@@ -37,8 +39,13 @@ std::vector<Point> latin_hypercube(const OptimizationProblem& p, int count, Rand
 class ProgressMerger {
  public:
   // `costs`: whether the descents' costs are the objective's (not a stand-in's).
-  ProgressMerger(const RunControl& control, int descents, long offset, int restarts, double best, bool costs)
-      : control_(control), evaluations_(descents, 0), offset_(offset), restarts_(restarts), best_(best),
+  ProgressMerger(const RunControl& control, int descents, long offset, int restarts, double best,
+                 bool costs)
+      : control_(control),
+        evaluations_(descents, 0),
+        offset_(offset),
+        restarts_(restarts),
+        best_(best),
         costs_(costs) {}
   std::function<void(const Progress&)> for_descent(int i) {
     if (!control_.progress) return {};
@@ -74,7 +81,9 @@ class Search {
       : p_(p), coarse_(p), o_(o), c_(c), started_(started), result_(std::move(ranked)) {
     if (p.coarse_objective_with_gradient) {
       coarse_.objective_with_gradient = p.coarse_objective_with_gradient;
-      coarse_.objective = [f = p.coarse_objective_with_gradient](const double* x) { return f(x, nullptr); };
+      coarse_.objective = [f = p.coarse_objective_with_gradient](const double* x) {
+        return f(x, nullptr);
+      };
     }
   }
 
@@ -118,14 +127,18 @@ class Search {
 
   // The best `count` of `reached` that lie apart from each other; the rest
   // that are apart from those, best first, into `rest`.
-  std::vector<Point> distinct_best(std::vector<Reached> reached, int count, std::vector<Point>& rest) const {
+  std::vector<Point> distinct_best(std::vector<Reached> reached, int count,
+                                   std::vector<Point>& rest) const {
     std::stable_sort(reached.begin(), reached.end(),
                      [](const Reached& a, const Reached& b) { return a.cost < b.cost; });
     std::vector<Point> chosen;
     for (Reached& r : reached) {
-      const bool near = std::any_of(chosen.begin(), chosen.end(), [&](const Point& c) { return same(c, r.x); });
-      if (!near && static_cast<int>(chosen.size()) < count) chosen.push_back(std::move(r.x));
-      else if (!near) rest.push_back(std::move(r.x));
+      const bool near =
+          std::any_of(chosen.begin(), chosen.end(), [&](const Point& c) { return same(c, r.x); });
+      if (!near && static_cast<int>(chosen.size()) < count)
+        chosen.push_back(std::move(r.x));
+      else if (!near)
+        rest.push_back(std::move(r.x));
     }
     return chosen;
   }
@@ -187,10 +200,12 @@ class Search {
 
 }  // namespace
 
-OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
+OptimizerResult Multistart::minimize(const OptimizationProblem& problem,
+                                     const OptimizerOptions& options,
                                      const RunControl& control) const {
   if (!problem.objective_with_gradient)
-    throw std::invalid_argument("multistart needs the objective's gradient (objective_with_gradient)");
+    throw std::invalid_argument(
+        "multistart needs the objective's gradient (objective_with_gradient)");
   const auto started = std::chrono::steady_clock::now();
   // x0 first, so its cost is the initial one.
   EvaluationTracker first(problem, options, control, started);
@@ -203,15 +218,17 @@ OptimizerResult Multistart::minimize(const OptimizationProblem& problem, const O
     for (const Point& seed : problem.seeds) starts.push_back(seed);
     // Drawn from their own stream: x0 came from the planner's, with the same seed.
     Random random(options.seed ^ 0x9E3779B97F4A7C15ull);
-    for (Point& x : latin_hypercube(problem, kRandomStarts + kRandomStartsPerDimension * problem.dimension, random))
+    for (Point& x : latin_hypercube(
+             problem, kRandomStarts + kRandomStartsPerDimension * problem.dimension, random))
       starts.push_back(std::move(x));
   }
   for (Point& x : starts) problem.clamp_into_box(x);
   // 1-2: explore with short descents, settle the best distinct ends.
   const int settled = std::max(kSettled, problem.dimension / kDimensionsPerSettled);
-  std::vector<Point> best = options.warm_start
-                                ? starts
-                                : search.distinct_best(search.descend(starts, kExploreEvaluations, true), settled, rest);
+  std::vector<Point> best =
+      options.warm_start
+          ? starts
+          : search.distinct_best(search.descend(starts, kExploreEvaluations, true), settled, rest);
   search.descend(best, kSettleEvaluations);
 
   // 3: refine until `restarts` rounds in a row bring no progress.

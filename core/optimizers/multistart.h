@@ -30,14 +30,14 @@ class Multistart final : public Optimizer {
   // Explore: this many random starts, plus per dimension.
   static constexpr int kRandomStarts = 8;
   static constexpr int kRandomStartsPerDimension = 2;
-  static constexpr long kExploreEvaluations = 24;   // per short descent
-  static constexpr long kSettleEvaluations = 400;   // per full descent
-  static constexpr int kSettled = 4;                // at least; more in higher dimensions
+  static constexpr long kExploreEvaluations = 24;  // per short descent
+  static constexpr long kSettleEvaluations = 400;  // per full descent
+  static constexpr int kSettled = 4;               // at least; more in higher dimensions
   static constexpr int kDimensionsPerSettled = 2;
-  static constexpr double kDistinct = 0.01;         // of the box's side: closer points are one
-  static constexpr int kHops = 2;                   // per refine round, besides the next-best point
-  static constexpr double kProgress = 1e-3;         // a round must lower the best by this fraction
-  static constexpr double kPolishBox = 0.02;        // polish within this fraction of the box's side
+  static constexpr double kDistinct = 0.01;   // of the box's side: closer points are one
+  static constexpr int kHops = 2;             // per refine round, besides the next-best point
+  static constexpr double kProgress = 1e-3;   // a round must lower the best by this fraction
+  static constexpr double kPolishBox = 0.02;  // polish within this fraction of the box's side
   static constexpr long kPolishEvaluationsPerDimension = 20;
 };
 

@@ -72,8 +72,8 @@ class Search {
       return;
     }
     const bool outside = reflected.f < worst.f;
-    Vertex contracted = outside ? trial(centroid, reflected.x, kContract)
-                                : trial(centroid, worst.x, kContract);
+    Vertex contracted =
+        outside ? trial(centroid, reflected.x, kContract) : trial(centroid, worst.x, kContract);
     if (contracted.f < std::min(reflected.f, worst.f)) {
       worst = std::move(contracted);
       return;

@@ -1,7 +1,5 @@
 #include "optimizers/nlopt_optimizer.h"
 
-#include <nlopt.h>
-
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -9,6 +7,8 @@
 #include <mutex>
 #include <new>
 #include <stdexcept>
+
+#include <nlopt.h>
 
 namespace mirsplan {
 namespace {
@@ -89,7 +89,8 @@ Opt make_opt(NloptOptimizer::Algorithm algorithm, const OptimizationProblem& pro
     Opt local(nlopt_create(NLOPT_LD_MMA, n), nlopt_destroy);
     if (!local) throw std::bad_alloc();
     check(nlopt_set_xtol_abs1(local.get(), options.tolerance), "the local tolerance");
-    check(nlopt_set_ftol_rel(local.get(), NloptOptimizer::kLocalRelativeTolerance), "the local tolerance");
+    check(nlopt_set_ftol_rel(local.get(), NloptOptimizer::kLocalRelativeTolerance),
+          "the local tolerance");
     check(nlopt_set_local_optimizer(opt.get(), local.get()), "the local optimiser");  // copies it
   }
   check(nlopt_set_lower_bounds(opt.get(), problem.lower.data()), "the box");
@@ -99,7 +100,8 @@ Opt make_opt(NloptOptimizer::Algorithm algorithm, const OptimizationProblem& pro
   // improvement of the best point by less than it, with most of the budget left.
   // The tracker keeps the budget and stops NLopt; NLopt's own count (which
   // also takes the calls answered from the known point) is only a backstop.
-  check(nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<long>(2 * budget + 1, INT_MAX))), "the budget");
+  check(nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<long>(2 * budget + 1, INT_MAX))),
+        "the budget");
   return opt;
 }
 
@@ -113,10 +115,12 @@ std::unique_ptr<Optimizer> NloptOptimizer::make(const std::string& name) {
   return nullptr;
 }
 
-OptimizerResult NloptOptimizer::minimize(const OptimizationProblem& problem, const OptimizerOptions& options,
+OptimizerResult NloptOptimizer::minimize(const OptimizationProblem& problem,
+                                         const OptimizerOptions& options,
                                          const RunControl& control) const {
   if (algorithm_ == Algorithm::mlsl && !problem.objective_with_gradient)
-    throw std::invalid_argument("nlopt:mlsl needs the objective's gradient (objective_with_gradient)");
+    throw std::invalid_argument(
+        "nlopt:mlsl needs the objective's gradient (objective_with_gradient)");
   EvaluationTracker tracker(problem, options, control);
   std::vector<double> x0 = problem.x0;
   problem.clamp_into_box(x0);

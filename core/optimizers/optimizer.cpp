@@ -1,7 +1,7 @@
-#include <mirsplan/optimizer.h>
-
 #include <algorithm>
 #include <limits>
+
+#include <mirsplan/optimizer.h>
 
 #include "optimizers/cmaes.h"
 #include "optimizers/multistart.h"
@@ -19,8 +19,9 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name) {
 }
 
 const std::vector<std::string>& optimizer_names() {
-  static const std::vector<std::string> names = {"multistart", "nelder-mead", "cmaes", "nlopt:mlsl",
-                                                  "nlopt:crs2-lm", "nlopt:isres", "nlopt:esch"};
+  static const std::vector<std::string> names = {"multistart", "nelder-mead",   "cmaes",
+                                                 "nlopt:mlsl", "nlopt:crs2-lm", "nlopt:isres",
+                                                 "nlopt:esch"};
   return names;
 }
 
@@ -29,12 +30,12 @@ void OptimizationProblem::clamp_into_box(std::vector<double>& x) const {
 }
 
 double elapsed_ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 EvaluationTracker::EvaluationTracker(const OptimizationProblem& problem,
-                                     const OptimizerOptions& options,
-                                     const RunControl& control,
+                                     const OptimizerOptions& options, const RunControl& control,
                                      std::chrono::steady_clock::time_point start)
     : problem_(problem),
       options_(options),

@@ -8,9 +8,9 @@ namespace mirsplan {
 namespace {
 
 constexpr double kArmijo = 1e-4;
-constexpr std::size_t kMemory = 8;     // non-monotone window (iterations)
-constexpr double kFirstStep = 0.05;    // first move: this fraction of the box's largest side
-constexpr double kLongestStep = 0.5;   // no step longer than half of it
+constexpr std::size_t kMemory = 8;    // non-monotone window (iterations)
+constexpr double kFirstStep = 0.05;   // first move: this fraction of the box's largest side
+constexpr double kLongestStep = 0.5;  // no step longer than half of it
 // Stalled: the last kMemory iterations lowered f by less than this fraction.
 constexpr double kStall = 1e-3;
 
@@ -47,7 +47,7 @@ void projected_gradient_descent(const OptimizationProblem& p, EvaluationTracker&
     p.clamp_into_box(d);
     for (int j = 0; j < n; ++j) d[j] -= x[j];
     const double dmax = max_abs(d);
-    if (dmax < tolerance) break;  // projected-gradient stationarity, to the tolerance
+    if (dmax < tolerance) break;     // projected-gradient stationarity, to the tolerance
     const double slope = dot(g, d);  // < 0 for a descent direction
     if (slope >= 0.0) break;
     const double reference = *std::max_element(recent.begin(), recent.end());

@@ -1,10 +1,9 @@
-#include <mirsplan/planner.h>
-
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
 #include <mirsplan/bezier.h>
+#include <mirsplan/planner.h>
 #include <mirsplan/random.h>
 
 namespace mirsplan {
@@ -75,8 +74,9 @@ std::vector<ConvergencePoint> thinned(const std::vector<ConvergencePoint>& histo
 
 // Trace, per-object maxima and feasibility of a list of tips; without a
 // `trace` only the totals are kept (one buffer of depths, no samples).
-void fill_trace(const CostFunction& cost, const std::vector<Vec3>& tips, const std::vector<double>* u,
-                std::vector<TraceSample>* trace, std::vector<double>* max_by_object, double* total) {
+void fill_trace(const CostFunction& cost, const std::vector<Vec3>& tips,
+                const std::vector<double>* u, std::vector<TraceSample>* trace,
+                std::vector<double>* max_by_object, double* total) {
   const std::size_t objects = cost.scene().objects().size();
   max_by_object->assign(objects, 0.0);
   if (trace) {
@@ -87,7 +87,8 @@ void fill_trace(const CostFunction& cost, const std::vector<Vec3>& tips, const s
   std::vector<double> depths(objects, 0.0);
   for (std::size_t i = 0; i < tips.size(); ++i) {
     const double pd = cost.pose_cost(tips[i], depths.data());
-    for (std::size_t o = 0; o < objects; ++o) (*max_by_object)[o] = std::max((*max_by_object)[o], depths[o]);
+    for (std::size_t o = 0; o < objects; ++o)
+      (*max_by_object)[o] = std::max((*max_by_object)[o], depths[o]);
     *total += pd;
     if (!trace) continue;
     TraceSample s;
@@ -113,7 +114,8 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const RunControl
   const auto start_time = std::chrono::steady_clock::now();
   const auto engine = engine_for(request.engine, request.probe.shape);
   const auto optimizer = make_optimizer(request.optimizer.method);
-  if (!optimizer) throw std::invalid_argument("unknown optimizer method '" + request.optimizer.method + "'");
+  if (!optimizer)
+    throw std::invalid_argument("unknown optimizer method '" + request.optimizer.method + "'");
   if (request.degree < kMinDegree || request.degree > kMaxDegree || request.steps < 2)
     throw std::invalid_argument("degree or steps out of range");
   const std::vector<Vec3>& warm = request.initial_control_points;
@@ -138,12 +140,17 @@ PlanResult plan(const Scene& scene, const PlanRequest& request, const RunControl
   problem.seeds = seeds(request);
   for (std::vector<double>& seed : problem.seeds) problem.clamp_into_box(seed);
   problem.objective = [&](const double* x) { return objective(x, nullptr); };
-  problem.objective_with_gradient = [&](const double* x, double* gradient) { return objective(x, gradient); };
+  problem.objective_with_gradient = [&](const double* x, double* gradient) {
+    return objective(x, gradient);
+  };
   // Exploring on a quarter of the samples costs a quarter and finds the same basins.
   const int coarse_steps = std::min(request.steps, std::max(kMinCoarseSteps, request.steps / 4));
   const BezierSampler coarse_sampler(request.degree, coarse_steps);
-  const TrajectoryObjective coarse(cost, coarse_sampler, request.start, request.goal, request.terms);
-  problem.coarse_objective_with_gradient = [&](const double* x, double* gradient) { return coarse(x, gradient); };
+  const TrajectoryObjective coarse(cost, coarse_sampler, request.start, request.goal,
+                                   request.terms);
+  problem.coarse_objective_with_gradient = [&](const double* x, double* gradient) {
+    return coarse(x, gradient);
+  };
   OptimizerOptions options = request.optimizer;
   options.warm_start = !warm.empty();
   const OptimizerResult best = optimizer->minimize(problem, options, control);

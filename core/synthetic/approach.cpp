@@ -21,13 +21,15 @@ bool inside_any(const std::vector<LobeRef>& lobes, const Vec3& p, double grow) {
 }
 
 // Goals 3 mm out along normals within 40 degrees of anterior, clear of every lobe.
-std::vector<std::pair<Vec3, Vec3>> goal_candidates(const Lobe& target, const std::vector<LobeRef>& lobes) {
+std::vector<std::pair<Vec3, Vec3>> goal_candidates(const Lobe& target,
+                                                   const std::vector<LobeRef>& lobes) {
   std::vector<std::pair<Vec3, Vec3>> goals;  // (goal, normal)
   for (int tilt = 0; tilt <= 40; tilt += 20) {
     for (int azimuth = 0; azimuth < (tilt == 0 ? 1 : 8); ++azimuth) {
       const double t = tilt * kPi / 180.0, a = azimuth * kPi / 4.0;
       const Vec3 normal(std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t));
-      const Vec3 goal = round_cents(surface_point_with_normal(target, normal) + kGoalClearance * normal);
+      const Vec3 goal =
+          round_cents(surface_point_with_normal(target, normal) + kGoalClearance * normal);
       if (!inside_any(lobes, goal, 1.0)) goals.emplace_back(goal, normal);
     }
   }
@@ -47,7 +49,8 @@ int count_crossings(const Vec3& start, const Vec3& goal, const std::vector<LobeR
   constexpr int kSamples = 100;
   std::vector<const LobeRef*> near;
   for (const LobeRef& ref : lobes)
-    if (segment_distance(start, goal, ref.lobe->centre) <= bounding_radius(*ref.lobe) + probe_radius + 5.0)
+    if (segment_distance(start, goal, ref.lobe->centre) <=
+        bounding_radius(*ref.lobe) + probe_radius + 5.0)
       near.push_back(&ref);
   std::vector<bool> crossed(organs.size(), false);
   for (int i = 0; i < kSamples; ++i) {
@@ -66,7 +69,8 @@ int count_crossings(const Vec3& start, const Vec3& goal, const std::vector<LobeR
 
 }  // namespace
 
-Approach choose_approach(const std::vector<Organ>& organs, int target, double wall_z, double probe_radius) {
+Approach choose_approach(const std::vector<Organ>& organs, int target, double wall_z,
+                         double probe_radius) {
   std::vector<LobeRef> lobes;
   for (std::size_t o = 0; o < organs.size(); ++o)
     for (const Lobe& lobe : organs[o].lobes) lobes.push_back({&lobe, static_cast<int>(o)});
@@ -80,8 +84,10 @@ Approach choose_approach(const std::vector<Organ>& organs, int target, double wa
         const double alignment = way_in.dot(normal);
         if (alignment < std::cos(kPi / 4)) continue;
         const Vec3 start = entry - kTrocarDepth * way_in;
-        const int crossings = std::min(3, count_crossings(start, goal, lobes, organs, target, probe_radius));
-        if (crossings > best.crossings || (crossings == best.crossings && alignment > best.alignment + 1e-12))
+        const int crossings =
+            std::min(3, count_crossings(start, goal, lobes, organs, target, probe_radius));
+        if (crossings > best.crossings ||
+            (crossings == best.crossings && alignment > best.alignment + 1e-12))
           best = {entry, goal, crossings, alignment};
       }
     }
@@ -89,7 +95,8 @@ Approach choose_approach(const std::vector<Organ>& organs, int target, double wa
   if (best.crossings >= 0) return best;
   // Nothing clear of the vessel: straight down onto the target's top.
   Vec3 goal = surface_point_with_normal(target_lobe, Vec3::UnitZ());
-  do goal = round_cents(goal + Vec3(0, 0, 1)); while (inside_any(lobes, goal, 1.0));
+  do goal = round_cents(goal + Vec3(0, 0, 1));
+  while (inside_any(lobes, goal, 1.0));
   return {Vec3(goal.x(), goal.y(), wall_z), goal, 0, 1.0};
 }
 

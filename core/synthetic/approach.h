@@ -20,6 +20,7 @@ struct Approach {
 // Candidate ports on a 10 mm grid of the wall around the goal: the line
 // should cross up to three organs (a plan then has to curve to do better),
 // miss the vessel, and meet the target's surface as squarely as it can.
-Approach choose_approach(const std::vector<Organ>& organs, int target, double wall_z, double probe_radius);
+Approach choose_approach(const std::vector<Organ>& organs, int target, double wall_z,
+                         double probe_radius);
 
 }  // namespace mirsplan::synthetic

@@ -40,12 +40,14 @@ Organ make_generic_organ(int index, const Cell& cell, double z_top, Rng& rng) {
   Organ organ;
   organ.name = "organ_" + std::to_string(index + 1);
   organ.stiffness = std::round(uniform(rng, 0.5, 4.0) * 10.0) / 10.0;
-  if (uniform01(rng) >= 1.0 / 3.0) organ.max_penetration = std::round(uniform(rng, 2.0, 8.0) * 2.0) / 2.0;
+  if (uniform01(rng) >= 1.0 / 3.0)
+    organ.max_penetration = std::round(uniform(rng, 2.0, 8.0) * 2.0) / 2.0;
   const int lobe_count = index % 3 == 0 ? 2 + static_cast<int>(rng() % 2) : 1;
   for (int l = 0; l < lobe_count; ++l) {
     Lobe lobe;
     lobe.rotation = random_rotation(rng);
-    for (int k = 0; k < 3; ++k) lobe.semi_axes[k] = uniform(rng, l == 0 ? 18.0 : 15.0, l == 0 ? 40.0 : 32.0);
+    for (int k = 0; k < 3; ++k)
+      lobe.semi_axes[k] = uniform(rng, l == 0 ? 18.0 : 15.0, l == 0 ? 40.0 : 32.0);
     if (l > 0) {
       const Lobe& previous = organ.lobes.back();
       lobe.centre = previous.centre + 0.7 * previous.semi_axes.mean() * random_unit_vector(rng);
@@ -58,7 +60,8 @@ Organ make_generic_organ(int index, const Cell& cell, double z_top, Rng& rng) {
     bounds.extend(lobe.centre + half_extent(lobe));
   }
   Vec3 shift = Vec3(cell.x + uniform(rng, -20, 20), cell.y + uniform(rng, -20, 20),
-                    cell.z + uniform(rng, -10, 10)) - bounds.center();
+                    cell.z + uniform(rng, -10, 10)) -
+               bounds.center();
   shift.z() = std::min(shift.z(), z_top - bounds.max.z());
   for (Lobe& lobe : organ.lobes) lobe.centre += shift;
   return organ;

@@ -91,7 +91,8 @@ ObjectSpec to_object(const Organ& organ, int points, Rng& rng) {
 double top_of(const std::vector<Organ>& organs) {
   double top = -1e300;
   for (const Organ& organ : organs)
-    for (const Lobe& lobe : organ.lobes) top = std::max(top, lobe.centre.z() + half_extent(lobe).z());
+    for (const Lobe& lobe : organ.lobes)
+      top = std::max(top, lobe.centre.z() + half_extent(lobe).z());
   return top;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <mirsplan/scene.h>
+
 #include "synthetic/portable_random.h"
 
 namespace mirsplan::synthetic {

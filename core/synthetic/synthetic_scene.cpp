@@ -4,14 +4,14 @@
 // (generic_organs.h) so that density stays constant as K grows. The request
 // approaches the left kidney from the anterior wall through the bowel
 // (approach.h); clutter.h packs bowel loops around its straight way.
-#include <mirsplan/synthetic_scene.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <mirsplan/synthetic_scene.h>
 
 #include "synthetic/anatomy.h"
 #include "synthetic/approach.h"
@@ -26,7 +26,7 @@ using namespace synthetic;
 constexpr int kMinOrgans = 2;
 constexpr int kMaxOrgans = 1000;
 constexpr double kWallAboveOrgans = 16;  // mm: start (15 mm in) stays above every organ
-constexpr double kAbdomenTop = 90;       // the named organs' anterior extent: the wall is never lower
+constexpr double kAbdomenTop = 90;  // the named organs' anterior extent: the wall is never lower
 
 }  // namespace
 
@@ -73,7 +73,8 @@ SyntheticAbdomen make_synthetic_abdomen(const SyntheticAbdomenOptions& options) 
   const Approach approach = choose_approach(organs, target, wall_z, request.probe.radius);
   request.entry_point = approach.entry;
   request.goal = approach.goal;
-  request.start = round_cents(approach.entry + kTrocarDepth * (approach.goal - approach.entry).normalized());
+  request.start =
+      round_cents(approach.entry + kTrocarDepth * (approach.goal - approach.entry).normalized());
 
   // The loops come from a stream of their own, after the approach is chosen,
   // so the scene without clutter is unchanged and the port stays where it was.

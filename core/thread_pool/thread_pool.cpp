@@ -1,8 +1,8 @@
-#include <mirsplan/thread_pool.h>
-
 #include <algorithm>
 #include <atomic>
 #include <memory>
+
+#include <mirsplan/thread_pool.h>
 
 namespace mirsplan {
 namespace {
@@ -29,7 +29,9 @@ struct Batch {
 
 }  // namespace
 
-int hardware_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+int hardware_threads() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { loop(); });

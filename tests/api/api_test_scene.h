@@ -1,10 +1,10 @@
 // Small scenes for the api tests: axis-aligned cubes given by their corners.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/api/documents.h>
 #include <mirsplan/scene.h>
@@ -54,8 +54,8 @@ std::vector<FieldError> validation_errors(F&& f) {
 }
 
 // Whether `errors` has one at exactly `pointer` whose message contains `part`.
-inline ::testing::AssertionResult has_error(const std::vector<FieldError>& errors, const std::string& pointer,
-                                            const std::string& part) {
+inline ::testing::AssertionResult has_error(const std::vector<FieldError>& errors,
+                                            const std::string& pointer, const std::string& part) {
   for (const FieldError& e : errors) {
     if (e.pointer == pointer && e.message.find(part) != std::string::npos)
       return ::testing::AssertionSuccess();

@@ -1,6 +1,6 @@
-#include <mirsplan/api/errors.h>
-
 #include <gtest/gtest.h>
+
+#include <mirsplan/api/errors.h>
 
 #include "error_list.h"
 #include "json_pointer.h"
@@ -9,11 +9,12 @@ namespace mirsplan::api {
 namespace {
 
 TEST(FormatErrors, OneLinePerErrorWithDocumentForTheEmptyPointer) {
-  const std::vector<FieldError> errors = {{"", "invalid JSON at byte 3: x"},
-                                          {"/objects/2/parts/0/points", "3 points, a part needs at least 4"}};
-  EXPECT_EQ(
-      format_errors(errors),
-      "(document): invalid JSON at byte 3: x\n/objects/2/parts/0/points: 3 points, a part needs at least 4");
+  const std::vector<FieldError> errors = {
+      {"", "invalid JSON at byte 3: x"},
+      {"/objects/2/parts/0/points", "3 points, a part needs at least 4"}};
+  EXPECT_EQ(format_errors(errors),
+            "(document): invalid JSON at byte 3: x\n/objects/2/parts/0/points: 3 points, a part "
+            "needs at least 4");
   EXPECT_EQ(format_errors({}), "");
 }
 
@@ -22,7 +23,8 @@ TEST(ValidationError, KeepsTheErrorsAndDescribesThemInWhat) {
       {{"/degree", "must be an integer"}, {"/steps", "must be an integer from 2 to 10000"}});
   ASSERT_EQ(e.errors().size(), 2u);
   EXPECT_EQ(e.errors()[1].pointer, "/steps");
-  EXPECT_EQ(std::string(e.what()), "/degree: must be an integer\n/steps: must be an integer from 2 to 10000");
+  EXPECT_EQ(std::string(e.what()),
+            "/degree: must be an integer\n/steps: must be an integer from 2 to 10000");
 }
 
 TEST(ErrorList, ListsTheFirstHundredAndCountsTheRest) {

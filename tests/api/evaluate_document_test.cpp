@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
-
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
-#include "api_test_scene.h"
 #include <mirsplan/bezier.h>
+
+#include "api_test_scene.h"
 
 namespace mirsplan::api {
 namespace {
@@ -88,7 +89,8 @@ TEST_F(EvaluateDocument, ExactlyOneOfControlPointsAndTips) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_TRUE(has_error(errors, "/tips", "not both"));
   json neither = {{"entry_point", {0, 0, 0}}};
-  EXPECT_TRUE(has_error(errors_for(neither), "", "one of \"control_points\" or \"tips\" is required"));
+  EXPECT_TRUE(
+      has_error(errors_for(neither), "", "one of \"control_points\" or \"tips\" is required"));
 }
 
 TEST_F(EvaluateDocument, StepsOnlyWithControlPoints) {

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
-
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
+
 #include "api_test_scene.h"
 
 namespace mirsplan::api {
@@ -21,16 +22,18 @@ TEST(ParseJsonText, SyntaxErrorGivesTheBytePositionAtTheDocument) {
   const auto errors = validation_errors([] { (void)parse_json_text(R"({"a": tru})"); });
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "");
-  EXPECT_NE(errors[0].message.find("invalid JSON at byte 10"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("invalid JSON at byte 10"), std::string::npos)
+      << errors[0].message;
   EXPECT_EQ(errors[0].message.find("[json.exception"), std::string::npos) << errors[0].message;
 }
 
 TEST(ParseJsonText, RejectsEmptyAndTruncatedText) {
-  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text(""); }), "", "invalid JSON at byte 1"));
-  EXPECT_TRUE(
-      has_error(validation_errors([] { (void)parse_json_text(R"({"objects": [)"); }), "", "invalid JSON"));
-  EXPECT_TRUE(
-      has_error(validation_errors([] { (void)parse_json_text("{} {}"); }), "", "invalid JSON at byte"));
+  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text(""); }), "",
+                        "invalid JSON at byte 1"));
+  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text(R"({"objects": [)"); }), "",
+                        "invalid JSON"));
+  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text("{} {}"); }), "",
+                        "invalid JSON at byte"));
 }
 
 TEST(ParseJsonText, ErrorMessageIsShortAndSerialisable) {
@@ -41,7 +44,8 @@ TEST(ParseJsonText, ErrorMessageIsShortAndSerialisable) {
   EXPECT_LT(long_errors[0].message.size(), 400u);
   EXPECT_NE(long_errors[0].message.find("..."), std::string::npos);
 
-  const auto utf8_errors = validation_errors([] { (void)parse_json_text("{\"name\": \"\xff\xfe\"}"); });
+  const auto utf8_errors =
+      validation_errors([] { (void)parse_json_text("{\"name\": \"\xff\xfe\"}"); });
   ASSERT_EQ(utf8_errors.size(), 1u);
   EXPECT_NO_THROW((void)json(utf8_errors[0].message).dump());
   EXPECT_NE(utf8_errors[0].message.find("\\xff"), std::string::npos) << utf8_errors[0].message;
@@ -52,7 +56,8 @@ TEST(ParseJsonText, RejectsDeepNesting) {
   const auto errors = validation_errors([&] { (void)parse_json_text(deep); });
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "");
-  EXPECT_NE(errors[0].message.find("nested deeper than 64 levels"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("nested deeper than 64 levels"), std::string::npos)
+      << errors[0].message;
   EXPECT_NE(errors[0].message.find("byte 65"), std::string::npos) << errors[0].message;
 }
 
@@ -64,16 +69,17 @@ TEST(ParseJsonText, AcceptsSixtyFourLevelsAndIgnoresBracketsInStrings) {
 }
 
 TEST(ParseJsonText, NumberOverflowIsRejectedAsNotFiniteAtItsField) {
-  const auto errors = validation_errors(
-      [] { (void)parse_json_text(R"({"objects": [{"name": "a", "points": [[0, 0, 0], [1, 1e400, 0]]}]})"); });
+  const auto errors = validation_errors([] {
+    (void)parse_json_text(R"({"objects": [{"name": "a", "points": [[0, 0, 0], [1, 1e400, 0]]}]})");
+  });
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_TRUE(has_error(errors, "/objects/0/points/1/1", "must be a finite number"));
   EXPECT_TRUE(has_error(errors, "/objects/0/points/1/1", "1e400"));
 
-  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text(R"({"steps": -1e400})"); }), "/steps",
+  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text(R"({"steps": -1e400})"); }),
+                        "/steps", "must be a finite number"));
+  EXPECT_TRUE(has_error(validation_errors([] { (void)parse_json_text("1e400"); }), "",
                         "must be a finite number"));
-  EXPECT_TRUE(
-      has_error(validation_errors([] { (void)parse_json_text("1e400"); }), "", "must be a finite number"));
 }
 
 TEST(ParseJsonText, NonFiniteValuesBuiltInMemoryAreRejectedByTheValidators) {
@@ -107,7 +113,8 @@ TEST(ParseJsonText, DuplicateKeysAreErrorsAtTheSecondOccurrence) {
 }
 
 TEST(ParseJsonText, SameKeyInDifferentObjectsIsFine) {
-  const json doc = parse_json_text(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [[1, {"x": 3}], {"x": 4}]})");
+  const json doc =
+      parse_json_text(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [[1, {"x": 3}], {"x": 4}]})");
   EXPECT_EQ(doc["c"][0][1]["x"], 3);
   EXPECT_EQ(doc["c"][1]["x"], 4);
 }

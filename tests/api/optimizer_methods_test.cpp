@@ -1,13 +1,14 @@
 // Every optimiser the core knows is a valid `optimizer.method`, and
 // api/openapi.yaml lists exactly those.
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
-#include "api_test_scene.h"
 #include <mirsplan/optimizer.h>
+
+#include "api_test_scene.h"
 #include "tests/support/test_paths.h"
 
 namespace mirsplan::api {
@@ -16,7 +17,9 @@ namespace {
 TEST(OptimizerMethods, EveryNameIsAcceptedInARequest) {
   const Scene scene = test::cube_scene();
   for (const std::string& name : optimizer_names()) {
-    const json doc = {{"entry_point", {15, 5, 60}}, {"start", {15, 5, 12}}, {"goal", {25, 5, -5}},
+    const json doc = {{"entry_point", {15, 5, 60}},
+                      {"start", {15, 5, 12}},
+                      {"goal", {25, 5, -5}},
                       {"optimizer", {{"method", name}}}};
     EXPECT_EQ(parse_plan_request(doc, scene).optimizer.method, name);
     EXPECT_NE(make_optimizer(name), nullptr) << name;
@@ -25,7 +28,8 @@ TEST(OptimizerMethods, EveryNameIsAcceptedInARequest) {
 
 // The names in the Optimizer schema's `method: enum: [...]`.
 std::vector<std::string> openapi_methods() {
-  const std::string yaml = mirsplan::test::read_file(mirsplan::test::source_dir() + "/api/openapi.yaml");
+  const std::string yaml =
+      mirsplan::test::read_file(mirsplan::test::source_dir() + "/api/openapi.yaml");
   const auto schema = yaml.find("\n    Optimizer:\n");
   const auto method = yaml.find("\n        method:\n", schema);
   const auto open = yaml.find("enum: [", method) + 7, close = yaml.find(']', open);

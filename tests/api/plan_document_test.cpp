@@ -1,11 +1,12 @@
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
-#include "api_test_scene.h"
 #include <mirsplan/bezier.h>
+
+#include "api_test_scene.h"
 
 namespace mirsplan::api {
 namespace {
@@ -120,7 +121,8 @@ TEST_F(PlanDocument, RequiredPointsAreAllReported) {
   EXPECT_EQ(errors.size(), 3u);
   EXPECT_TRUE(has_error(errors_for(json::array()), "", "must be an object"));
   EXPECT_TRUE(has_error(errors_with("/start", {1, 2}), "/start", "has 2 values"));
-  EXPECT_TRUE(has_error(errors_with("/entry_point", {1, "2", 3}), "/entry_point/1", "must be a number"));
+  EXPECT_TRUE(
+      has_error(errors_with("/entry_point", {1, "2", 3}), "/entry_point/1", "must be a number"));
 }
 
 TEST_F(PlanDocument, DegreeRange) {
@@ -148,13 +150,13 @@ TEST_F(PlanDocument, StepsRange) {
 
 TEST_F(PlanDocument, ProbeRules) {
   EXPECT_TRUE(has_error(errors_with("/probe/sides", 2), "/probe/sides", "from 3 to 64"));
-  EXPECT_TRUE(
-      has_error(errors_with("/probe/sides", ProbeSpec::kMaxSides + 1), "/probe/sides", "from 3 to 64"));
+  EXPECT_TRUE(has_error(errors_with("/probe/sides", ProbeSpec::kMaxSides + 1), "/probe/sides",
+                        "from 3 to 64"));
   EXPECT_TRUE(has_error(errors_with("/probe/radius", 0), "/probe/radius", "greater than 0"));
   EXPECT_TRUE(has_error(errors_with("/probe/radius", -2), "/probe/radius", "greater than 0"));
   EXPECT_TRUE(has_error(errors_with("/probe/radius", 100.5), "/probe/radius", "at most 100"));
-  EXPECT_TRUE(
-      has_error(errors_with("/probe/shape", "cube"), "/probe/shape", "\"prism\", \"cylinder\", \"capsule\""));
+  EXPECT_TRUE(has_error(errors_with("/probe/shape", "cube"), "/probe/shape",
+                        "\"prism\", \"cylinder\", \"capsule\""));
   EXPECT_TRUE(has_error(errors_with("/probe", "prism"), "/probe", "must be an object"));
   json doc = minimal_request();
   doc["probe"] = {{"radius", 100}};
@@ -178,25 +180,32 @@ TEST_F(PlanDocument, OptimizerRules) {
                         "\"multistart\", \"nelder-mead\""));
   EXPECT_TRUE(has_error(errors_with("/optimizer/initial", "curved"), "/optimizer/initial",
                         "\"random\", \"straight\""));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/seed", -1), "/optimizer/seed", "non-negative integer"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/seed", 1.5), "/optimizer/seed", "non-negative integer"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/seed", "1"), "/optimizer/seed", "non-negative integer"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/seed", 1.9e19), "/optimizer/seed", "non-negative integer"));
+  EXPECT_TRUE(
+      has_error(errors_with("/optimizer/seed", -1), "/optimizer/seed", "non-negative integer"));
+  EXPECT_TRUE(
+      has_error(errors_with("/optimizer/seed", 1.5), "/optimizer/seed", "non-negative integer"));
+  EXPECT_TRUE(
+      has_error(errors_with("/optimizer/seed", "1"), "/optimizer/seed", "non-negative integer"));
+  EXPECT_TRUE(
+      has_error(errors_with("/optimizer/seed", 1.9e19), "/optimizer/seed", "non-negative integer"));
   EXPECT_TRUE(has_error(errors_with("/optimizer/max_evaluations", 0), "/optimizer/max_evaluations",
                         "from 1 to 10000000"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/max_evaluations", 10000001), "/optimizer/max_evaluations",
-                        "from 1 to 10000000"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/max_evaluations", 10.5), "/optimizer/max_evaluations",
-                        "must be an integer"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/restarts", -1), "/optimizer/restarts", "from 0 to 1000"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/restarts", 1001), "/optimizer/restarts", "from 0 to 1000"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/tolerance", 0), "/optimizer/tolerance", "greater than 0"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/max_evaluations", 10000001),
+                        "/optimizer/max_evaluations", "from 1 to 10000000"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/max_evaluations", 10.5),
+                        "/optimizer/max_evaluations", "must be an integer"));
   EXPECT_TRUE(
-      has_error(errors_with("/optimizer/tolerance", false), "/optimizer/tolerance", "must be a number"));
+      has_error(errors_with("/optimizer/restarts", -1), "/optimizer/restarts", "from 0 to 1000"));
   EXPECT_TRUE(
-      has_error(errors_with("/optimizer/time_limit_ms", 0), "/optimizer/time_limit_ms", "greater than 0"));
+      has_error(errors_with("/optimizer/restarts", 1001), "/optimizer/restarts", "from 0 to 1000"));
   EXPECT_TRUE(
-      has_error(errors_with("/optimizer/time_limit_ms", -5), "/optimizer/time_limit_ms", "greater than 0"));
+      has_error(errors_with("/optimizer/tolerance", 0), "/optimizer/tolerance", "greater than 0"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/tolerance", false), "/optimizer/tolerance",
+                        "must be a number"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/time_limit_ms", 0), "/optimizer/time_limit_ms",
+                        "greater than 0"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/time_limit_ms", -5), "/optimizer/time_limit_ms",
+                        "greater than 0"));
 }
 
 TEST_F(PlanDocument, OptionalObjectiveTermsAreOffByDefaultAndNonNegative) {
@@ -224,7 +233,8 @@ TEST_F(PlanDocument, SeedTakesTheWholeUnsignedRange) {
   json doc = minimal_request();
   doc["optimizer"] = {{"seed", UINT64_MAX}};
   EXPECT_EQ(parse_plan_request(doc, scene).optimizer.seed, UINT64_MAX);
-  const json from_text = parse_json_text(R"({"entry_point": [0,0,0], "start": [1,1,1], "goal": [2,2,2],
+  const json from_text =
+      parse_json_text(R"({"entry_point": [0,0,0], "start": [1,1,1], "goal": [2,2,2],
                           "optimizer": {"seed": 18446744073709551615}})");
   EXPECT_EQ(parse_plan_request(from_text, scene).optimizer.seed, UINT64_MAX);
   doc["optimizer"] = {{"seed", 0}};
@@ -254,7 +264,8 @@ TEST_F(PlanDocument, BoundingBoxRules) {
   const auto reversed = errors_for(doc);
   EXPECT_TRUE(has_error(reversed, "/bounding_box/min", "min.y (5) is greater than max.y (3)"));
   EXPECT_EQ(reversed.size(), 1u);  // no start/goal check against a box that is not one
-  doc["bounding_box"] = {{"min", {0, 0, 0}}, {"max", {10, 10, std::numeric_limits<double>::infinity()}}};
+  doc["bounding_box"] = {{"min", {0, 0, 0}},
+                         {"max", {10, 10, std::numeric_limits<double>::infinity()}}};
   EXPECT_TRUE(has_error(errors_for(doc), "/bounding_box/max/2", "must be a finite number"));
   doc["bounding_box"] = {{"min", {-50, -50, -50}}, {"max", {50, 50, 50}}, {"mid", {0, 0, 0}}};
   EXPECT_TRUE(has_error(errors_for(doc), "/bounding_box/mid", "unknown field"));
@@ -321,11 +332,11 @@ TEST_F(PlanDocument, CollectsAllErrorsAtOnce) {
 }
 
 TEST_F(PlanDocument, OverflowingNumberInTextIsNotFinite) {
-  EXPECT_TRUE(
-      has_error(validation_errors([] { (void)parse_json_text(R"({"optimizer": {"tolerance": 1e400}})"); }),
-                "/optimizer/tolerance", "must be a finite number"));
-  EXPECT_TRUE(has_error(errors_with("/start/0", std::numeric_limits<double>::infinity()), "/start/0",
-                        "must be a finite number"));
+  EXPECT_TRUE(has_error(
+      validation_errors([] { (void)parse_json_text(R"({"optimizer": {"tolerance": 1e400}})"); }),
+      "/optimizer/tolerance", "must be a finite number"));
+  EXPECT_TRUE(has_error(errors_with("/start/0", std::numeric_limits<double>::infinity()),
+                        "/start/0", "must be a finite number"));
 }
 
 TEST_F(PlanDocument, ToJsonWritesEveryFieldAndRoundTrips) {
@@ -335,8 +346,8 @@ TEST_F(PlanDocument, ToJsonWritesEveryFieldAndRoundTrips) {
   doc["engine"] = "ccd-mpr";
   const PlanRequest r = parse_plan_request(doc, scene);
   const json out = plan_request_to_json(r);
-  for (const char* field :
-       {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe", "optimizer", "engine"}) {
+  for (const char* field : {"entry_point", "start", "goal", "degree", "steps", "bounding_box",
+                            "probe", "optimizer", "engine"}) {
     EXPECT_TRUE(out.contains(field)) << field;
   }
   EXPECT_EQ(out.size(), 9u);

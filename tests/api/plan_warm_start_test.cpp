@@ -1,13 +1,14 @@
 // optimizer.initial as {"control_points": [...]}: a warm re-plan from a
 // previous result. Every rule has its error pointer; the request as run
 // round-trips the points.
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
+
 #include "api_test_scene.h"
 
 namespace mirsplan::api {
@@ -27,7 +28,8 @@ json warm_request() {
           {"goal", {25, 5, -5}},
           {"optimizer",
            {{"initial",
-             {{"control_points", {{15, 5, 12}, {17, 5, 10}, {19, 5, 6}, {21, 5, 2}, {23, 5, -2}, {25, 5, -5}}}}}}}};
+             {{"control_points",
+               {{15, 5, 12}, {17, 5, 10}, {19, 5, 6}, {21, 5, 2}, {23, 5, -2}, {25, 5, -5}}}}}}}};
 }
 
 class PlanWarmStart : public ::testing::Test {
@@ -51,9 +53,10 @@ TEST_F(PlanWarmStart, ReadsEveryPointInOrder) {
                                       Vec3(21, 5, 2),  Vec3(23, 5, -2), Vec3(25, 5, -5)};
   EXPECT_EQ(r.initial_control_points, expected);
   EXPECT_EQ(r.optimizer.initial, InitialTrajectory::random);  // unused with a warm start
-  EXPECT_TRUE(parse_plan_request({{"entry_point", {15, 5, 60}}, {"start", {15, 5, 12}}, {"goal", {25, 5, -5}}},
-                                 scene)
-                  .initial_control_points.empty());
+  EXPECT_TRUE(
+      parse_plan_request(
+          {{"entry_point", {15, 5, 60}}, {"start", {15, 5, 12}}, {"goal", {25, 5, -5}}}, scene)
+          .initial_control_points.empty());
 }
 
 TEST_F(PlanWarmStart, EndsWithin1e9AreTakenAsStartAndGoalExactly) {
@@ -75,7 +78,8 @@ TEST_F(PlanWarmStart, CountMustBeDegreePlusOne) {
   doc["degree"] = 3;
   EXPECT_TRUE(has_error(errors_for(doc), kPoints, "6 control points, must be degree + 1 = 4"));
   EXPECT_TRUE(has_error(errors_with(kPoints, json::array()), kPoints, "0 control points"));
-  EXPECT_TRUE(has_error(errors_with(kPoints, json::array({{15, 5, 12}})), kPoints, "1 control points"));
+  EXPECT_TRUE(
+      has_error(errors_with(kPoints, json::array({{15, 5, 12}})), kPoints, "1 control points"));
   // A long list is refused by its length, without reading its points.
   errors = errors_with(kPoints, json(std::vector<json>(1000, "x")));
   ASSERT_EQ(errors.size(), 1u);
@@ -92,8 +96,10 @@ TEST_F(PlanWarmStart, DegreeOneTakesJustStartAndGoal) {
 TEST_F(PlanWarmStart, FirstPointMustEqualStart) {
   const auto errors = errors_with(kPoints + "/0", {15, 5, 11});
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_TRUE(has_error(errors, kPoints + "/0", "(15, 5, 11) must equal start (15, 5, 12) (within 1e-9 mm)"));
-  EXPECT_TRUE(has_error(errors_with(kPoints + "/0", {15, 5, 12 + 2e-9}), kPoints + "/0", "must equal start"));
+  EXPECT_TRUE(has_error(errors, kPoints + "/0",
+                        "(15, 5, 11) must equal start (15, 5, 12) (within 1e-9 mm)"));
+  EXPECT_TRUE(has_error(errors_with(kPoints + "/0", {15, 5, 12 + 2e-9}), kPoints + "/0",
+                        "must equal start"));
 }
 
 TEST_F(PlanWarmStart, LastPointMustEqualGoal) {
@@ -111,7 +117,8 @@ TEST_F(PlanWarmStart, InteriorPointsMustLieInsideTheBox) {
   doc["optimizer"]["initial"]["control_points"][4] = {23, 5, -7};
   errors = errors_for(doc);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_TRUE(has_error(errors, kPoints + "/4", "is outside the given bounding box, min (0, 0, -6)"));
+  EXPECT_TRUE(
+      has_error(errors, kPoints + "/4", "is outside the given bounding box, min (0, 0, -6)"));
   doc["optimizer"]["initial"]["control_points"][4] = {23, 5, -6};  // on the face: inside
   EXPECT_EQ(parse_plan_request(doc, scene).initial_control_points[4], Vec3(23, 5, -6));
 }
@@ -123,8 +130,8 @@ TEST_F(PlanWarmStart, WrongTypesHaveTheirPointers) {
                         "must be \"random\", \"straight\" or"));
   EXPECT_TRUE(has_error(errors_with("/optimizer/initial", json::object()), kPoints, "is required"));
   EXPECT_TRUE(has_error(errors_with(kPoints, "all of them"), kPoints, "must be an array"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/initial/points", json::array()), "/optimizer/initial/points",
-                        "unknown field"));
+  EXPECT_TRUE(has_error(errors_with("/optimizer/initial/points", json::array()),
+                        "/optimizer/initial/points", "unknown field"));
   EXPECT_TRUE(has_error(errors_with(kPoints + "/2", {19, 5}), kPoints + "/2", "has 2 values"));
   EXPECT_TRUE(has_error(errors_with(kPoints + "/3/1", "5"), kPoints + "/3/1", "must be a number"));
   EXPECT_TRUE(has_error(errors_with(kPoints + "/3/1", std::numeric_limits<double>::infinity()),
@@ -178,11 +185,12 @@ TEST_F(PlanWarmStart, RequestAsRunRoundTripsThePoints) {
   json doc = warm_request();
   doc["optimizer"]["initial"]["control_points"][2] = {0.1 + 0.2, 5.0 / 3.0, -1e-300};
   const PlanRequest odd = parse_plan_request(doc, scene);
-  EXPECT_EQ(parse_plan_request(parse_json_text(plan_request_to_json(odd).dump()), scene).initial_control_points,
+  EXPECT_EQ(parse_plan_request(parse_json_text(plan_request_to_json(odd).dump()), scene)
+                .initial_control_points,
             odd.initial_control_points);
   // Without a warm start, initial stays a name.
-  const PlanRequest cold =
-      parse_plan_request({{"entry_point", {15, 5, 60}}, {"start", {15, 5, 12}}, {"goal", {25, 5, -5}}}, scene);
+  const PlanRequest cold = parse_plan_request(
+      {{"entry_point", {15, 5, 60}}, {"start", {15, 5, 12}}, {"goal", {25, 5, -5}}}, scene);
   EXPECT_EQ(plan_request_to_json(cold)["optimizer"]["initial"], "random");
 }
 

@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
-
 #include <set>
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
+
 #include "api_test_scene.h"
 
 namespace mirsplan::api {
@@ -18,7 +19,8 @@ std::set<std::string> keys(const json& object) {
   return names;
 }
 
-TraceSample sample(std::optional<double> u, const Vec3& tip, double pd, std::vector<double> by_object) {
+TraceSample sample(std::optional<double> u, const Vec3& tip, double pd,
+                   std::vector<double> by_object) {
   TraceSample s;
   s.u = u;
   s.tip = tip;
@@ -40,7 +42,8 @@ PlanResult hand_made_result() {
   r.elapsed_ms = 56.5;
   r.feasible = false;
   r.max_penetration_by_object = {1.2, 0.0};
-  r.trace = {sample(0.0, Vec3(1, 2, 3), 3.1, {1.2, 0.0}), sample(1.0, Vec3(7, 8, 9.25), 0.0, {0.0, 0.0})};
+  r.trace = {sample(0.0, Vec3(1, 2, 3), 3.1, {1.2, 0.0}),
+             sample(1.0, Vec3(7, 8, 9.25), 0.0, {0.0, 0.0})};
   r.convergence = {{1, 290.7}, {40, 12.5}};
   return r;
 }

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
-
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
+
 #include "api_test_scene.h"
 
 namespace mirsplan::api {
@@ -54,8 +55,8 @@ TEST(SceneDocument, NameIsOptional) {
 }
 
 TEST(SceneDocument, PointsShorthandIsOnePart) {
-  const SceneSpec spec =
-      parse_scene({{"objects", {{{"name", "gallbladder"}, {"stiffness", 3}, {"points", cube_points(5)}}}}});
+  const SceneSpec spec = parse_scene(
+      {{"objects", {{{"name", "gallbladder"}, {"stiffness", 3}, {"points", cube_points(5)}}}}});
   ASSERT_EQ(spec.objects[0].parts.size(), 1u);
   EXPECT_EQ(spec.objects[0].parts[0].points.size(), 8u);
   EXPECT_EQ(spec.objects[0].stiffness, 3.0);
@@ -64,8 +65,10 @@ TEST(SceneDocument, PointsShorthandIsOnePart) {
 TEST(SceneDocument, DocumentMustBeAnObjectWithObjects) {
   EXPECT_TRUE(has_error(scene_errors(json::array()), "", "must be an object"));
   EXPECT_TRUE(has_error(scene_errors(json::object()), "/objects", "is required"));
-  EXPECT_TRUE(has_error(scene_errors({{"objects", json::array()}}), "/objects", "at least one object"));
-  EXPECT_TRUE(has_error(scene_errors({{"objects", json::array({42})}}), "/objects/0", "must be an object"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", json::array()}}), "/objects", "at least one object"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", json::array({42})}}), "/objects/0", "must be an object"));
   EXPECT_TRUE(has_error(scene_errors({{"objects", 3}}), "/objects", "must be an array"));
 }
 
@@ -79,10 +82,10 @@ TEST(SceneDocument, NamesMustMatchThePattern) {
   EXPECT_EQ(errors.size(), 3u);
 
   EXPECT_NO_THROW(parse_scene({{"objects", {object_doc(std::string(64, 'a'), 0)}}}));
-  EXPECT_TRUE(
-      has_error(scene_errors({{"name", ""}, {"objects", {object_doc("a", 0)}}}), "/name", "must match"));
-  EXPECT_TRUE(
-      has_error(scene_errors({{"name", 7}, {"objects", {object_doc("a", 0)}}}), "/name", "must be a string"));
+  EXPECT_TRUE(has_error(scene_errors({{"name", ""}, {"objects", {object_doc("a", 0)}}}), "/name",
+                        "must match"));
+  EXPECT_TRUE(has_error(scene_errors({{"name", 7}, {"objects", {object_doc("a", 0)}}}), "/name",
+                        "must be a string"));
 }
 
 TEST(SceneDocument, ObjectNameIsRequired) {
@@ -92,7 +95,8 @@ TEST(SceneDocument, ObjectNameIsRequired) {
 }
 
 TEST(SceneDocument, DuplicateNameIsReportedAtTheSecondNamingTheFirst) {
-  json doc = {{"objects", {object_doc("liver", 0), object_doc("kidney", 20), object_doc("liver", 40)}}};
+  json doc = {
+      {"objects", {object_doc("liver", 0), object_doc("kidney", 20), object_doc("liver", 40)}}};
   const auto errors = scene_errors(doc);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/objects/2/name");
@@ -104,23 +108,29 @@ TEST(SceneDocument, StiffnessMustBePositiveAndFinite) {
   for (const json& bad : {json(0), json(-1.5), json("2"), json(true), json(nullptr)}) {
     json object = object_doc("a", 0);
     object["stiffness"] = bad;
-    EXPECT_EQ(scene_errors({{"objects", {object}}}).at(0).pointer, "/objects/0/stiffness") << bad.dump();
+    EXPECT_EQ(scene_errors({{"objects", {object}}}).at(0).pointer, "/objects/0/stiffness")
+        << bad.dump();
   }
   json object = object_doc("a", 0);
   object["stiffness"] = 0;
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "greater than 0"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "greater than 0"));
   object["stiffness"] = "2";
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "must be a number"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "must be a number"));
   object.erase("stiffness");
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "is required"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {object}}}), "/objects/0/stiffness", "is required"));
 }
 
 TEST(SceneDocument, MaxPenetrationMustBeNonNegativeAndFinite) {
   json object = object_doc("a", 0);
   object["max_penetration"] = -0.1;
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {object}}}), "/objects/0/max_penetration", "at least 0"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {object}}}), "/objects/0/max_penetration", "at least 0"));
   object["max_penetration"] = std::numeric_limits<double>::infinity();
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {object}}}), "/objects/0/max_penetration", "finite"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {object}}}), "/objects/0/max_penetration", "finite"));
   object["max_penetration"] = 0;
   EXPECT_EQ(*parse_scene({{"objects", {object}}}).objects[0].max_penetration, 0.0);
 }
@@ -131,14 +141,16 @@ TEST(SceneDocument, PartsAndPointsTogetherOrNeitherAreErrors) {
   EXPECT_TRUE(has_error(scene_errors({{"objects", {both}}}), "/objects/0/points", "not both"));
   json neither = object_doc("a", 0);
   neither.erase("parts");
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {neither}}}), "/objects/0", "\"parts\" or \"points\""));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {neither}}}), "/objects/0", "\"parts\" or \"points\""));
   json no_parts = object_doc("a", 0);
   no_parts["parts"] = json::array();
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {no_parts}}}), "/objects/0/parts", "at least one part"));
+  EXPECT_TRUE(
+      has_error(scene_errors({{"objects", {no_parts}}}), "/objects/0/parts", "at least one part"));
   json part_without_points = object_doc("a", 0);
   part_without_points["parts"] = {json::object()};
-  EXPECT_TRUE(has_error(scene_errors({{"objects", {part_without_points}}}), "/objects/0/parts/0/points",
-                        "is required"));
+  EXPECT_TRUE(has_error(scene_errors({{"objects", {part_without_points}}}),
+                        "/objects/0/parts/0/points", "is required"));
 }
 
 TEST(SceneDocument, APartNeedsFourPoints) {
@@ -191,11 +203,12 @@ TEST(SceneDocument, UnknownFieldPointerEscapesTheKey) {
 TEST(SceneDocument, CollectsAllErrorsAtOnce) {
   json bad_point = object_doc("kidney", 20);
   bad_point["parts"][0]["points"][0] = {0, 0};
-  json doc = {
-      {"name", "bad name"},
-      {"objects",
-       {{{"name", "liver"}, {"stiffness", -1}, {"points", {{0, 0, 0}}}}, bad_point, object_doc("liver", 40)}},
-      {"extra", 1}};
+  json doc = {{"name", "bad name"},
+              {"objects",
+               {{{"name", "liver"}, {"stiffness", -1}, {"points", {{0, 0, 0}}}},
+                bad_point,
+                object_doc("liver", 40)}},
+              {"extra", 1}};
   const auto errors = scene_errors(doc);
   EXPECT_TRUE(has_error(errors, "/extra", "unknown field"));
   EXPECT_TRUE(has_error(errors, "/name", "must match"));
@@ -209,20 +222,24 @@ TEST(SceneDocument, CollectsAllErrorsAtOnce) {
 TEST(SceneDocument, ManyErrorsAreCutOffWithANote) {
   json points = json::array();
   for (int i = 0; i < 30000; ++i) points.push_back({i, "y", 0});
-  const auto errors = scene_errors({{"objects", {{{"name", "a"}, {"stiffness", 1}, {"points", points}}}}});
+  const auto errors =
+      scene_errors({{"objects", {{{"name", "a"}, {"stiffness", 1}, {"points", points}}}}});
   ASSERT_EQ(errors.size(), 101u);
   EXPECT_EQ(errors[0].pointer, "/objects/0/points/0/1");
   EXPECT_EQ(errors[99].pointer, "/objects/0/points/99/1");
   EXPECT_EQ(errors[100].pointer, "");
-  EXPECT_NE(errors[100].message.find("29900 more errors omitted"), std::string::npos) << errors[100].message;
+  EXPECT_NE(errors[100].message.find("29900 more errors omitted"), std::string::npos)
+      << errors[100].message;
 }
 
 TEST(SceneDocument, LargeValidCloudParses) {
   json points = json::array();
   for (int i = 0; i < 40000; ++i) points.push_back({i % 7, (i / 7) % 11, i * 0.25});
-  const SceneSpec spec = parse_scene({{"objects", {{{"name", "a"}, {"stiffness", 1}, {"points", points}}}}});
+  const SceneSpec spec =
+      parse_scene({{"objects", {{{"name", "a"}, {"stiffness", 1}, {"points", points}}}}});
   ASSERT_EQ(spec.objects[0].parts[0].points.size(), 40000u);
-  EXPECT_EQ(spec.objects[0].parts[0].points[39999], Vec3(39999 % 7, (39999 / 7) % 11, 39999 * 0.25));
+  EXPECT_EQ(spec.objects[0].parts[0].points[39999],
+            Vec3(39999 % 7, (39999 / 7) % 11, 39999 * 0.25));
 }
 
 TEST(BuildScene, BuildsTheHulls) {
@@ -245,14 +262,17 @@ TEST(BuildScene, DegeneratePartPointsAtItsPoints) {
   EXPECT_EQ(errors[0].pointer, "/objects/1/parts/1/points");
   EXPECT_FALSE(errors[0].message.empty());
   // Without the document the parts form is assumed.
-  EXPECT_EQ(validation_errors([&] { (void)build_scene(spec); }).at(0).pointer, "/objects/1/parts/1/points");
+  EXPECT_EQ(validation_errors([&] { (void)build_scene(spec); }).at(0).pointer,
+            "/objects/1/parts/1/points");
 }
 
 TEST(BuildScene, DegenerateShorthandPointsAtTheObjectsPoints) {
   json doc = {
-      {"objects", {object_doc("a", 0), {{"name", "flat"}, {"stiffness", 1}, {"points", coplanar_points()}}}}};
+      {"objects",
+       {object_doc("a", 0), {{"name", "flat"}, {"stiffness", 1}, {"points", coplanar_points()}}}}};
   const SceneSpec spec = parse_scene(doc);
-  EXPECT_EQ(validation_errors([&] { (void)build_scene(spec, &doc); }).at(0).pointer, "/objects/1/points");
+  EXPECT_EQ(validation_errors([&] { (void)build_scene(spec, &doc); }).at(0).pointer,
+            "/objects/1/points");
 }
 
 TEST(BuildScene, ObjectLevelErrorPointsAtTheObject) {

@@ -3,15 +3,16 @@
 // and with the plain-libccd baseline, on the same fixed random trajectories
 // (clients/cli/pd_baseline.h), plus the default engine's scaling in points
 // per organ and in organs. Run: build/tests/pd_benchmark
-#include <benchmark/benchmark.h>
-
 #include <map>
 #include <memory>
 #include <utility>
 
-#include "pd_baseline.h"
+#include <benchmark/benchmark.h>
+
 #include <mirsplan/cost.h>
 #include <mirsplan/synthetic_scene.h>
+
+#include "pd_baseline.h"
 
 namespace mirsplan {
 namespace {
@@ -82,7 +83,11 @@ void BM_G_DefaultEngine_Points(benchmark::State& state) {
   const Fixture& first = fixture(10, 3000);
   run_exact(state, fixture(10, static_cast<int>(state.range(0)), &first), first);
 }
-BENCHMARK(BM_G_DefaultEngine_Points)->Arg(3000)->Arg(30000)->Arg(300000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_G_DefaultEngine_Points)
+    ->Arg(3000)
+    ->Arg(30000)
+    ->Arg(300000)
+    ->Unit(benchmark::kMillisecond);
 
 // Organs of 100 points each, spread through a larger box; same request and curves.
 void BM_G_DefaultEngine_Organs(benchmark::State& state) {

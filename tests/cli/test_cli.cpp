@@ -1,15 +1,15 @@
 // The `mirsplan` binary end to end: exit codes, outputs, no partial files.
-#include <gtest/gtest.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <mirsplan/api/documents.h>
+
 #include "tests/support/test_paths.h"
 
 namespace mirsplan {
@@ -25,8 +25,9 @@ struct CommandRun {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mirsplan-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("mirsplan-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -48,7 +49,8 @@ class Cli : public ::testing::Test {
 
   // A small synthetic scene (4 organs, 300 points each) and its request.
   void small_scene() const {
-    const CommandRun r = run("scene-gen --seed 3 --organs 4 --points 300 --scene-out s.json --request-out r.json");
+    const CommandRun r =
+        run("scene-gen --seed 3 --organs 4 --points 300 --scene-out s.json --request-out r.json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
 
@@ -110,7 +112,8 @@ TEST_F(Cli, InvalidSceneNamesTheObjectAndPart) {
   write("r.json", R"({"entry_point": [0,0,50], "start": [0,0,5], "goal": [0.5,0.5,0]})");
   const CommandRun r = run("plan --scene s.json --request r.json --out result.json");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/objects/0/parts/0/points: 3 points, a part needs at least 4"), std::string::npos)
+  EXPECT_NE(r.err.find("/objects/0/parts/0/points: 3 points, a part needs at least 4"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(path("result.json")));
 }
@@ -173,8 +176,10 @@ TEST_F(Cli, SceneGenIsDeterministicAndTheShippedExampleIsItsDefault) {
   EXPECT_EQ(test::read_file(path("a.json")), test::read_file(path("b.json")));
   EXPECT_EQ(test::read_file(path("ar.json")), test::read_file(path("br.json")));
   const std::string examples = test::source_dir() + "/clients/examples/";
-  EXPECT_EQ(test::read_file(path("a.json")), test::read_file(examples + "synthetic-abdomen.scene.json"));
-  EXPECT_EQ(test::read_file(path("ar.json")), test::read_file(examples + "synthetic-abdomen.request.json"));
+  EXPECT_EQ(test::read_file(path("a.json")),
+            test::read_file(examples + "synthetic-abdomen.scene.json"));
+  EXPECT_EQ(test::read_file(path("ar.json")),
+            test::read_file(examples + "synthetic-abdomen.request.json"));
   ASSERT_EQ(run("scene-gen --seed 2 --scene-out c.json --request-out cr.json").exit_code, 0);
   EXPECT_NE(test::read_file(path("a.json")), test::read_file(path("c.json")));
 }
@@ -205,15 +210,17 @@ TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
   api::json request = api::parse_json_text(test::read_file(path("r.json")));
   request["optimizer"]["max_evaluations"] = 40;
   write("r40.json", request.dump());
-  const std::string compare = "bench table1 --scene s.json --request r40.json --compare nelder-mead,DEFAULT "
-                              "--seeds 3 --cells 3x50,4x20 --json";
+  const std::string compare =
+      "bench table1 --scene s.json --request r40.json --compare nelder-mead,DEFAULT "
+      "--seeds 3 --cells 3x50,4x20 --json";
   const CommandRun r = run(compare);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const api::json rows = api::parse_json_text(r.out);
   ASSERT_EQ(rows.size(), 4u);  // two cells x two methods
   // The best-known G of each cell went on record (the CLI runs in dir_).
-  const std::string optima_path = path("tests/bench/optima/" + std::string(api::parse_json_text(
-      test::read_file(path("s.json")))["name"]) + "--r40.json");
+  const std::string optima_path = path(
+      "tests/bench/optima/" +
+      std::string(api::parse_json_text(test::read_file(path("s.json")))["name"]) + "--r40.json");
   const api::json optima = api::parse_json_text(test::read_file(optima_path));
   ASSERT_EQ(optima["cells"].size(), 2u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -221,7 +228,8 @@ TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
     EXPECT_EQ(row["method"], i % 2 == 0 ? "nelder-mead" : "multistart");
     EXPECT_EQ(row["degree"], i < 2 ? 3 : 4);
     EXPECT_EQ(row["steps"], i < 2 ? 50 : 20);
-    const double lowest = row["lowest"], mid = row["median"], p90 = row["p90"], worst = row["worst"];
+    const double lowest = row["lowest"], mid = row["median"], p90 = row["p90"],
+                 worst = row["worst"];
     const double best = row["best_known"];
     EXPECT_LE(lowest, mid);
     EXPECT_LE(mid, p90);
@@ -239,7 +247,9 @@ TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
   EXPECT_EQ(rows[0]["time_ratio_to_nelder_mead"].get<double>(), 1.0);
   // The stored control points reach the stored G (evaluate them).
   const api::json& cell = optima["cells"][0];
-  api::json e = {{"entry_point", request["entry_point"]}, {"control_points", cell["control_points"]}, {"steps", 50}};
+  api::json e = {{"entry_point", request["entry_point"]},
+                 {"control_points", cell["control_points"]},
+                 {"steps", 50}};
   write("e.json", e.dump());
   const CommandRun ev = run("evaluate --scene s.json --request e.json");
   ASSERT_EQ(ev.exit_code, 0) << ev.err;
@@ -250,7 +260,8 @@ TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
   lowered["cells"][0]["cost"] = 0.5 * cell["cost"].get<double>();
   write("tests/bench/optima/" + fs::path(optima_path).filename().string(), lowered.dump());
   ASSERT_EQ(run(compare).exit_code, 0);
-  EXPECT_EQ(api::parse_json_text(test::read_file(optima_path))["cells"][0]["cost"], lowered["cells"][0]["cost"]);
+  EXPECT_EQ(api::parse_json_text(test::read_file(optima_path))["cells"][0]["cost"],
+            lowered["cells"][0]["cost"]);
   // A record of another scene or request is refused, not mixed in.
   lowered["fingerprint"] = "0000000000000000";
   write("tests/bench/optima/" + fs::path(optima_path).filename().string(), lowered.dump());
@@ -263,7 +274,8 @@ TEST_F(Cli, BenchTable1ComparesMethodsOverSeedsAndKeepsTheBestKnownG) {
 
 TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {
   small_scene();
-  const CommandRun r = run("bench evaluate --scene s.json --request r.json --poses 40 --repeats 1 --json");
+  const CommandRun r =
+      run("bench evaluate --scene s.json --request r.json --poses 40 --repeats 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;  // it fails when the answers disagree on G or on the text
   const api::json rows = api::parse_json_text(r.out);
   ASSERT_EQ(rows.size(), 2u);  // the synthetic abdomen, then s.json + r.json
@@ -273,11 +285,13 @@ TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {
     EXPECT_EQ(row["poses"], 40);
     EXPECT_EQ(row["repeats"], 1);
     EXPECT_EQ(row["engine"], "exact");
-    for (const char* field : {"baseline_us_per_pose", "no_trace_us_per_pose", "trace_us_per_pose",
-                              "core_no_trace_us_per_pose", "core_trace_us_per_pose", "writing_us_per_pose"})
+    for (const char* field :
+         {"baseline_us_per_pose", "no_trace_us_per_pose", "trace_us_per_pose",
+          "core_no_trace_us_per_pose", "core_trace_us_per_pose", "writing_us_per_pose"})
       EXPECT_TRUE(row[field].is_number()) << field;
     // 40 samples of at least {"pd", "pd_by_object", "tip"} against the totals alone.
-    EXPECT_GT(row["trace_answer_mb"].get<double>(), row["no_trace_answer_mb"].get<double>() + 40 * 50e-6);
+    EXPECT_GT(row["trace_answer_mb"].get<double>(),
+              row["no_trace_answer_mb"].get<double>() + 40 * 50e-6);
     EXPECT_GT(row["no_trace_answer_mb"].get<double>(), 0.0);
     EXPECT_GT(row["cost"].get<double>(), 0.0);  // the trajectories cross the organs
     // libccd's EPA stops short of PD, never beyond it (PenetrationAccuracy), so its G is no larger.
@@ -289,7 +303,8 @@ TEST_F(Cli, BenchEvaluateRunsTheCommandWithAndWithoutTraceAsJson) {
 
 TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
   small_scene();
-  const CommandRun r = run("bench pd --scene s.json --request r.json --trajectories 2 --repeats 1 --json");
+  const CommandRun r =
+      run("bench pd --scene s.json --request r.json --trajectories 2 --repeats 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("machine: "), std::string::npos) << r.err;
   const api::json rows = api::parse_json_text(r.out);

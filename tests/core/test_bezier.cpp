@@ -2,6 +2,7 @@
 
 #include <mirsplan/bezier.h>
 #include <mirsplan/random.h>
+
 #include "tests/support/de_casteljau.h"
 
 namespace mirsplan {

@@ -1,8 +1,8 @@
 // The broad phase returns exactly the parts whose boxes overlap the query,
 // as a brute-force pass over every box does.
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/broad_phase.h>
 #include <mirsplan/random.h>
@@ -28,14 +28,16 @@ TEST(BroadPhase, FindsExactlyTheOverlappingBoxes) {
   for (int n : {0, 1, 3, 4, 5, 17, 1000}) {
     std::vector<Box> boxes;
     std::vector<PartRef> refs;
-    for (int i = 0; i < n; ++i) boxes.push_back(random_box(random, 15)), refs.push_back({i / 3, i % 3});
+    for (int i = 0; i < n; ++i)
+      boxes.push_back(random_box(random, 15)), refs.push_back({i / 3, i % 3});
     const BroadPhase bp(boxes, refs);
     EXPECT_EQ(bp.size(), static_cast<std::size_t>(n));
     int found = 0;
     for (int q = 0; q < 300; ++q) {
       Box query = random_box(random, q % 2 ? 60 : 5);
-      if (q % 10 == 0 && n > 0) query = boxes[q % n];            // a box itself
-      if (q % 10 == 1 && n > 0) query = Box{boxes[q % n].max, boxes[q % n].max + Vec3::Ones()};  // touching a corner
+      if (q % 10 == 0 && n > 0) query = boxes[q % n];  // a box itself
+      if (q % 10 == 1 && n > 0)
+        query = Box{boxes[q % n].max, boxes[q % n].max + Vec3::Ones()};  // touching a corner
       std::vector<PartRef> expected;
       for (int i = 0; i < n; ++i)
         if (boxes[i].overlaps(query)) expected.push_back(refs[i]);
@@ -59,7 +61,8 @@ TEST(BroadPhase, SceneIndexesEveryPartByItsBounds) {
       PartSpec part;
       const Vec3 c(random.uniform(-100, 100), random.uniform(-100, 100), random.uniform(-100, 100));
       for (int i = 0; i < 40; ++i)
-        part.points.push_back(c + Vec3(random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5)));
+        part.points.push_back(
+            c + Vec3(random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5)));
       object.parts.push_back(part);
     }
     spec.objects.push_back(object);
@@ -71,7 +74,8 @@ TEST(BroadPhase, SceneIndexesEveryPartByItsBounds) {
     std::vector<PartRef> expected;
     for (std::size_t o = 0; o < scene.objects().size(); ++o)
       for (std::size_t p = 0; p < scene.objects()[o].parts.size(); ++p)
-        if (scene.objects()[o].parts[p].bounds.overlaps(query)) expected.push_back({int(o), int(p)});
+        if (scene.objects()[o].parts[p].bounds.overlaps(query))
+          expected.push_back({int(o), int(p)});
     std::vector<PartRef> got;
     scene.broad_phase().overlapping(query, &got);
     ASSERT_EQ(pairs(got), pairs(expected)) << "query " << q;

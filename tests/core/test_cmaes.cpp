@@ -1,9 +1,9 @@
 // IPOP-CMA-ES beyond the common contracts (test_global_optimizers.cpp):
 // Rosenbrock's valley, the restart schedule, the seed.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <memory>
+
+#include <gtest/gtest.h>
 
 #include "optimizers/cmaes.h"
 #include "tests/support/box_problems.h"
@@ -19,8 +19,9 @@ OptimizerOptions options(long evaluations, double tolerance = 1e-10) {
 
 TEST(Cmaes, FindsTheRosenbrockValley) {
   for (int n : {2, 6}) {
-    const auto p = box_problem(n, [n](const double* x, double* g) { return test::rosenbrock(n, x, g); }, -5, 5,
-                               std::vector<double>(n, -1.2));
+    const auto p = box_problem(
+        n, [n](const double* x, double* g) { return test::rosenbrock(n, x, g); }, -5, 5,
+        std::vector<double>(n, -1.2));
     const auto r = Cmaes().minimize(p, options(20000), {});
     for (int j = 0; j < n; ++j) EXPECT_NEAR(r.x[j], 1.0, 1e-6) << n << " " << j;
     EXPECT_LT(r.cost, 1e-12) << n;
@@ -33,7 +34,8 @@ TEST(Cmaes, FindsTheRosenbrockValley) {
 // 48 x 12 evaluations, so after x0 and 1,000 evaluations the fourth run is going.
 TEST(Cmaes, RestartsWithADoubledPopulationUntilTheBudgetEnds) {
   auto tried = std::make_shared<std::vector<std::vector<double>>>();
-  const auto p = box_problem(2, [](const double*, double*) { return 1.0; }, -1, 1, {0.25, 0.5}, tried);
+  const auto p = box_problem(
+      2, [](const double*, double*) { return 1.0; }, -1, 1, {0.25, 0.5}, tried);
   const auto r = Cmaes().minimize(p, options(1000), {});
   EXPECT_EQ(r.restarts, 3);
   EXPECT_EQ(r.evaluations, 1000);
@@ -63,8 +65,8 @@ TEST(Cmaes, TheSeedChoosesTheSamples) {
 TEST(Cmaes, FirstStepIsAFractionOfEachSide) {
   auto first_generation = [](double side_x) {
     auto tried = std::make_shared<std::vector<std::vector<double>>>();
-    OptimizationProblem p =
-        box_problem(2, [](const double* x, double*) { return x[0] + x[1]; }, 0, 10, {side_x / 2, 5}, tried);
+    OptimizationProblem p = box_problem(
+        2, [](const double* x, double*) { return x[0] + x[1]; }, 0, 10, {side_x / 2, 5}, tried);
     p.upper[0] = side_x;
     Cmaes().minimize(p, options(1 + 6), {});  // x0 and the first generation (lambda 6)
     return *tried;

@@ -3,6 +3,7 @@
 #include <mirsplan/api/documents.h>
 #include <mirsplan/planner.h>
 #include <mirsplan/synthetic_scene.h>
+
 #include "tests/support/point_clouds.h"
 #include "tests/support/synthetic_plans.h"
 #include "tests/support/test_paths.h"
@@ -52,8 +53,8 @@ TEST(Cost, PoseCostWeighsEachObjectByItsStiffness) {
   const CostFunction cost(scene, thin_prism(), Vec3(200, 0, 0), *engine);
   double by_object[2];
   const double g = cost.pose_cost(Vec3(6, 0, 0), by_object);
-  EXPECT_NEAR(by_object[0], 4.0, 1e-9);   // tip 4 mm past x = 10
-  EXPECT_GT(by_object[1], 10.0);          // the stiff box is skewered: sideways escape
+  EXPECT_NEAR(by_object[0], 4.0, 1e-9);  // tip 4 mm past x = 10
+  EXPECT_GT(by_object[1], 10.0);         // the stiff box is skewered: sideways escape
   EXPECT_NEAR(g, 2.0 * by_object[0] + 5.0 * by_object[1], 1e-12);
 }
 
@@ -296,7 +297,8 @@ TEST_P(RealAbdomen, PlanCurvesAwayFromTheStraightLineAndLowersTheCost) {
   EXPECT_EQ(p.trace.size(), 40u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Requests, RealAbdomen, ::testing::Values("cholecystectomy", "kidney-approach"));
+INSTANTIATE_TEST_SUITE_P(Requests, RealAbdomen,
+                         ::testing::Values("cholecystectomy", "kidney-approach"));
 
 }  // namespace
 }  // namespace mirsplan

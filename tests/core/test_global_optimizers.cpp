@@ -1,14 +1,15 @@
 // The optimiser contracts for the alternatives to the default (NLopt's global
 // methods and the CMA-ES), on functions with known minima and on the example.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <map>
 #include <memory>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/api/documents.h>
 #include <mirsplan/planner.h>
+
 #include "tests/support/box_problems.h"
 #include "tests/support/optimizer_contracts.h"
 #include "tests/support/test_paths.h"
@@ -28,10 +29,8 @@ struct Accuracy {
   double quadratic_x, quadratic_cost, corner_x;
 };
 const std::map<std::string, Accuracy> kAccuracy = {
-    {"cmaes", {1e-6, 1e-10, 1e-12}},
-    {"nlopt:mlsl", {1e-8, 1e-14, 1e-12}},
-    {"nlopt:crs2-lm", {1e-6, 1e-10, 1e-12}},
-    {"nlopt:isres", {2e-2, 2e-3, 2e-3}},
+    {"cmaes", {1e-6, 1e-10, 1e-12}},         {"nlopt:mlsl", {1e-8, 1e-14, 1e-12}},
+    {"nlopt:crs2-lm", {1e-6, 1e-10, 1e-12}}, {"nlopt:isres", {2e-2, 2e-3, 2e-3}},
     {"nlopt:esch", {5e-2, 5e-3, 5e-2}},
 };
 
@@ -61,7 +60,8 @@ TEST_P(GlobalOptimizer, IsChosenByNameAndListed) {
 
 TEST_P(GlobalOptimizer, FindsTheMinimumOfAShiftedQuadratic) {
   auto tried = std::make_shared<Points>();
-  const auto p = box_problem(6, test::shifted_quadratic, -10, 10, std::vector<double>(6, 5.0), tried);
+  const auto p =
+      box_problem(6, test::shifted_quadratic, -10, 10, std::vector<double>(6, 5.0), tried);
   const auto r = minimize(p, options(20000));
   ASSERT_EQ(r.x.size(), 6u);
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(r.x[j], 0.5 * j, accuracy().quadratic_x) << j;
@@ -85,14 +85,16 @@ TEST_P(GlobalOptimizer, FindsTheMinimumOnTheBoundaryAndNeverLeavesTheBox) {
 TEST_P(GlobalOptimizer, NeverReturnsACostAboveTheStart) {
   // From the minimum itself: nothing can be better, so the answer is x0.
   const std::vector<double> minimum = {0, 0.5, 1, 1.5, 2, 2.5};
-  const auto at_minimum = minimize(box_problem(6, test::shifted_quadratic, -10, 10, minimum), options(500));
+  const auto at_minimum =
+      minimize(box_problem(6, test::shifted_quadratic, -10, 10, minimum), options(500));
   EXPECT_EQ(at_minimum.initial_cost, 0.0);
   EXPECT_EQ(at_minimum.cost, 0.0);
   EXPECT_EQ(at_minimum.x, minimum);
   // From a point outside the box: the start is its projection.
   auto tried = std::make_shared<Points>();
-  const auto p = box_problem(3, [](const double* x, double* g) { return test::egg_crate(3, x, g); }, -2, 2,
-                             {9, -9, 0.5}, tried);
+  const auto p = box_problem(
+      3, [](const double* x, double* g) { return test::egg_crate(3, x, g); }, -2, 2, {9, -9, 0.5},
+      tried);
   const auto r = minimize(p, options(300));
   EXPECT_EQ(tried->front(), (std::vector<double>{2, -2, 0.5}));
   EXPECT_EQ(r.initial_cost, test::egg_crate(3, tried->front().data(), nullptr));
@@ -114,8 +116,9 @@ TEST_P(GlobalOptimizer, HonoursTheEvaluationBudget) {
 }
 
 TEST_P(GlobalOptimizer, CancellationStopsItWithTheBestSoFar) {
-  test::expect_cancellation_honoured(
-      [this](const OptimizationProblem& p, const RunControl& c) { return minimize(p, options(100000), c); });
+  test::expect_cancellation_honoured([this](const OptimizationProblem& p, const RunControl& c) {
+    return minimize(p, options(100000), c);
+  });
 }
 
 TEST_P(GlobalOptimizer, TimeLimitStopsTheSearch) {
@@ -144,7 +147,8 @@ TEST_P(GlobalOptimizer, NothingToOptimiseInZeroDimensions) {
 // One plan on the shipped example, cut to 30 steps and 300 evaluations.
 TEST_P(GlobalOptimizer, PlansTheShippedExample) {
   const std::string examples = test::source_dir() + "/clients/examples/";
-  const api::json scene_doc = api::parse_json_text(test::read_file(examples + "synthetic-abdomen.scene.json"));
+  const api::json scene_doc =
+      api::parse_json_text(test::read_file(examples + "synthetic-abdomen.scene.json"));
   const Scene scene = api::build_scene(api::parse_scene(scene_doc), &scene_doc);
   PlanRequest r = api::parse_plan_request(
       api::parse_json_text(test::read_file(examples + "synthetic-abdomen.request.json")), scene);
@@ -161,7 +165,8 @@ TEST_P(GlobalOptimizer, PlansTheShippedExample) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, GlobalOptimizer,
-                         ::testing::Values("cmaes", "nlopt:mlsl", "nlopt:crs2-lm", "nlopt:isres", "nlopt:esch"),
+                         ::testing::Values("cmaes", "nlopt:mlsl", "nlopt:crs2-lm", "nlopt:isres",
+                                           "nlopt:esch"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)

@@ -1,11 +1,12 @@
 // The default optimiser on functions with known minima and gradients.
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cmath>
 
-#include "optimizers/multistart.h"
+#include <gtest/gtest.h>
+
 #include <mirsplan/optimizer.h>
+
+#include "optimizers/multistart.h"
 #include "optimizers/projected_gradient.h"
 #include "tests/support/box_problems.h"
 #include "tests/support/optimizer_contracts.h"
@@ -107,8 +108,9 @@ TEST(Multistart, SameResultBitForBitOnAnyThreadCount) {
 }
 
 TEST(Multistart, CancellationReturnsTheBestSoFar) {
-  test::expect_cancellation_honoured(
-      [](const OptimizationProblem& p, const RunControl& c) { return minimize(p, options(100000), c); });
+  test::expect_cancellation_honoured([](const OptimizationProblem& p, const RunControl& c) {
+    return minimize(p, options(100000), c);
+  });
 }
 
 TEST(Multistart, TimeLimitStopsTheSearch) {

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/optimizer.h>
+
 #include "tests/support/optimizer_contracts.h"
 
 namespace mirsplan {
@@ -31,11 +32,14 @@ OptimizerResult minimize(const OptimizationProblem& p, const OptimizerOptions& o
 }
 
 TEST(NelderMead, FindsTheMinimumOfAShiftedQuadratic) {
-  const auto p = problem(6, [](const double* x) {
-    double s = 0;
-    for (int j = 0; j < 6; ++j) s += (j + 1) * (x[j] - 0.5 * j) * (x[j] - 0.5 * j);
-    return s;
-  }, -10, 10, std::vector<double>(6, 5.0));
+  const auto p = problem(
+      6,
+      [](const double* x) {
+        double s = 0;
+        for (int j = 0; j < 6; ++j) s += (j + 1) * (x[j] - 0.5 * j) * (x[j] - 0.5 * j);
+        return s;
+      },
+      -10, 10, std::vector<double>(6, 5.0));
   const auto r = minimize(p, options(20000));
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(r.x[j], 0.5 * j, 1e-5);
   EXPECT_LT(r.cost, 1e-9);
@@ -43,9 +47,10 @@ TEST(NelderMead, FindsTheMinimumOfAShiftedQuadratic) {
 }
 
 TEST(NelderMead, FindsTheRosenbrockValley) {
-  const auto p = problem(2, [](const double* x) {
-    return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2);
-  }, -5, 5, {-1.2, 1.0});
+  const auto p = problem(
+      2,
+      [](const double* x) { return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2); },
+      -5, 5, {-1.2, 1.0});
   const auto r = minimize(p, options(20000, 1e-10));
   EXPECT_NEAR(r.x[0], 1.0, 1e-4);
   EXPECT_NEAR(r.x[1], 1.0, 1e-4);
@@ -55,10 +60,12 @@ TEST(NelderMead, FindsTheRosenbrockValley) {
 TEST(NelderMead, StopsAtTheBoundWhenTheMinimumLiesOutside) {
   // Unconstrained minimum at (3, -4); the box [-1, 1]^2 puts it at (1, -1).
   test::Points tried;
-  const auto p = problem(2, [&](const double* x) {
-    tried.push_back({x[0], x[1]});
-    return std::pow(x[0] - 3, 2) + std::pow(x[1] + 4, 2);
-  }, -1, 1, {0, 0});
+  const auto p = problem(2,
+                         [&](const double* x) {
+                           tried.push_back({x[0], x[1]});
+                           return std::pow(x[0] - 3, 2) + std::pow(x[1] + 4, 2);
+                         },
+                         -1, 1, {0, 0});
   const auto r = minimize(p, options(5000));
   EXPECT_NEAR(r.x[0], 1.0, 1e-6);
   EXPECT_NEAR(r.x[1], -1.0, 1e-6);
@@ -67,10 +74,13 @@ TEST(NelderMead, StopsAtTheBoundWhenTheMinimumLiesOutside) {
 
 TEST(NelderMead, HonoursTheEvaluationBudgetAndNeverWorsensTheStart) {
   long calls = 0;
-  const auto p = problem(4, [&](const double* x) {
-    ++calls;
-    return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
-  }, -3, 3, {2, 2, 2, 2});
+  const auto p =
+      problem(4,
+              [&](const double* x) {
+                ++calls;
+                return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
+              },
+              -3, 3, {2, 2, 2, 2});
   const auto r = minimize(p, options(57));
   test::expect_within_budget(r, 57);
   EXPECT_EQ(r.evaluations, 57);
@@ -93,11 +103,13 @@ TEST(NelderMead, RestartsAfterConvergenceUntilNoImprovement) {
 }
 
 TEST(NelderMead, SameInputSameResultBitForBit) {
-  const auto p = problem(6, [](const double* x) {
-    double s = 0;
-    for (int j = 0; j < 6; ++j) s += std::cos(3 * x[j]) + 0.1 * x[j] * x[j];
-    return s;
-  }, -4, 4, {1, 2, 3, -1, -2, -3});
+  const auto p = problem(6,
+                         [](const double* x) {
+                           double s = 0;
+                           for (int j = 0; j < 6; ++j) s += std::cos(3 * x[j]) + 0.1 * x[j] * x[j];
+                           return s;
+                         },
+                         -4, 4, {1, 2, 3, -1, -2, -3});
   const auto a = minimize(p, options(3000));
   const auto b = minimize(p, options(3000));
   EXPECT_EQ(a.x, b.x);
@@ -108,20 +120,24 @@ TEST(NelderMead, SameInputSameResultBitForBit) {
 TEST(NelderMead, CancellationReturnsTheBestSoFar) {
   CancellationToken cancel;
   long calls = 0;
-  const auto p = problem(2, [&](const double* x) {
-    if (++calls == 40) cancel.cancel();
-    return x[0] * x[0] + x[1] * x[1];
-  }, -10, 10, {7, 7});
+  const auto p = problem(2,
+                         [&](const double* x) {
+                           if (++calls == 40) cancel.cancel();
+                           return x[0] * x[0] + x[1] * x[1];
+                         },
+                         -10, 10, {7, 7});
   RunControl control;
   control.cancel = &cancel;
   test::expect_cancelled_at(p, minimize(p, options(100000), control), 40);
 }
 
 TEST(NelderMead, TimeLimitStopsTheSearch) {
-  const auto p = problem(2, [](const double* x) {
-    const double s = test::slow_down();
-    return x[0] * x[0] + x[1] * x[1] + s;
-  }, -10, 10, {7, 7});
+  const auto p = problem(2,
+                         [](const double* x) {
+                           const double s = test::slow_down();
+                           return x[0] * x[0] + x[1] * x[1] + s;
+                         },
+                         -10, 10, {7, 7});
   auto o = options(100000000, 1e-300);
   o.time_limit_ms = 50;
   test::expect_timed_out(minimize(p, o), 100000000);
@@ -135,7 +151,8 @@ TEST(NelderMead, ReportsProgressAfterEveryEvaluation) {
   control.progress = [&](const Progress& pr) { seen.push_back(pr); };
   const auto r = minimize(p, options(30), control);
   ASSERT_EQ(seen.size(), 30u);
-  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i].evaluations, static_cast<long>(i + 1));
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    EXPECT_EQ(seen[i].evaluations, static_cast<long>(i + 1));
   EXPECT_EQ(seen.back().best_cost, r.cost);
 }
 

@@ -1,9 +1,9 @@
 // NLopt's methods beyond the common contracts (test_global_optimizers.cpp):
 // names, MLSL's gradient, the seed, and runs from several threads at once.
-#include <gtest/gtest.h>
-
 #include <memory>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "optimizers/nlopt_optimizer.h"
 #include "tests/support/box_problems.h"
@@ -30,7 +30,8 @@ TEST(NloptOptimizer, KnowsOnlyItsOwnNames) {
 
 TEST(NloptOptimizer, MlslSearchesLocallyWithTheGradient) {
   long with_gradient = 0;
-  OptimizationProblem p = box_problem(6, test::shifted_quadratic, -10, 10, std::vector<double>(6, 5.0));
+  OptimizationProblem p =
+      box_problem(6, test::shifted_quadratic, -10, 10, std::vector<double>(6, 5.0));
   const auto f = p.objective_with_gradient;
   p.objective_with_gradient = [&](const double* x, double* g) {
     ++with_gradient;
@@ -52,7 +53,8 @@ TEST(NloptOptimizer, TheSeedChoosesTheRandomSamples) {
     auto b = std::make_shared<std::vector<std::vector<double>>>();
     OptimizerOptions other = options(method, 300);
     other.seed = 2;
-    make_optimizer(method)->minimize(box_problem(4, egg, -4, 4, {1, 2, 3, -1}, a), options(method, 300), {});
+    make_optimizer(method)->minimize(box_problem(4, egg, -4, 4, {1, 2, 3, -1}, a),
+                                     options(method, 300), {});
     make_optimizer(method)->minimize(box_problem(4, egg, -4, 4, {1, 2, 3, -1}, b), other, {});
     EXPECT_EQ(a->front(), b->front()) << method;  // x0
     EXPECT_NE(*a, *b) << method;
@@ -66,11 +68,14 @@ TEST(NloptOptimizer, RunsOnSeveralThreadsGiveTheSerialResults) {
   const std::vector<double> x0 = {1, 2, 3, -1, -2, -3};
   const char* methods[] = {"nlopt:crs2-lm", "nlopt:isres", "nlopt:esch", "nlopt:mlsl"};
   std::vector<OptimizerResult> serial, parallel(4);
-  for (const char* m : methods) serial.push_back(make_optimizer(m)->minimize(box_problem(6, egg, -4, 4, x0), options(m, 2000), {}));
+  for (const char* m : methods)
+    serial.push_back(
+        make_optimizer(m)->minimize(box_problem(6, egg, -4, 4, x0), options(m, 2000), {}));
   std::vector<std::thread> threads;
   for (int i = 0; i < 4; ++i)
     threads.emplace_back([&, i] {
-      parallel[i] = make_optimizer(methods[i])->minimize(box_problem(6, egg, -4, 4, x0), options(methods[i], 2000), {});
+      parallel[i] = make_optimizer(methods[i])
+                        ->minimize(box_problem(6, egg, -4, 4, x0), options(methods[i], 2000), {});
     });
   for (auto& t : threads) t.join();
   for (int i = 0; i < 4; ++i) {

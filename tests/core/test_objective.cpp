@@ -4,12 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <mirsplan/bezier.h>
-#include "narrow_phase/clearance.h"
 #include <mirsplan/cost.h>
 #include <mirsplan/objective.h>
 #include <mirsplan/planner.h>
 #include <mirsplan/random.h>
 #include <mirsplan/synthetic_scene.h>
+
+#include "narrow_phase/clearance.h"
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {
@@ -42,7 +43,8 @@ TEST(Objective, PoseTermsGiveExactlyPoseCostWithoutAMargin) {
   for (int i = 0; i < 200; ++i) {
     Vec3 tip;
     for (int k = 0; k < 3; ++k)
-      tip[k] = random.uniform(abdomen.request.bounding_box.min[k], abdomen.request.bounding_box.max[k]);
+      tip[k] =
+          random.uniform(abdomen.request.bounding_box.min[k], abdomen.request.bounding_box.max[k]);
     const PoseTerms terms = cost.pose_terms(tip, 0.0);
     EXPECT_EQ(terms.pd, cost.pose_cost(tip));
     EXPECT_EQ(terms.margin, 0.0);
@@ -105,7 +107,8 @@ TEST(Objective, PoseGradientOfATipInsideALargeFace) {
   for (int k = 0; k < 3; ++k) {
     const double h = 1e-5;
     const double difference =
-        (cost.pose_cost(tip + h * Vec3::Unit(k)) - cost.pose_cost(tip - h * Vec3::Unit(k))) / (2 * h);
+        (cost.pose_cost(tip + h * Vec3::Unit(k)) - cost.pose_cost(tip - h * Vec3::Unit(k))) /
+        (2 * h);
     EXPECT_NEAR(terms.gradient[k], difference, 0.03) << "axis " << k;
   }
   EXPECT_NEAR(terms.gradient.z(), -1.0, 0.03);  // lifting the tip lifts the contact one for one
@@ -117,11 +120,13 @@ TEST(Objective, SafetyMarginCountsClearanceBelowIt) {
   const auto engine = make_engine("exact");
   const CostFunction cost(scene, capsule(1.0), Vec3(15, 0, 50), *engine);
   const Vec3 tip(15, 0, -5);
-  const auto c = clearance_below(ProbePose(capsule(1.0), Vec3(15, 0, 50), tip), scene.objects()[0].parts[0], 10);
+  const auto c = clearance_below(ProbePose(capsule(1.0), Vec3(15, 0, 50), tip),
+                                 scene.objects()[0].parts[0], 10);
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->distance, 4.0, 1e-9);
   EXPECT_NEAR(c->direction.x(), 1.0, 1e-9);
-  EXPECT_FALSE(clearance_below(ProbePose(capsule(1.0), Vec3(15, 0, 50), tip), scene.objects()[0].parts[0], 4.0));
+  EXPECT_FALSE(clearance_below(ProbePose(capsule(1.0), Vec3(15, 0, 50), tip),
+                               scene.objects()[0].parts[0], 4.0));
   const PoseTerms wide = cost.pose_terms(tip, 6.0);
   EXPECT_EQ(wide.pd, 0.0);
   EXPECT_NEAR(wide.margin, 3.0 * (6.0 - 4.0), 1e-9);
@@ -153,7 +158,8 @@ TEST(Objective, LengthTermIsTheWeightTimesThePathLength) {
     const double h = 1e-6;
     std::vector<double> up = x, down = x;
     up[k] += h, down[k] -= h;
-    EXPECT_NEAR(gradient[k], (j(up.data(), nullptr) - j(down.data(), nullptr)) / (2 * h), 1e-6) << k;
+    EXPECT_NEAR(gradient[k], (j(up.data(), nullptr) - j(down.data(), nullptr)) / (2 * h), 1e-6)
+        << k;
   }
 }
 
@@ -171,7 +177,8 @@ TEST(Objective, PlanWithTermsReportsGAndTheMinimisedObjective) {
   double sum = 0;
   for (const auto& s : shorter.trace) sum += s.pd;
   EXPECT_NEAR(shorter.cost, sum, 1e-9 * (1 + sum));  // cost is G, not J
-  EXPECT_NEAR(shorter.objective, shorter.cost + 5.0 * shorter.path_length, 1e-6 * shorter.objective);
+  EXPECT_NEAR(shorter.objective, shorter.cost + 5.0 * shorter.path_length,
+              1e-6 * shorter.objective);
   EXPECT_LT(shorter.path_length, plain.path_length);  // the weight shortens the path
 }
 

@@ -9,8 +9,6 @@
 // baselines are not held to that; what is asserted about them is what holds
 // by construction (see each test), and that they are no worse than the
 // figures the README quotes (section "Penetration depth engines").
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,10 +20,13 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/penetration.h>
 #include <mirsplan/probe.h>
 #include <mirsplan/reference_depth.h>
 #include <mirsplan/scene.h>
+
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {
@@ -35,14 +36,14 @@ constexpr double kExactTolerance = 1e-6;  // mm
 
 // The README's figures, as bounds a little above them (mm): a change that
 // makes an engine worse than documented fails here.
-constexpr double kExactMaxError = 1e-11;      // quoted: 1.2e-13 (other compilers round differently)
-constexpr double kCcdEpaMaxError = 7.0;       // quoted: 6.8 (6.80901)
-constexpr double kCcdMprMaxError = 40.0;      // quoted: 38 (38.3521)
+constexpr double kExactMaxError = 1e-11;  // quoted: 1.2e-13 (other compilers round differently)
+constexpr double kCcdEpaMaxError = 7.0;   // quoted: 6.8 (6.80901)
+constexpr double kCcdMprMaxError = 40.0;  // quoted: 38 (38.3521)
 // On the 60 sphere poses: how many are off by more than 1e-3 mm, and the worst.
-constexpr int kCcdEpaSphereOff = 12;          // quoted: 12 of 60
-constexpr double kCcdEpaSphereWorst = 1.9;    // quoted: 1.8 (1.80455)
-constexpr int kCcdMprSphereOff = 0;           // quoted: 0 of 60
-constexpr double kCcdMprSphereWorst = 1e-5;   // quoted: 6.94498e-06
+constexpr int kCcdEpaSphereOff = 12;         // quoted: 12 of 60
+constexpr double kCcdEpaSphereWorst = 1.9;   // quoted: 1.8 (1.80455)
+constexpr int kCcdMprSphereOff = 0;          // quoted: 0 of 60
+constexpr double kCcdMprSphereWorst = 1e-5;  // quoted: 6.94498e-06
 
 Part make_part(const std::vector<Vec3>& points) {
   SceneSpec spec;
@@ -57,7 +58,9 @@ Part make_part(const std::vector<Vec3>& points) {
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(engine_);
+  }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine_); }
   Vec3 direction() {
     std::normal_distribution<double> normal;
@@ -89,7 +92,8 @@ std::vector<Vec3> ellipsoid(Random& rng) {
   const Eigen::Matrix3d rotation = rng.rotation();
   const Vec3 center(rng.uniform(-30, 30), rng.uniform(-30, 30), rng.uniform(-30, 30));
   std::vector<Vec3> points;
-  for (int i = 0; i < n; ++i) points.push_back(center + rotation * rng.direction().cwiseProduct(axes));
+  for (int i = 0; i < n; ++i)
+    points.push_back(center + rotation * rng.direction().cwiseProduct(axes));
   return points;
 }
 
@@ -100,7 +104,8 @@ std::vector<Vec3> box(Random& rng, const Vec3& half) {
   const Vec3 center(rng.uniform(-30, 30), rng.uniform(-30, 30), rng.uniform(-30, 30));
   std::vector<Vec3> local;
   for (int i = 0; i < 8; ++i)
-    local.emplace_back(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(), i & 4 ? half.z() : -half.z());
+    local.emplace_back(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(),
+                       i & 4 ? half.z() : -half.z());
   const int face_points = rng.integer(0, 1) ? 40 : 0;
   for (int i = 0; i < face_points; ++i) {
     Vec3 p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
@@ -126,7 +131,8 @@ std::vector<Vec3> point_ball(Random& rng) {
   const double radius = rng.uniform(5, 20);
   const Vec3 center(rng.uniform(-30, 30), rng.uniform(-30, 30), rng.uniform(-30, 30));
   std::vector<Vec3> points;
-  for (int i = 0; i < n; ++i) points.push_back(center + radius * std::cbrt(rng.uniform(0, 1)) * rng.direction());
+  for (int i = 0; i < n; ++i)
+    points.push_back(center + radius * std::cbrt(rng.uniform(0, 1)) * rng.direction());
   return points;
 }
 
@@ -134,16 +140,22 @@ using test::fibonacci_sphere;
 
 enum class Category { separated, touching, shallow, deep, through, sphere };
 constexpr Category kCategories[] = {Category::separated, Category::touching, Category::shallow,
-                                    Category::deep, Category::through, Category::sphere};
+                                    Category::deep,      Category::through,  Category::sphere};
 
 const char* category_name(Category c) {
   switch (c) {
-    case Category::separated: return "separated";
-    case Category::touching: return "touching";
-    case Category::shallow: return "shallow";
-    case Category::deep: return "deep";
-    case Category::through: return "through";
-    case Category::sphere: return "sphere";
+    case Category::separated:
+      return "separated";
+    case Category::touching:
+      return "touching";
+    case Category::shallow:
+      return "shallow";
+    case Category::deep:
+      return "deep";
+    case Category::through:
+      return "through";
+    case Category::sphere:
+      return "sphere";
   }
   return "?";
 }
@@ -170,7 +182,8 @@ std::string describe(const Pool& pool, const Pose& pose) {
                 "entry (%.17g, %.17g, %.17g), tip (%.17g, %.17g, %.17g)",
                 category_name(pose.category), pose.part, pool.part_kinds[pose.part].c_str(),
                 pool.parts[pose.part].hull.vertices().size(), pose.spec.sides, pose.spec.radius,
-                pose.entry.x(), pose.entry.y(), pose.entry.z(), pose.tip.x(), pose.tip.y(), pose.tip.z());
+                pose.entry.x(), pose.entry.y(), pose.entry.z(), pose.tip.x(), pose.tip.y(),
+                pose.tip.z());
   return text;
 }
 
@@ -264,12 +277,13 @@ const Pool& pool() {
 
     const auto reference = make_engine("reference");
     for (const Pose& pose : pool.poses) {
-      const PenetrationResult r =
-          reference->penetration_depth(ProbePose(pose.spec, pose.entry, pose.tip), pool.parts[pose.part]);
+      const PenetrationResult r = reference->penetration_depth(
+          ProbePose(pose.spec, pose.entry, pose.tip), pool.parts[pose.part]);
       pool.reference.push_back(r.depth);
       pool.reference_normal.push_back(r.normal);
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "accuracy pool: " << pool.parts.size() << " parts, " << pool.poses.size()
               << " poses, reference in " << seconds << " s\n";
     return pool;
@@ -312,7 +326,9 @@ void report(const std::string& engine_name, const Measurement& m) {
   ::testing::Test::RecordProperty("summary_" + engine_name, line.str());
   std::ostringstream detail;
   detail << "  by category:";
-  for (Category c : kCategories) detail << " " << category_name(c) << " " << (m.max_error_by_category.count(c) ? m.max_error_by_category.at(c) : 0.0);
+  for (Category c : kCategories)
+    detail << " " << category_name(c) << " "
+           << (m.max_error_by_category.count(c) ? m.max_error_by_category.at(c) : 0.0);
   detail << "; worst: " << describe(pool(), pool().poses[m.worst]) << ", reference "
          << pool().reference[m.worst] << ", got " << m.results[m.worst].depth;
   std::cout << detail.str() << "\n";
@@ -346,8 +362,8 @@ TEST(PenetrationAccuracy, ExactMatchesTheReference) {
   report("exact", m);
   EXPECT_LE(m.max_error, kExactMaxError);
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
-    EXPECT_LE(m.error[i], kExactTolerance)
-        << describe(p, p.poses[i]) << ": reference " << p.reference[i] << ", exact " << m.results[i].depth;
+    EXPECT_LE(m.error[i], kExactTolerance) << describe(p, p.poses[i]) << ": reference "
+                                           << p.reference[i] << ", exact " << m.results[i].depth;
     if (p.poses[i].category == Category::separated) {
       EXPECT_EQ(m.results[i].depth, 0.0) << describe(p, p.poses[i]);
     }
@@ -444,14 +460,22 @@ TEST(PenetrationAccuracy, CylinderAndCapsuleBetweenPrisms) {
     const double r = pose.spec.radius;
     const Vec3 a = (pose.tip - pose.entry).normalized();
     const ProbeSpec inner{ProbeShape::prism, kSides, r}, outer{ProbeShape::prism, kSides, r * grow};
-    const double low = reference->penetration_depth(ProbePose(inner, pose.entry, pose.tip), part).depth;
-    const double high = reference->penetration_depth(ProbePose(outer, pose.entry, pose.tip), part).depth;
+    const double low =
+        reference->penetration_depth(ProbePose(inner, pose.entry, pose.tip), part).depth;
+    const double high =
+        reference->penetration_depth(ProbePose(outer, pose.entry, pose.tip), part).depth;
     const double high_capsule =
-        reference->penetration_depth(ProbePose(outer, pose.entry - r * a, pose.tip + r * a), part).depth;
+        reference->penetration_depth(ProbePose(outer, pose.entry - r * a, pose.tip + r * a), part)
+            .depth;
     const double cylinder =
-        exact->penetration_depth(ProbePose({ProbeShape::cylinder, 10, r}, pose.entry, pose.tip), part).depth;
+        exact
+            ->penetration_depth(ProbePose({ProbeShape::cylinder, 10, r}, pose.entry, pose.tip),
+                                part)
+            .depth;
     const double capsule =
-        exact->penetration_depth(ProbePose({ProbeShape::capsule, 10, r}, pose.entry, pose.tip), part).depth;
+        exact
+            ->penetration_depth(ProbePose({ProbeShape::capsule, 10, r}, pose.entry, pose.tip), part)
+            .depth;
     SCOPED_TRACE(describe(p, pose));
     EXPECT_GE(cylinder, low - kExactTolerance);
     EXPECT_LE(cylinder, high + kExactTolerance);
@@ -479,7 +503,8 @@ TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
     for (std::size_t i : sphere) {
       const Pose& pose = p.poses[i];
       const double depth =
-          engine->penetration_depth(ProbePose(pose.spec, pose.entry, pose.tip), p.parts[pose.part]).depth;
+          engine->penetration_depth(ProbePose(pose.spec, pose.entry, pose.tip), p.parts[pose.part])
+              .depth;
       const double error = std::abs(depth - p.reference[i]);
       if (error > 1e-3) ++off;
       worst = std::max(worst, error);
@@ -490,7 +515,8 @@ TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
     }
     std::ostringstream line;
     line << "sphere (3000 points, r 30 mm; decagonal prism r 1 mm, 5 mm deep): engine " << name
-         << " off by > 1e-3 mm on " << off << " of " << sphere.size() << " poses, worst " << worst << " mm";
+         << " off by > 1e-3 mm on " << off << " of " << sphere.size() << " poses, worst " << worst
+         << " mm";
     std::cout << line.str() << "\n";
     ::testing::Test::RecordProperty(std::string("sphere_") + name, line.str());
     if (std::string(name) == "exact") {

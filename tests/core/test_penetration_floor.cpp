@@ -1,8 +1,8 @@
 // penetration_depth_above: exact (bit for bit the same as penetration_depth)
 // when the depth reaches the floor, and below the floor when it stops early.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/penetration.h>
 #include <mirsplan/random.h>

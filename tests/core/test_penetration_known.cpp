@@ -5,18 +5,19 @@
 // distance to the origin is the smaller of the x-interval's (backing out) and
 // the 2-D sum's (sideways), the latter the least support over the facet
 // normals of the square (±y, ±z) and of the probe's cross-section.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "engines/engines.h"
+#include <gtest/gtest.h>
+
 #include <mirsplan/penetration.h>
 #include <mirsplan/probe.h>
 #include <mirsplan/reference_depth.h>
 #include <mirsplan/scene.h>
+
+#include "engines/engines.h"
 #include "tests/support/point_clouds.h"
 
 namespace mirsplan {
@@ -108,7 +109,8 @@ void check_cases(const std::vector<KnownCase>& cases, const Part& part, double t
       }
       const Vec3 move = (r.depth + 1e-4) * r.normal;
       const ProbePose moved(c.spec, c.entry + move, c.tip + move);
-      EXPECT_LT(exact->penetration_depth(moved, part).depth, 1e-9) << "normal " << r.normal.transpose();
+      EXPECT_LT(exact->penetration_depth(moved, part).depth, 1e-9)
+          << "normal " << r.normal.transpose();
     }
   }
 }
@@ -137,10 +139,25 @@ std::vector<KnownCase> prism_cases() {
       {"through along z", p, {0, 0, 50}, {0, 0, -50}, 10 + kDecagonSide, Vec3::Zero()},
       {"through along x, off-centre in z", p, {-50, 0, 4}, {50, 0, 4}, 6 + kDecagonSide, {0, 0, 1}},
       {"disjoint: short of the face", p, {-50, 0, 0}, {-11, 0, 0}, 0.0, Vec3::Zero()},
-      {"disjoint: alongside", p, {-50, 10 + kR + 0.5, 0}, {50, 10 + kR + 0.5, 0}, 0.0, Vec3::Zero()},
-      {"disjoint: beside the face", p, {-50, 0, 10 + kR + 0.1}, {-5, 0, 10 + kR + 0.1}, 0.0, Vec3::Zero()},
+      {"disjoint: alongside",
+       p,
+       {-50, 10 + kR + 0.5, 0},
+       {50, 10 + kR + 0.5, 0},
+       0.0,
+       Vec3::Zero()},
+      {"disjoint: beside the face",
+       p,
+       {-50, 0, 10 + kR + 0.1},
+       {-5, 0, 10 + kR + 0.1},
+       0.0,
+       Vec3::Zero()},
       {"touching: cap on the face", p, {-50, 0, 0}, {-10, 0, 0}, 0.0, Vec3::Zero()},
-      {"touching: vertex edge along the face", p, {-50, 10 + kR, 0}, {50, 10 + kR, 0}, 0.0, Vec3::Zero()},
+      {"touching: vertex edge along the face",
+       p,
+       {-50, 10 + kR, 0},
+       {50, 10 + kR, 0},
+       0.0,
+       Vec3::Zero()},
       {"touching: cap on the face, off-centre", p, {3, 4, 50}, {3, 4, 10}, 0.0, Vec3::Zero()},
   };
 }
@@ -230,9 +247,17 @@ TEST(PenetrationKnown, CapsuleInTheBox) {
       {"cap 3 mm in", c, {-50, 0, 0}, {-7 - kR, 0, 0}, 3.0, {-1, 0, 0}},
       {"tip 3 mm in", c, {-50, 0, 0}, {-7, 0, 0}, 3.0 + kR, {-1, 0, 0}},
       {"segment outside, ball in", c, {-50, 0, 0}, {-11, 0, 0}, kR - 1.0, {-1, 0, 0}},
-      {"at the corner", c, {-50, -50, -50}, {-11, -11, -11}, kR - corner_gap,
+      {"at the corner",
+       c,
+       {-50, -50, -50},
+       {-11, -11, -11},
+       kR - corner_gap,
        Vec3(-1, -1, -1).normalized()},
-      {"at the edge, from the side", c, {-11, -11, -50}, {-11, -11, 0}, kR - std::sqrt(2.0),
+      {"at the edge, from the side",
+       c,
+       {-11, -11, -50},
+       {-11, -11, 0},
+       kR - std::sqrt(2.0),
        Vec3(-1, -1, 0).normalized()},
       {"off-centre: sideways is cheaper", c, {-50, 9, 0}, {-5, 9, 0}, 1.0 + kR, {0, 1, 0}},
       {"through along x", c, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
@@ -267,14 +292,15 @@ void check_rotated_box(const Eigen::Matrix3d& rotation) {
                   {"prism touching, off-centre", p, {-50, 4, -3}, {-10, 4, -3}, 0.0, Vec3::Zero()},
               }),
               part, 1e-9);
-  check_cases(rotated({
-                  {"cylinder shallow", cyl, {-50, 0, 0}, {-7, 0, 0}, 3.0, {-1, 0, 0}},
-                  {"cylinder touching", cyl, {-50, 0, 0}, {-10, 0, 0}, 0.0, Vec3::Zero()},
-                  {"cylinder touching, off-centre", cyl, {-50, 4, -3}, {-10, 4, -3}, 0.0, Vec3::Zero()},
-                  {"cylinder off-centre: sideways", cyl, {-50, 9, 0}, {-5, 9, 0}, 1.0 + kR, {0, 1, 0}},
-                  {"cylinder through", cyl, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
-              }),
-              part, 1e-4);
+  check_cases(
+      rotated({
+          {"cylinder shallow", cyl, {-50, 0, 0}, {-7, 0, 0}, 3.0, {-1, 0, 0}},
+          {"cylinder touching", cyl, {-50, 0, 0}, {-10, 0, 0}, 0.0, Vec3::Zero()},
+          {"cylinder touching, off-centre", cyl, {-50, 4, -3}, {-10, 4, -3}, 0.0, Vec3::Zero()},
+          {"cylinder off-centre: sideways", cyl, {-50, 9, 0}, {-5, 9, 0}, 1.0 + kR, {0, 1, 0}},
+          {"cylinder through", cyl, {-50, 0, 0}, {50, 0, 0}, 10 + kR, Vec3::Zero()},
+      }),
+      part, 1e-4);
   check_cases(rotated({
                   {"capsule cap 3 mm in", cap, {-50, 0, 0}, {-7 - kR, 0, 0}, 3.0, {-1, 0, 0}},
                   {"capsule touching", cap, {-50, 0, 0}, {-10 - kR, 0, 0}, 0.0, Vec3::Zero()},
@@ -286,7 +312,8 @@ void check_rotated_box(const Eigen::Matrix3d& rotation) {
 TEST(PenetrationKnown, EveryShapeInARotatedBox) {
   for (int k = 0; k < 24; ++k) {
     SCOPED_TRACE("rotation " + std::to_string(k));
-    const Vec3 about = Vec3(std::cos(1.3 * k), std::sin(0.7 * k + 1), std::cos(0.4 * k + 2)).normalized();
+    const Vec3 about =
+        Vec3(std::cos(1.3 * k), std::sin(0.7 * k + 1), std::cos(0.4 * k + 2)).normalized();
     check_rotated_box(Eigen::AngleAxisd(0.3 + 0.25 * k, about).toRotationMatrix());
   }
 }
@@ -348,13 +375,15 @@ TEST(PenetrationKnown, SampledSphere) {
   const Part sphere = make_part(fibonacci_sphere(3000, 30, center));
   const auto exact = make_engine("exact");
   const ProbeSpec spec = prism(10, 1.0);
-  for (const Vec3& direction : {Vec3(1, 0, 0), Vec3(0, 0, -1), Vec3(1, 2, 3).normalized(),
-                                Vec3(-0.3, 0.9, -0.1).normalized(), Vec3(0.577, -0.577, 0.577).normalized()}) {
+  for (const Vec3& direction :
+       {Vec3(1, 0, 0), Vec3(0, 0, -1), Vec3(1, 2, 3).normalized(),
+        Vec3(-0.3, 0.9, -0.1).normalized(), Vec3(0.577, -0.577, 0.577).normalized()}) {
     SCOPED_TRACE(direction.transpose());
     const ProbePose pose(spec, center + 80 * direction, center + 25 * direction);
     const PenetrationResult r = exact->penetration_depth(pose, sphere);
     Vec3 normal;
-    const double reference = reference_penetration_depth(prism_vertices(pose), sphere.hull.vertices(), &normal);
+    const double reference =
+        reference_penetration_depth(prism_vertices(pose), sphere.hull.vertices(), &normal);
     EXPECT_NEAR(r.depth, reference, 1e-6);
     EXPECT_NEAR(r.depth, 5.0, 0.05);
     EXPECT_NEAR(reference, 5.0, 0.05);

@@ -2,10 +2,10 @@
 // disjoint pair is recognised: every result along a trajectory, computed on
 // one thread in order (warm), equals bit for bit the result on a fresh thread
 // that has never seen the part (cold).
-#include <gtest/gtest.h>
-
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/penetration.h>
 #include <mirsplan/random.h>
@@ -36,21 +36,25 @@ TEST(PenetrationWarm, ResultsAlongATrajectoryEqualColdOnes) {
     std::vector<PenetrationResult> warm;
     std::thread([&] {
       for (const Vec3& tip : tips)
-        for (const Part* p : parts) warm.push_back(engine->penetration_depth(ProbePose(spec, r.entry_point, tip), *p));
+        for (const Part* p : parts)
+          warm.push_back(engine->penetration_depth(ProbePose(spec, r.entry_point, tip), *p));
     }).join();
     int overlapping = 0, disjoint_checked = 0;
     for (std::size_t t = 0; t < tips.size(); ++t) {
       std::vector<PenetrationResult> cold;
       std::thread([&] {
-        for (const Part* p : parts) cold.push_back(engine->penetration_depth(ProbePose(spec, r.entry_point, tips[t]), *p));
+        for (const Part* p : parts)
+          cold.push_back(engine->penetration_depth(ProbePose(spec, r.entry_point, tips[t]), *p));
       }).join();
       for (std::size_t k = 0; k < parts.size(); ++k) {
         const PenetrationResult& w = warm[t * parts.size() + k];
         ASSERT_EQ(w.depth, cold[k].depth) << "tip " << t << " part " << k;
         ASSERT_EQ(w.normal, cold[k].normal) << "tip " << t << " part " << k;
         ASSERT_EQ(w.intersecting, cold[k].intersecting) << "tip " << t << " part " << k;
-        if (w.depth > 0) ++overlapping;
-        else ++disjoint_checked;
+        if (w.depth > 0)
+          ++overlapping;
+        else
+          ++disjoint_checked;
       }
     }
     EXPECT_GT(overlapping, 20) << probe_shape_name(shape);

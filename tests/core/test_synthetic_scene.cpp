@@ -1,12 +1,12 @@
 // The synthetic abdomen: deterministic, valid for Scene::build, and laid out so
 // that the straight path from start to goal crosses several organs.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/scene.h>
 #include <mirsplan/synthetic_scene.h>
@@ -64,7 +64,8 @@ void expect_same(const SyntheticAbdomen& a, const SyntheticAbdomen& b) {
     for (std::size_t p = 0; p < x.parts.size(); ++p) {
       ASSERT_EQ(x.parts[p].points.size(), y.parts[p].points.size());
       for (std::size_t i = 0; i < x.parts[p].points.size(); ++i)
-        ASSERT_EQ(x.parts[p].points[i], y.parts[p].points[i]) << x.name << " part " << p << " point " << i;
+        ASSERT_EQ(x.parts[p].points[i], y.parts[p].points[i])
+            << x.name << " part " << p << " point " << i;
     }
   }
   EXPECT_EQ(a.request.entry_point, b.request.entry_point);
@@ -140,18 +141,18 @@ TEST(SyntheticAbdomen, ExactlyOneObjectMustBeAvoidedAndStiffnessVaries) {
 TEST(SyntheticAbdomen, RequestUsesPlanDefaultsAndFifteenMillimetreTrocar) {
   for (std::uint64_t seed : {1, 2, 3}) {
     for (int organs : {2, 3, 6, 10, 100}) {
-    const PlanRequest r = make(seed, organs, 200).request;
-    EXPECT_EQ(r.degree, 5);
-    EXPECT_EQ(r.steps, 100);
-    EXPECT_EQ(r.probe.shape, ProbeShape::prism);
-    EXPECT_EQ(r.probe.sides, 10);
-    EXPECT_EQ(r.probe.radius, 2.5);
-    EXPECT_NEAR((r.start - r.entry_point).norm(), 15.0, 0.01);
-    // start lies on the way from entry to goal
-    const Vec3 along = (r.goal - r.entry_point).normalized();
-    EXPECT_NEAR((r.start - r.entry_point).normalized().dot(along), 1.0, 1e-5);
-    // the goal lies deep in the abdomen, well beyond the start
-    EXPECT_GT((r.goal - r.entry_point).norm(), 80.0) << organs << " organs";
+      const PlanRequest r = make(seed, organs, 200).request;
+      EXPECT_EQ(r.degree, 5);
+      EXPECT_EQ(r.steps, 100);
+      EXPECT_EQ(r.probe.shape, ProbeShape::prism);
+      EXPECT_EQ(r.probe.sides, 10);
+      EXPECT_EQ(r.probe.radius, 2.5);
+      EXPECT_NEAR((r.start - r.entry_point).norm(), 15.0, 0.01);
+      // start lies on the way from entry to goal
+      const Vec3 along = (r.goal - r.entry_point).normalized();
+      EXPECT_NEAR((r.start - r.entry_point).normalized().dot(along), 1.0, 1e-5);
+      // the goal lies deep in the abdomen, well beyond the start
+      EXPECT_GT((r.goal - r.entry_point).norm(), 80.0) << organs << " organs";
     }
   }
 }
@@ -176,8 +177,10 @@ TEST(SyntheticAbdomen, StartAndGoalLieInTheBoxAndOutsideEveryHull) {
       EXPECT_TRUE(r.bounding_box.contains(scene.bounds().min));
       EXPECT_TRUE(r.bounding_box.contains(scene.bounds().max));
       for (const Object& object : scene.objects()) {
-        EXPECT_FALSE(inside_object(object, r.start)) << "seed " << seed << " start in " << object.name;
-        EXPECT_FALSE(inside_object(object, r.goal)) << "seed " << seed << " goal in " << object.name;
+        EXPECT_FALSE(inside_object(object, r.start))
+            << "seed " << seed << " start in " << object.name;
+        EXPECT_FALSE(inside_object(object, r.goal))
+            << "seed " << seed << " goal in " << object.name;
       }
     }
   }
@@ -214,7 +217,8 @@ TEST(SyntheticAbdomen, SceneBuildsForSmallAndLargeCounts) {
     for (int points : {100, 3000}) {
       const SyntheticAbdomen abdomen = make(11, organs, points);
       Scene scene;
-      ASSERT_NO_THROW(scene = Scene::build(abdomen.scene)) << organs << " organs, " << points << " points";
+      ASSERT_NO_THROW(scene = Scene::build(abdomen.scene))
+          << organs << " organs, " << points << " points";
       EXPECT_EQ(scene.objects().size(), static_cast<std::size_t>(organs));
     }
   }

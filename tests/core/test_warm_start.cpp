@@ -1,10 +1,11 @@
 // A warm start (PlanRequest::initial_control_points): the plan begins at the
 // given curve, so its initial cost is that curve's G and it never ends above it.
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
 #include <mirsplan/planner.h>
+
 #include "tests/support/synthetic_plans.h"
 #include "tests/support/thread_runner.h"
 
@@ -51,7 +52,8 @@ TEST_P(WarmStart, MovedGoalStartsAtTheCostOfTheGivenCurve) {
   EXPECT_DOUBLE_EQ(p.initial_cost, given);
   EXPECT_LE(p.cost, given);
   EXPECT_EQ(p.control_points.back(), warm.goal);
-  for (const Vec3& c : p.control_points) EXPECT_TRUE(warm.bounding_box.contains(c)) << c.transpose();
+  for (const Vec3& c : p.control_points)
+    EXPECT_TRUE(warm.bounding_box.contains(c)) << c.transpose();
 }
 
 TEST_P(WarmStart, ReplacesTheSeededRandomCurve) {

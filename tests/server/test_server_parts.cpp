@@ -1,20 +1,21 @@
 // The server's pieces on their own: flags and environment, the SQLite store,
 // the job queue, the worker pool and bearer tokens.
-#include <gtest/gtest.h>
-
 #include <atomic>
-#include <future>
-#include <set>
-#include <mutex>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <mutex>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include <mirsplan/thread_pool.h>
 
 #include "server/auth.h"
 #include "server/config.h"
 #include "server/job_queue.h"
 #include "server/store.h"
-#include <mirsplan/thread_pool.h>
 
 namespace mirsplan::server {
 namespace {
@@ -28,7 +29,8 @@ std::optional<ServerConfig> parse(std::vector<std::string> words, std::string* m
   for (auto& w : words) argv.push_back(w.data());
   bool help = false;
   std::string ignored;
-  return parse_config(static_cast<int>(argv.size()), argv.data(), &help, message ? message : &ignored);
+  return parse_config(static_cast<int>(argv.size()), argv.data(), &help,
+                      message ? message : &ignored);
 }
 
 TEST(ServerConfig, DefaultsFlagsAndEnvironment) {
@@ -129,7 +131,8 @@ TEST(JobQueue, BoundedFirstInFirstOutAndClosable) {
 }
 
 TEST(Authenticator, AcceptsExactlyTheListedTokens) {
-  const fs::path file = fs::temp_directory_path() / ("mirsplan-tokens-" + std::to_string(::getpid()));
+  const fs::path file =
+      fs::temp_directory_path() / ("mirsplan-tokens-" + std::to_string(::getpid()));
   std::ofstream(file) << "# operators\nalpha-123\n\n  beta-456  \n";
   const Authenticator auth = Authenticator::from_file(file.string());
   EXPECT_TRUE(auth.enabled());

@@ -19,7 +19,8 @@ using Gradient = std::function<double(const double*, double*)>;
 using Points = std::vector<std::vector<double>>;
 
 // A budget and a tolerance for `method` (empty: the caller sets it).
-inline OptimizerOptions optimizer_options(const std::string& method, long evaluations, double tolerance) {
+inline OptimizerOptions optimizer_options(const std::string& method, long evaluations,
+                                          double tolerance) {
   OptimizerOptions o;
   o.method = method;
   o.max_evaluations = evaluations;
@@ -28,8 +29,9 @@ inline OptimizerOptions optimizer_options(const std::string& method, long evalua
 }
 
 // f and its gradient on [lo, hi]^n from x0; every evaluated point lands in *tried.
-inline OptimizationProblem box_problem(int n, Gradient f, double lo, double hi, std::vector<double> x0,
-                                       std::shared_ptr<std::vector<std::vector<double>>> tried = nullptr) {
+inline OptimizationProblem box_problem(
+    int n, Gradient f, double lo, double hi, std::vector<double> x0,
+    std::shared_ptr<std::vector<std::vector<double>>> tried = nullptr) {
   OptimizationProblem p;
   p.dimension = n;
   p.objective_with_gradient = [f, n, tried](const double* x, double* g) {
@@ -88,20 +90,28 @@ inline double egg_crate(int n, const double* x, double* g) {
 // |x0| + |x1 - 1| + x2^2 + sin x3 on [-3, 3]^4 from (2, 2, 2, 2), where it is
 // 2 + 1 + 4 + sin 2: kinks and a slope, on which small budgets run out.
 inline OptimizationProblem kinked_problem(std::shared_ptr<Points> tried = nullptr) {
-  return box_problem(4, [](const double* x, double* g) {
-    if (g) g[0] = x[0] > 0 ? 1 : -1, g[1] = x[1] > 1 ? 1 : -1, g[2] = 2 * x[2], g[3] = std::cos(x[3]);
-    return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
-  }, -3, 3, {2, 2, 2, 2}, std::move(tried));
+  return box_problem(
+      4,
+      [](const double* x, double* g) {
+        if (g)
+          g[0] = x[0] > 0 ? 1 : -1, g[1] = x[1] > 1 ? 1 : -1, g[2] = 2 * x[2],
+          g[3] = std::cos(x[3]);
+        return std::abs(x[0]) + std::abs(x[1] - 1) + x[2] * x[2] + std::sin(x[3]);
+      },
+      -3, 3, {2, 2, 2, 2}, std::move(tried));
 }
 
 // x0^2 + x1^2 + 3 sin x0 on [-10, 10]^2 from (7, 7); its n-th evaluation
 // cancels `token`, and `calls` counts the evaluations.
-inline OptimizationProblem cancelling_problem(long n, CancellationToken& token, std::atomic<long>& calls) {
-  return box_problem(2, [n, &token, &calls](const double* x, double* g) {
-    if (++calls == n) token.cancel();
-    if (g) g[0] = 2 * x[0] + 3 * std::cos(x[0]), g[1] = 2 * x[1];
-    return x[0] * x[0] + x[1] * x[1] + 3 * std::sin(x[0]);
-  }, -10, 10, {7, 7});
+inline OptimizationProblem cancelling_problem(long n, CancellationToken& token,
+                                              std::atomic<long>& calls) {
+  return box_problem(2,
+                     [n, &token, &calls](const double* x, double* g) {
+                       if (++calls == n) token.cancel();
+                       if (g) g[0] = 2 * x[0] + 3 * std::cos(x[0]), g[1] = 2 * x[1];
+                       return x[0] * x[0] + x[1] * x[1] + 3 * std::sin(x[0]);
+                     },
+                     -10, 10, {7, 7});
 }
 
 // Spins about 0.2 ms and returns 2e-4 for an objective to add, so that
@@ -114,18 +124,21 @@ inline double slow_down() {
 
 // sin x0 + sin x1 on [-100, 100]^2 from (7, 7), about 0.2 ms an evaluation.
 inline OptimizationProblem slow_problem() {
-  return box_problem(2, [](const double* x, double* g) {
-    const double s = slow_down();
-    if (g) g[0] = std::cos(x[0]), g[1] = std::cos(x[1]);
-    return std::sin(x[0]) + std::sin(x[1]) + s;
-  }, -100, 100, {7, 7});
+  return box_problem(2,
+                     [](const double* x, double* g) {
+                       const double s = slow_down();
+                       if (g) g[0] = std::cos(x[0]), g[1] = std::cos(x[1]);
+                       return std::sin(x[0]) + std::sin(x[1]) + s;
+                     },
+                     -100, 100, {7, 7});
 }
 
 // The egg crate in 6-D on [-4, 4]^6 from (1, 2, 3, -1, -2, -3), for the
 // determinism checks.
 inline OptimizationProblem egg_crate_problem(std::shared_ptr<Points> tried = nullptr) {
-  return box_problem(6, [](const double* x, double* g) { return egg_crate(6, x, g); }, -4, 4,
-                     {1, 2, 3, -1, -2, -3}, std::move(tried));
+  return box_problem(
+      6, [](const double* x, double* g) { return egg_crate(6, x, g); }, -4, 4,
+      {1, 2, 3, -1, -2, -3}, std::move(tried));
 }
 
 // A constant 4.5 in zero dimensions: nothing to optimise.

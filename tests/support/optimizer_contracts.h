@@ -2,12 +2,13 @@
 // budget, cancellation and the time limit.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <atomic>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/cancellation.h>
 #include <mirsplan/optimizer.h>
+
 #include "tests/support/box_problems.h"
 
 namespace mirsplan::test {

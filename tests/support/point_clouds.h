@@ -15,7 +15,8 @@ inline std::vector<Vec3> fibonacci_sphere(int n, double radius, const Vec3& cent
   for (int i = 0; i < n; ++i) {
     const double z = 1.0 - (i + 0.5) * 2.0 / n;
     const double rho = std::sqrt(1.0 - z * z);
-    points.push_back(center + radius * Vec3(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
+    points.push_back(center +
+                     radius * Vec3(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
   }
   return points;
 }

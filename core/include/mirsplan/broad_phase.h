@@ -42,8 +42,8 @@ class BroadPhase {
   }
 
   std::vector<Node> nodes_;
-  std::vector<PartRef> refs_;   // leaf order
-  std::vector<Box> boxes_;      // leaf order
+  std::vector<PartRef> refs_;  // leaf order
+  std::vector<Box> boxes_;     // leaf order
 };
 
 template <class Visit>

@@ -15,7 +15,7 @@
 namespace mirsplan {
 
 struct TraceSample {
-  std::optional<double> u;           // absent for an explicit list of tips
+  std::optional<double> u;  // absent for an explicit list of tips
   Vec3 tip = Vec3::Zero();
   double pd = 0.0;                   // stiffness-weighted sum
   std::vector<double> pd_by_object;  // unweighted, mm, one per scene object

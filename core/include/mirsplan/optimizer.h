@@ -25,8 +25,8 @@ struct OptimizerOptions {
   InitialTrajectory initial = InitialTrajectory::random;
   std::uint64_t seed = 1;
   long max_evaluations = 5000;
-  int restarts = 5;                    // nelder-mead: simplex rebuilds; multistart: idle rounds before it stops
-  double tolerance = 1e-2;             // step or simplex size (mm) that counts as converged
+  int restarts = 5;  // nelder-mead: simplex rebuilds; multistart: idle rounds before it stops
+  double tolerance = 1e-2;  // step or simplex size (mm) that counts as converged
   std::optional<double> time_limit_ms;
   // x0 is a previous plan's curve (a warm re-plan; set by the planner): a
   // method may then search mostly near x0 instead of exploring the box.

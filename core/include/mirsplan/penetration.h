@@ -15,8 +15,8 @@
 namespace mirsplan {
 
 struct PenetrationResult {
-  double depth = 0.0;           // mm; 0 when disjoint or touching
-  Vec3 normal = Vec3::Zero();   // direction to move the probe by `depth` to separate
+  double depth = 0.0;          // mm; 0 when disjoint or touching
+  Vec3 normal = Vec3::Zero();  // direction to move the probe by `depth` to separate
   bool intersecting = false;
 };
 
@@ -24,7 +24,10 @@ class PenetrationEngine {
  public:
   virtual ~PenetrationEngine() = default;
   virtual const char* name() const = 0;
-  virtual bool supports(ProbeShape shape) const { (void)shape; return true; }
+  virtual bool supports(ProbeShape shape) const {
+    (void)shape;
+    return true;
+  }
   // True when the depth is the exact minimum translation distance (to rounding).
   virtual bool exact() const = 0;
   virtual PenetrationResult penetration_depth(const ProbePose& probe, const Part& part) const = 0;

@@ -50,14 +50,14 @@ struct PlanResult {
   ObjectiveTerms terms;
   double initial_objective = 0.0;
   double objective = 0.0;
-  double path_length = 0.0;          // mm, along the samples
+  double path_length = 0.0;  // mm, along the samples
   long evaluations = 0;
   int restarts = 0;
   double elapsed_ms = 0.0;
   bool feasible = true;
   std::vector<double> max_penetration_by_object;  // unweighted mm, per scene object
   std::vector<TraceSample> trace;
-  std::vector<ConvergencePoint> convergence;      // thinned to kMaxConvergencePoints
+  std::vector<ConvergencePoint> convergence;  // thinned to kMaxConvergencePoints
 };
 
 constexpr std::size_t kMaxConvergencePoints = 256;
@@ -69,7 +69,7 @@ struct EvaluateRequest {
   std::string engine = kDefaultEngine;
   std::vector<Vec3> control_points;  // all degree+1, sampled at `steps`
   int steps = 100;
-  std::vector<Vec3> tips;            // or explicit tip positions
+  std::vector<Vec3> tips;  // or explicit tip positions
   bool use_tips = false;
   bool trace = true;  // false: only the totals, no per-pose samples are kept
 };

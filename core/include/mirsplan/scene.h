@@ -32,9 +32,9 @@ struct SceneSpec {
 
 struct Part {
   ConvexHull hull;
-  Box bounds;          // axis-aligned bounds of the hull
-  Vec3 center;         // centre of the bounds
-  double radius = 0;   // bounding sphere about `center`
+  Box bounds;         // axis-aligned bounds of the hull
+  Vec3 center;        // centre of the bounds
+  double radius = 0;  // bounding sphere about `center`
   std::size_t point_count = 0;
 };
 

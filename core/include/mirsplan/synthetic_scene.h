@@ -16,8 +16,8 @@ constexpr int kMaxOrganPoints = 1000000;
 
 struct SyntheticAbdomenOptions {
   std::uint64_t seed = 1;
-  int organs = 10;     // >= 2
-  int points = 3000;   // surface points per organ, kMinOrganPoints..kMaxOrganPoints
+  int organs = 10;    // >= 2
+  int points = 3000;  // surface points per organ, kMinOrganPoints..kMaxOrganPoints
   // Small soft bowel loops packed around the straight way from the port to
   // the target (0..kMaxClutter): a cluttered abdomen with many basins.
   int clutter = 0;

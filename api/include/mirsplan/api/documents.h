@@ -36,7 +36,8 @@ json scene_to_json(const SceneSpec& spec);
 // "scene_id"); they are accepted and ignored here.
 PlanRequest parse_plan_request(const json& doc, const Scene& scene,
                                const std::vector<std::string>& extra_fields = {});
-json plan_request_to_json(const PlanRequest& request);  // as run, every default explicit but the zero terms
+json plan_request_to_json(
+    const PlanRequest& request);  // as run, every default explicit but the zero terms
 
 EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
                                        const std::vector<std::string>& extra_fields = {});

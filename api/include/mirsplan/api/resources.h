@@ -13,7 +13,8 @@
 
 namespace mirsplan::api {
 
-json scene_summary_to_json(const std::string& id, const std::string& created_at, const Scene& scene);
+json scene_summary_to_json(const std::string& id, const std::string& created_at,
+                           const Scene& scene);
 
 struct PlanProgress {
   long evaluations = 0;
@@ -50,7 +51,8 @@ struct PlanResource {
 json plan_resource_to_json(const PlanResource& plan);
 
 // application/problem+json: type urn:mirsplan:problem:<kind>.
-json problem_to_json(const std::string& kind, const std::string& title, int status, const std::string& detail,
-                     const std::vector<FieldError>& errors, const std::string& request_id);
+json problem_to_json(const std::string& kind, const std::string& title, int status,
+                     const std::string& detail, const std::vector<FieldError>& errors,
+                     const std::string& request_id);
 
 }  // namespace mirsplan::api
