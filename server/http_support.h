@@ -6,10 +6,6 @@
 #include <string>
 #include <vector>
 
-// Eigen before httplib: <resolv.h>, which httplib pulls in, defines a macro
-// `_res` that breaks Eigen's headers when they come after it.
-#include <httplib.h>
-
 #include <mirsplan/api/documents.h>
 #include <mirsplan/api/errors.h>
 
@@ -19,6 +15,13 @@
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
+
+// Eigen (through the headers above) before httplib: <resolv.h>, which httplib
+// pulls in, defines a macro `_res` that breaks Eigen's headers when they come
+// after it. So this one include stays out of clang-format's sorting.
+// clang-format off
+#include <httplib.h>
+// clang-format on
 
 namespace mirsplan::server {
 

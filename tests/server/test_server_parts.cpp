@@ -191,9 +191,6 @@ TEST(ThreadPool, TasksUseTheOtherThreads) {
   EXPECT_EQ(threads.size(), 2u);
 }
 
-}  // namespace
-}  // namespace mirsplan::server
-
 TEST(PlanState, NamesRoundTripAndUnknownNamesAreRefused) {
   const char* names[] = {"queued", "running", "succeeded", "failed", "cancelled"};
   int i = 0;
@@ -209,3 +206,6 @@ TEST(PlanState, NamesRoundTripAndUnknownNamesAreRefused) {
   EXPECT_TRUE(api::is_final(api::PlanState::failed));
   EXPECT_TRUE(api::is_final(api::PlanState::cancelled));
 }
+
+}  // namespace
+}  // namespace mirsplan::server
