@@ -1,6 +1,6 @@
 // mirsplan bench pd: the time of one cost evaluation G (150 penetration
 // queries per object part) with the default engine against a plain-libccd
-// baseline (clients/cli/pd_baseline.h), on fixed random trajectories; the
+// baseline (core/baseline/pd_baseline.h), on fixed random trajectories; the
 // default engine's error against the exact reference; and how G's time grows
 // with points per organ and with the number of organs.
 #include <algorithm>
