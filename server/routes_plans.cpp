@@ -127,9 +127,13 @@ void list_plans(Services& s, const httplib::Request& req, httplib::Response& res
   if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
   if (req.has_param("status")) {
     filter.status = api::parse_plan_state(req.get_param_value("status"));
-    if (!filter.status)
+    if (!filter.status) {
+      std::string names;  // the states themselves, so the message cannot drift from them
+      for (const api::PlanState state : api::kPlanStates)
+        names += (names.empty() ? "" : ", ") + std::string(api::plan_state_name(state));
       return send_problem(res, 400, "bad-request", "Bad query parameter",
-                          "status must be one of queued, running, succeeded, failed, cancelled");
+                          "status must be one of " + names);
+    }
   }
   const auto plans = s.store.list_plans(filter, *before, static_cast<int>(*limit));
   api::json items = api::json::array();
