@@ -19,6 +19,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mirsplan/version
 add_library(mirsplan_core
   geometry/geometry.cpp
   geometry/convex_hull.cpp
+  geometry/mesh.cpp
   geometry/broad_phase.cpp
   geometry/probe.cpp
   geometry/scene.cpp
