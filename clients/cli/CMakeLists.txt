@@ -12,6 +12,7 @@ add_executable(mirsplan
   cmd_evaluate.cpp
   cmd_plan.cpp
   cmd_scene_gen.cpp
+  cmd_scene_import.cpp
   files.cpp
   inputs.cpp
   main.cpp

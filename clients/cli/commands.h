@@ -35,6 +35,7 @@ class UsageError : public std::runtime_error {
 int run_plan(Arguments& args);
 int run_evaluate(Arguments& args);
 int run_scene_gen(Arguments& args);
+int run_scene_import(Arguments& args);
 int run_bench(Arguments& args);
 // mirsplan bench pd (cmd_bench_pd.cpp), dispatched by run_bench.
 int bench_pd(Arguments& args);

@@ -16,6 +16,7 @@ void usage() {
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
       "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] "
       "[--request-out R.json]\n"
+      "  scene-import --manifest M.json [--scene-out S.json] [--report R.json] [--quiet]\n"
       "  bench      table1 [--scene S.json --request R.json] [--seeds N] [--cells DxS,...]\n"
       "                   [--method M | --compare A,B,...] [--json]   (a method: "
       "NAME[/key=value...])\n"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   if (command == "plan") return mirsplan::cli::run_plan(args);
   if (command == "evaluate") return mirsplan::cli::run_evaluate(args);
   if (command == "scene-gen") return mirsplan::cli::run_scene_gen(args);
+  if (command == "scene-import") return mirsplan::cli::run_scene_import(args);
   if (command == "bench") return mirsplan::cli::run_bench(args);
   std::fprintf(stderr, "mirsplan: unknown command '%s'\n", command.c_str());
   usage();

@@ -15,8 +15,6 @@ using decomposition::ColumnGrid;
 using decomposition::Interval;
 using decomposition::PartHull;
 
-// Candidate cuts are ranked on the organ sampled at about this many columns.
-constexpr double kSampleColumns = 1500;
 // Cut positions tried per axis, as fractions of the content's extent.
 constexpr int kCutsPerAxis = 8;
 // How many of the best-ranked cuts are tried before a cell is left whole.
@@ -117,12 +115,12 @@ Cut make_cut(const Cell& c, int axis, int k, double z) {
   return cut;
 }
 
-std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const Cell& c) {
+std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const Cell& c, int surface_points) {
   const Content k = content_of(grid, c);
   std::vector<Cut> cuts;
   if (k.columns == 0) return cuts;
   const int stride =
-      std::max(1, static_cast<int>(std::lround(std::sqrt(k.columns / kSampleColumns))));
+      std::max(1, static_cast<int>(std::lround(std::sqrt(2.0 * k.columns / surface_points))));
   for (int axis = 0; axis < 3; ++axis) {
     std::vector<int> columns;
     for (int f = 1; f < kCutsPerAxis; ++f) {
@@ -218,6 +216,7 @@ double surface_area(const TriangleMesh& mesh) {
 
 Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
   if (options.max_parts < 1) throw DecompositionError("max_parts must be at least 1");
+  if (options.surface_points < 8) throw DecompositionError("surface_points must be at least 8");
   for (const Vec3& v : input.vertices)
     if (!v.allFinite()) throw DecompositionError("a vertex is not finite");
   for (const auto& t : input.triangles)
@@ -272,7 +271,7 @@ Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& o
         worst = k;
     if (worst == cells.size() || cells[worst].excess() <= 0) break;
 
-    std::vector<Cut> cuts = ranked_cuts(grid, cells[worst]);
+    std::vector<Cut> cuts = ranked_cuts(grid, cells[worst], options.surface_points);
     bool done = false;
     for (int attempt = 0; attempt < kCutAttempts && attempt < static_cast<int>(cuts.size());
          ++attempt) {

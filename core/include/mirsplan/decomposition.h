@@ -25,6 +25,9 @@ struct DecompositionOptions {
   // one from the organ's size and thickness (a quarter of volume / area, at
   // most 1/300 of its largest extent).
   double resolution = 0.0;
+  // How many points sampled on the organ's surface rank the candidate cuts:
+  // more choose better cuts, more slowly. The parts themselves are exact.
+  int surface_points = 3000;
 };
 
 struct Decomposition {
