@@ -42,6 +42,17 @@ find_package(Qhull REQUIRED)
 find_package(NLopt 2.7 REQUIRED)  # libnlopt-dev ships NLoptConfig.cmake
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(assimp REQUIRED)  # libassimp-dev ships assimpConfig.cmake
+find_package(ZLIB REQUIRED)
+# nifticlib (libnifti2-dev): Debian's NIFTIConfig.cmake names lib/ instead of
+# lib/x86_64-linux-gnu and tools that are not installed, so it cannot be used;
+# the header and the two libraries are found directly.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti)
+find_library(NIFTI2_LIBRARY nifti2)
+find_library(ZNZ_LIBRARY znz)
+if(NOT NIFTI_INCLUDE_DIR OR NOT NIFTI2_LIBRARY OR NOT ZNZ_LIBRARY)
+  message(FATAL_ERROR "nifticlib not found (nifti2_io.h, libnifti2, libznz): install libnifti2-dev")
+endif()
 
 add_subdirectory(core)
 add_subdirectory(api)

@@ -17,7 +17,8 @@ add_library(mirsplan_api
   probe_document.cpp
   resources.cpp
   result_document.cpp
-  scene_document.cpp)
+  scene_document.cpp
+  totalsegmentator_labels.cpp)
 add_library(mirsplan::api ALIAS mirsplan_api)
 set_target_properties(mirsplan_api PROPERTIES EXPORT_NAME api)
 target_include_directories(mirsplan_api

@@ -2,13 +2,14 @@
 #   component Runtime:     bin/mirsplan-server, bin/mirsplan (when built)
 #   component Development: the public headers, the libraries and the CMake
 #                          package, for find_package(mirsplan 0.2) and
-#                          mirsplan::core, ::api, ::synthetic, ::thread_pool.
+#                          mirsplan::core, ::import, ::api, ::synthetic,
+#                          ::thread_pool.
 # The Dockerfile installs the Runtime component with these same rules.
 include(CMakePackageConfigHelpers)
 
 set(MIRSPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mirsplan)
 
-install(TARGETS mirsplan_core mirsplan_api mirsplan_synthetic mirsplan_thread_pool
+install(TARGETS mirsplan_core mirsplan_import mirsplan_api mirsplan_synthetic mirsplan_thread_pool
         EXPORT mirsplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development

@@ -6,6 +6,8 @@
 #   cost/              Bézier trajectory, cost of a pose and of a path, the objective
 #   optimizers/        multistart (default), Nelder-Mead, CMA-ES, NLopt, projected gradient
 #   planner/           plan() and evaluate(): request -> optimiser -> result
+#   import/            mesh and NIfTI files -> TriangleMesh, Labelmap (its own target:
+#                      Assimp, nifticlib and zlib stay out of the core)
 #   synthetic/         the synthetic abdomen generator (its own target)
 #   thread_pool/       a TaskRunner with threads (its own target: the core has none)
 #   baseline/          the plain-libccd benchmark baseline (not installed)
@@ -20,6 +22,7 @@ add_library(mirsplan_core
   geometry/geometry.cpp
   geometry/convex_hull.cpp
   geometry/mesh.cpp
+  geometry/labelmap.cpp
   geometry/broad_phase.cpp
   geometry/probe.cpp
   geometry/scene.cpp
@@ -51,6 +54,20 @@ target_include_directories(mirsplan_core
 target_compile_features(mirsplan_core PUBLIC cxx_std_17)
 # Eigen is in the public headers (Vec3, Box); libccd, qhull and NLopt are not.
 target_link_libraries(mirsplan_core PUBLIC Eigen3::Eigen PRIVATE ccd Qhull::qhull_r NLopt::nlopt)
+
+# The anatomy-file readers (anatomy_files.h): Assimp for STL/OBJ/PLY,
+# nifticlib and zlib for NIfTI, none of them in a public header.
+add_library(mirsplan_import
+  import/gzip.cpp
+  import/mesh_reader.cpp
+  import/nifti_reader.cpp
+  import/nifti_voxels.cpp
+  import/space_note.cpp)
+add_library(mirsplan::import ALIAS mirsplan_import)
+set_target_properties(mirsplan_import PROPERTIES EXPORT_NAME import)
+target_include_directories(mirsplan_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${NIFTI_INCLUDE_DIR})
+target_link_libraries(mirsplan_import PUBLIC mirsplan_core
+                      PRIVATE assimp::assimp ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
 
 add_library(mirsplan_synthetic
   synthetic/portable_random.cpp

@@ -8,6 +8,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libccd-dev libqhull-dev libnlopt-dev nlohmann-json3-dev
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev
+  libassimp-dev libnifti2-dev zlib1g-dev
 )
 # The test suites: GoogleTest, Google Benchmark, and the HTTP integration
 # tests (Debian's python3 with jsonschema and yaml, curl for the scripts), and

@@ -16,7 +16,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 CORE_PRIVATE = ("geometry/", "narrow_phase/", "engines/", "cost/", "optimizers/", "planner/",
-                "synthetic/", "thread_pool/", "baseline/")
+                "synthetic/", "thread_pool/", "baseline/", "import/")
 # Headers allowed in a public header: the standard library, Eigen, our own
 # public ones, and nlohmann-json in the api's documents.
 PUBLIC_OK = re.compile(r"^(mirsplan/[a-z_/]+\.h|Eigen/\w+|nlohmann/json\.hpp|[a-z_]+)$")

@@ -1,6 +1,6 @@
-#include <mirsplan/mesh.h>
-
 #include <algorithm>
+
+#include <mirsplan/mesh.h>
 
 namespace mirsplan {
 

@@ -41,15 +41,18 @@ struct MeshFile {
 MeshFile read_mesh(const std::string& bytes, MeshFormat format);
 
 struct LabelmapFile {
-  Labelmap labelmap;  // voxel_to_world = the sform if sform_code > 0, else the qform
+  Labelmap labelmap;      // voxel_to_world = the sform if sform_code > 0, else the qform
   int nifti_version = 1;  // 1 or 2
   int sform_code = 0;
   int qform_code = 0;
+  // As the header gives them (the qform from its quaternion, spacings and
+  // qfac); identity when their code is 0.
   Eigen::Matrix4d sform = Eigen::Matrix4d::Identity();
   Eigen::Matrix4d qform = Eigen::Matrix4d::Identity();
   // When both codes are set: the largest distance (mm) between where the two
   // transforms put a corner voxel of the volume, in units of the smallest voxel
-  // spacing. Above 0.5 they disagree by more than half a voxel.
+  // spacing (the shortest column of the sform). Above 0.5 they disagree by
+  // more than half a voxel.
   std::optional<double> form_disagreement_voxels;
 };
 

@@ -1,0 +1,166 @@
+// read_mesh through Assimp. Assimp logs nothing unless a DefaultLogger is
+// created (it is not: the default is its NullLogger), so it stays silent.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <mirsplan/anatomy_files.h>
+
+#include "import/space_note.h"
+#include "import/stl_layout.h"
+
+namespace mirsplan {
+namespace {
+
+const char* hint(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::stl:
+      return "stl";
+    case MeshFormat::obj:
+      return "obj";
+    case MeshFormat::ply:
+      return "ply";
+  }
+  return "";
+}
+
+std::string upper_name(MeshFormat format) {
+  std::string name = hint(format);
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+bool starts_as_ascii_stl(const std::string& bytes) {
+  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || bytes.size() - first < 5) return false;
+  std::string word = bytes.substr(first, 5);
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word == "solid";
+}
+
+// A file that is neither a whole binary STL nor starts like an ASCII one is a
+// truncated (or padded) binary STL; say so, with the sizes.
+void check_stl_layout(const std::string& bytes) {
+  if (stl_is_binary(bytes) || starts_as_ascii_stl(bytes)) return;
+  if (bytes.size() < kStlHeaderBytes + 4) {
+    throw AnatomyFileError("not an STL file: " + std::to_string(bytes.size()) +
+                           " bytes is shorter than a binary STL's 84-byte header, and it does not "
+                           "begin with \"solid\" as an ASCII STL does");
+  }
+  const std::uint64_t triangles = stl_announced_triangles(bytes);
+  throw AnatomyFileError(
+      "binary STL of the wrong size: its header announces " + std::to_string(triangles) +
+      " triangles (" + std::to_string(kStlHeaderBytes + 4 + kStlTriangleBytes * triangles) +
+      " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated?)");
+}
+
+// Joins vertices by their exact float position across all meshes of the
+// scene (Assimp's JoinIdenticalVertices works within one mesh only).
+class VertexJoiner {
+ public:
+  int id(const aiVector3D& p) {
+    // +0.0f turns -0 into +0, so the two zeros join.
+    const float xyz[3] = {p.x + 0.0f, p.y + 0.0f, p.z + 0.0f};
+    Key key;
+    std::memcpy(key.bits, xyz, sizeof xyz);
+    const auto [it, added] = ids_.try_emplace(key, static_cast<int>(vertices.size()));
+    if (added) vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
+    return it->second;
+  }
+  std::vector<Vec3> vertices;
+
+ private:
+  struct Key {
+    std::uint32_t bits[3];
+    bool operator==(const Key& o) const {
+      return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
+    }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = k.bits[0];
+      h = h * 0x9E3779B97F4A7C15ull ^ k.bits[1];
+      h = h * 0x9E3779B97F4A7C15ull ^ k.bits[2];
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Key, int, Hash> ids_;
+};
+
+TriangleMesh merged_triangles(const aiScene& scene) {
+  VertexJoiner joiner;
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& part = *scene.mMeshes[m];
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw AnatomyFileError("a vertex has a non-finite coordinate (NaN or infinite)");
+      }
+    }
+    std::vector<int> ids(part.mNumVertices);
+    for (unsigned v = 0; v < part.mNumVertices; ++v) ids[v] = joiner.id(part.mVertices[v]);
+    for (unsigned f = 0; f < part.mNumFaces; ++f) {
+      const aiFace& face = part.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines bound no volume
+      const std::array<int, 3> t = {ids[face.mIndices[0]], ids[face.mIndices[1]],
+                                    ids[face.mIndices[2]]};
+      // A triangle with a repeated corner has no area and no volume.
+      if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+      mesh.triangles.push_back(t);
+    }
+  }
+  mesh.vertices = std::move(joiner.vertices);
+  return mesh;
+}
+
+}  // namespace
+
+std::optional<MeshFormat> mesh_format_of(const std::string& filename) {
+  const std::size_t dot = filename.rfind('.');
+  if (dot == std::string::npos) return std::nullopt;
+  std::string ext = filename.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "stl") return MeshFormat::stl;
+  if (ext == "obj") return MeshFormat::obj;
+  if (ext == "ply") return MeshFormat::ply;
+  return std::nullopt;
+}
+
+MeshFile read_mesh(const std::string& bytes, MeshFormat format) {
+  if (bytes.empty()) throw AnatomyFileError("the file is empty");
+  if (format == MeshFormat::stl) check_stl_layout(bytes);
+
+  Assimp::Importer importer;
+  // Only positions matter; dropping the per-face normals STL gives every
+  // corner lets JoinIdenticalVertices join the corners of adjacent faces.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  const aiScene* scene = importer.ReadFileFromMemory(
+      bytes.data(), bytes.size(),
+      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices,
+      hint(format));
+  if (scene == nullptr) {
+    throw AnatomyFileError("not a readable " + upper_name(format) +
+                           " file: " + importer.GetErrorString());
+  }
+  MeshFile file;
+  file.mesh = merged_triangles(*scene);
+  if (file.mesh.triangles.empty()) {
+    throw AnatomyFileError("the " + upper_name(format) + " file has no triangles");
+  }
+  file.space = mesh_space_note(bytes, format);
+  return file;
+}
+
+}  // namespace mirsplan

@@ -1,0 +1,199 @@
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <mirsplan/anatomy_files.h>
+
+namespace mirsplan {
+namespace {
+
+// A cube of side 10 with its corner at (1, 2, 3): corner c has coordinates
+// from its bits; two outward triangles a face.
+std::array<float, 3> corner(int c) {
+  return {1.0f + 10.0f * (c & 1), 2.0f + 10.0f * ((c >> 1) & 1), 3.0f + 10.0f * ((c >> 2) & 1)};
+}
+const std::vector<std::array<int, 3>> kCubeTriangles = {
+    {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},   // z = 3 (down), z = 13 (up)
+    {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},   // y = 2, y = 12
+    {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};  // x = 1, x = 11
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>(v >> (8 * b) & 0xff));
+}
+void put_float(std::string& out, float f) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, 4);
+  put_u32(out, bits);
+}
+
+std::string binary_stl(const std::string& header_text, float poison = 0.0f) {
+  std::string out = header_text;
+  out.resize(80, '\0');
+  put_u32(out, static_cast<std::uint32_t>(kCubeTriangles.size()));
+  bool poisoned = false;
+  for (const auto& t : kCubeTriangles) {
+    for (int n = 0; n < 3; ++n) put_float(out, 0.0f);  // normal: Assimp's to recompute or drop
+    for (int c : t) {
+      std::array<float, 3> p = corner(c);
+      if (poison != 0.0f && !poisoned) {
+        p[1] = poison;
+        poisoned = true;
+      }
+      for (float x : p) put_float(out, x);
+    }
+    out += std::string(2, '\0');
+  }
+  return out;
+}
+
+std::string ascii_stl(const std::string& name) {
+  std::ostringstream out;
+  out << "solid " << name << "\n";
+  for (const auto& t : kCubeTriangles) {
+    out << "  facet normal 0 0 0\n    outer loop\n";
+    for (int c : t) {
+      const auto p = corner(c);
+      out << "      vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    out << "    endloop\n  endfacet\n";
+  }
+  out << "endsolid " << name << "\n";
+  return out.str();
+}
+
+std::string obj(const std::string& comments) {
+  std::ostringstream out;
+  out << comments;
+  for (int c = 0; c < 8; ++c) {
+    const auto p = corner(c);
+    out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  // Quads, as OBJ writers like: Assimp triangulates them.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    out << "f " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
+  }
+  return out.str();
+}
+
+std::string ply(const std::string& comments) {
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\n"
+      << comments << "element vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      << "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int c = 0; c < 8; ++c) {
+    const auto p = corner(c);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  for (const auto& t : kCubeTriangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  return out.str();
+}
+
+void expect_cube(const TriangleMesh& mesh) {
+  EXPECT_EQ(mesh.vertices.size(), 8u);
+  EXPECT_EQ(mesh.triangles.size(), 12u);
+  EXPECT_NEAR(signed_volume(mesh), 1000.0, 1e-9);
+  const Box box = bounds(mesh);
+  EXPECT_EQ(box.min, Vec3(1, 2, 3));
+  EXPECT_EQ(box.max, Vec3(11, 12, 13));
+}
+
+std::string error_of(const std::string& bytes, MeshFormat format) {
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  std::string what;
+  try {
+    read_mesh(bytes, format);
+  } catch (const AnatomyFileError& e) {
+    what = e.what();
+  }
+  // The libraries say nothing of their own: the message is the caller's to report.
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  if (what.empty()) ADD_FAILURE() << "no AnatomyFileError";
+  return what;
+}
+
+TEST(MeshReader, FormatsFollowTheExtension) {
+  EXPECT_EQ(mesh_format_of("liver.stl"), MeshFormat::stl);
+  EXPECT_EQ(mesh_format_of("dir.v2/Liver.STL"), MeshFormat::stl);
+  EXPECT_EQ(mesh_format_of("colon.obj"), MeshFormat::obj);
+  EXPECT_EQ(mesh_format_of("spleen.Ply"), MeshFormat::ply);
+  EXPECT_EQ(mesh_format_of("seg.nii.gz"), std::nullopt);
+  EXPECT_EQ(mesh_format_of("stl"), std::nullopt);
+}
+
+TEST(MeshReader, BinaryAndAsciiStlOfACubeGiveTheSameMesh) {
+  const MeshFile binary = read_mesh(binary_stl("made by a test"), MeshFormat::stl);
+  const MeshFile ascii = read_mesh(ascii_stl("cube"), MeshFormat::stl);
+  expect_cube(binary.mesh);
+  expect_cube(ascii.mesh);
+  EXPECT_EQ(binary.mesh.vertices, ascii.mesh.vertices);
+  EXPECT_EQ(binary.mesh.triangles, ascii.mesh.triangles);
+  EXPECT_EQ(binary.space, std::nullopt);
+  EXPECT_EQ(ascii.space, std::nullopt);
+}
+
+TEST(MeshReader, ABinaryHeaderThatBeginsWithSolidIsStillBinary) {
+  const MeshFile file = read_mesh(binary_stl("solid cube SPACE=LPS"), MeshFormat::stl);
+  expect_cube(file.mesh);
+  EXPECT_EQ(file.space, "LPS");
+}
+
+TEST(MeshReader, ObjAndPlyCubesAreReadWithTheirFacesJoined) {
+  const MeshFile o = read_mesh(obj(""), MeshFormat::obj);
+  const MeshFile p = read_mesh(ply(""), MeshFormat::ply);
+  expect_cube(o.mesh);
+  expect_cube(p.mesh);
+  EXPECT_EQ(o.space, std::nullopt);
+  EXPECT_EQ(p.space, std::nullopt);
+}
+
+TEST(MeshReader, TheSpaceNoteIsFoundWhereSlicerWritesIt) {
+  EXPECT_EQ(read_mesh(binary_stl("3D Slicer output. SPACE=RAS"), MeshFormat::stl).space, "RAS");
+  EXPECT_EQ(read_mesh(ascii_stl("liver SPACE=RAS"), MeshFormat::stl).space, "RAS");
+  EXPECT_EQ(read_mesh(obj("# Slicer\n# SPACE=LPS\n"), MeshFormat::obj).space, "LPS");
+  EXPECT_EQ(read_mesh(ply("comment SPACE=RAS\n"), MeshFormat::ply).space, "RAS");
+  // Not a header note: after the first statement, or a PLY comment without one.
+  EXPECT_EQ(read_mesh(obj("o cube\n# SPACE=RAS\n"), MeshFormat::obj).space, std::nullopt);
+  EXPECT_EQ(read_mesh(ply("comment made by a test\n"), MeshFormat::ply).space, std::nullopt);
+}
+
+TEST(MeshReader, EmptyTruncatedAndGarbageFilesAreRejected) {
+  EXPECT_EQ(error_of("", MeshFormat::stl), "the file is empty");
+  const std::string whole = binary_stl("cube");
+  EXPECT_EQ(error_of(whole.substr(0, whole.size() - 7), MeshFormat::stl),
+            "binary STL of the wrong size: its header announces 12 triangles (684 bytes), the "
+            "file has 677 bytes (truncated?)");
+  EXPECT_NE(error_of(whole.substr(0, 40), MeshFormat::stl).find("shorter than a binary STL"),
+            std::string::npos);
+  std::string garbage(300, '\0');
+  for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<char>(i * 37 + 11);
+  EXPECT_NE(error_of(garbage, MeshFormat::stl), "");
+  EXPECT_NE(error_of(garbage, MeshFormat::ply), "");
+  EXPECT_NE(error_of(garbage, MeshFormat::obj), "");
+}
+
+TEST(MeshReader, ANonFiniteCoordinateIsRejected) {
+  EXPECT_EQ(error_of(binary_stl("cube", std::numeric_limits<float>::quiet_NaN()), MeshFormat::stl),
+            "a vertex has a non-finite coordinate (NaN or infinite)");
+  EXPECT_EQ(error_of(binary_stl("cube", std::numeric_limits<float>::infinity()), MeshFormat::stl),
+            "a vertex has a non-finite coordinate (NaN or infinite)");
+}
+
+TEST(MeshReader, AFileWithoutFacesIsRejected) {
+  EXPECT_NE(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\n", MeshFormat::obj), "");
+  const std::string no_faces = binary_stl("cube").substr(0, 80) + std::string(4, '\0');
+  EXPECT_NE(error_of(no_faces, MeshFormat::stl), "");
+  EXPECT_NE(error_of("solid empty\nendsolid empty\n", MeshFormat::stl), "");
+}
+
+}  // namespace
+}  // namespace mirsplan
