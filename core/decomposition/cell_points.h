@@ -1,16 +1,9 @@
-// The exact points of (organ ∩ cell) for an axis-aligned cell: the surface's
-// triangles clipped to the cell (their corners, and where they cross the
-// cell's faces and edges) and the cell's own corners that lie inside the
-// organ. Their convex hull contains every point of the organ in the cell: the
-// boundary of (organ ∩ cell) is made of clipped triangles and of cross-sections
-// on the cell's faces, whose outlines are clipped-triangle edges and cell edges.
+// Clipping the organ's surface to an axis-aligned cell.
 #pragma once
 
 #include <vector>
 
 #include <mirsplan/mesh.h>
-
-#include "decomposition/column_grid.h"
 
 namespace mirsplan::decomposition {
 
@@ -18,7 +11,11 @@ namespace mirsplan::decomposition {
 std::vector<int> triangles_meeting(const std::vector<int>& candidates,
                                    const std::vector<Box>& triangle_bounds, const Box& cell);
 
-std::vector<Vec3> cell_points(const TriangleMesh& mesh, const std::vector<int>& triangles,
-                              const Box& cell, const ColumnGrid& grid);
+// Appends the corners of triangle t clipped to `cell` (none when it misses
+// it). A point where an edge crosses a cell face is computed from the edge's
+// endpoints in a fixed order, so the two triangles on the edge agree on it.
+void clip_triangle(const TriangleMesh& mesh, int t, const Box& cell, std::vector<Vec3>& out);
+
+bool lexicographic_less(const Vec3& a, const Vec3& b);
 
 }  // namespace mirsplan::decomposition

@@ -16,6 +16,7 @@ struct Crossing {
   std::size_t column;
   double z;
   int weight;
+  int triangle;
   bool operator<(const Crossing& o) const {
     return column != o.column ? column < o.column : z < o.z;
   }
@@ -78,7 +79,7 @@ ColumnGrid::ColumnGrid(const TriangleMesh& mesh, double spacing) : mesh_(mesh), 
       for (int i = i0; i <= i1; ++i) {
         double z;
         if (crossing(static_cast<int>(t), x_centre(i), y_centre(j), z))
-          crossings.push_back({index(i, j), z, weight_[t]});
+          crossings.push_back({index(i, j), z, weight_[t], static_cast<int>(t)});
       }
     const int bx0 =
         std::clamp(static_cast<int>(std::floor((lo_x - x0_) / h_)) / kBin, 0, bins_x_ - 1);
@@ -111,19 +112,21 @@ ColumnGrid::ColumnGrid(const TriangleMesh& mesh, double spacing) : mesh_(mesh), 
     ++lines_;
     if (winding == 0) {  // closed here: inside where the winding number is positive
       int w = 0;
-      double start = 0;
+      std::size_t start = first;
       for (std::size_t m = first; m < k; ++m) {
         const int before = w;
         w += crossings[m].weight;
-        if (before <= 0 && w > 0) start = crossings[m].z;
-        if (before > 0 && w <= 0 && crossings[m].z > start)
-          intervals_.push_back({start, crossings[m].z});
+        if (before <= 0 && w > 0) start = m;
+        if (before > 0 && w <= 0 && crossings[m].z > crossings[start].z)
+          intervals_.push_back({crossings[start].z, crossings[m].z, crossings[start].triangle,
+                                crossings[m].triangle});
       }
     } else {  // a hole in the surface: pair the crossings even-odd
       ++open_lines_;
       for (std::size_t m = first; m + 1 < k; m += 2)
         if (crossings[m + 1].z > crossings[m].z)
-          intervals_.push_back({crossings[m].z, crossings[m + 1].z});
+          intervals_.push_back({crossings[m].z, crossings[m + 1].z, crossings[m].triangle,
+                                crossings[m + 1].triangle});
     }
   }
   offsets_.back() = intervals_.size();

@@ -16,6 +16,8 @@ namespace mirsplan::decomposition {
 struct Interval {
   double lo;
   double hi;
+  int lo_triangle = -1;  // the triangles the line crosses at lo and at hi
+  int hi_triangle = -1;
 };
 
 class ColumnGrid {

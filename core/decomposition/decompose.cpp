@@ -4,6 +4,7 @@
 
 #include <mirsplan/decomposition.h>
 
+#include "decomposition/cell_parts.h"
 #include "decomposition/cell_points.h"
 #include "decomposition/column_grid.h"
 #include "decomposition/part_hull.h"
@@ -20,15 +21,14 @@ constexpr int kCutsPerAxis = 8;
 // How many of the best-ranked cuts are tried before a cell is left whole.
 constexpr int kCutAttempts = 3;
 
-// A cell: columns [i0, i1) x [j0, j1) and z in [z0, z1].
+// A cell and the parts of the organ inside it.
 struct Cell {
-  int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-  double z0 = 0, z1 = 0;
+  decomposition::CellRange range;
   std::vector<int> triangles;
-  double organ_volume = 0;  // measured on the columns
-  PartHull hull;
+  decomposition::CellParts parts;
+  double hull_volume = 0;
   bool whole = false;  // no cut improves it
-  double excess() const { return hull.volume - organ_volume; }
+  double excess() const { return hull_volume - parts.organ_volume; }
 };
 
 // The part of column (i, j)'s intervals within [z0, z1].
@@ -40,24 +40,10 @@ void clipped(const ColumnGrid& grid, int i, int j, double z0, double z1, Visit v
   }
 }
 
-Box cell_box(const ColumnGrid& grid, const Cell& c) {
-  Box box;
-  box.min = Vec3(grid.x_edge(c.i0), grid.y_edge(c.j0), c.z0);
-  box.max = Vec3(grid.x_edge(c.i1), grid.y_edge(c.j1), c.z1);
-  return box;
-}
-
-double organ_volume(const ColumnGrid& grid, const Cell& c) {
-  double length = 0;
-  for (int j = c.j0; j < c.j1; ++j)
-    for (int i = c.i0; i < c.i1; ++i)
-      clipped(grid, i, j, c.z0, c.z1, [&](double lo, double hi) { length += hi - lo; });
-  return length * grid.spacing() * grid.spacing();
-}
-
 // The lowest and highest organ point of each sampled column: an inner
 // approximation of the cell's hull, cheap enough to rank many cuts.
-std::vector<Vec3> sample_points(const ColumnGrid& grid, const Cell& c, int stride) {
+std::vector<Vec3> sample_points(const ColumnGrid& grid, const decomposition::CellRange& c,
+                                int stride) {
   std::vector<Vec3> points;
   for (int j = c.j0; j < c.j1; ++j) {
     if (j % stride) continue;
@@ -82,7 +68,7 @@ struct Content {
   int columns = 0;
 };
 
-Content content_of(const ColumnGrid& grid, const Cell& c) {
+Content content_of(const ColumnGrid& grid, const decomposition::CellRange& c) {
   Content k;
   for (int j = c.j0; j < c.j1; ++j)
     for (int i = c.i0; i < c.i1; ++i) {
@@ -106,16 +92,17 @@ struct Cut {
 };
 
 // Both halves of `c` cut along `axis` at column edge `k` (x, y) or at `z`.
-Cut make_cut(const Cell& c, int axis, int k, double z) {
+Cut make_cut(const decomposition::CellRange& c, int axis, int k, double z) {
   Cut cut;
-  cut.low = cut.high = Cell{c.i0, c.i1, c.j0, c.j1, c.z0, c.z1, {}, 0, {}, false};
-  if (axis == 0) cut.low.i1 = cut.high.i0 = k;
-  if (axis == 1) cut.low.j1 = cut.high.j0 = k;
-  if (axis == 2) cut.low.z1 = cut.high.z0 = z;
+  cut.low.range = cut.high.range = c;
+  if (axis == 0) cut.low.range.i1 = cut.high.range.i0 = k;
+  if (axis == 1) cut.low.range.j1 = cut.high.range.j0 = k;
+  if (axis == 2) cut.low.range.z1 = cut.high.range.z0 = z;
   return cut;
 }
 
-std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const Cell& c, int surface_points) {
+std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const decomposition::CellRange& c,
+                             int surface_points) {
   const Content k = content_of(grid, c);
   std::vector<Cut> cuts;
   if (k.columns == 0) return cuts;
@@ -137,8 +124,8 @@ std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const Cell& c, int surface_
         columns.push_back(edge);
         cut = make_cut(c, axis, edge, 0);
       }
-      cut.score = decomposition::hull_volume(sample_points(grid, cut.low, stride)) +
-                  decomposition::hull_volume(sample_points(grid, cut.high, stride));
+      cut.score = decomposition::hull_volume(sample_points(grid, cut.low.range, stride)) +
+                  decomposition::hull_volume(sample_points(grid, cut.high.range, stride));
       cuts.push_back(std::move(cut));
     }
   }
@@ -146,21 +133,28 @@ std::vector<Cut> ranked_cuts(const ColumnGrid& grid, const Cell& c, int surface_
   return cuts;
 }
 
-enum class Made { part, empty, degenerate };
+// What the decomposition shares while it cuts.
+struct Work {
+  const TriangleMesh& mesh;
+  const ColumnGrid& grid;
+  std::vector<Box> triangle_bounds;
+  std::vector<int> local;  // scratch for cell_parts
+};
 
-// Fills in the cell's triangles, organ volume and exact hull.
-Made make_exact(const TriangleMesh& mesh, const std::vector<Box>& triangle_bounds,
-                const ColumnGrid& grid, const std::vector<int>& parent_triangles, Cell& c) {
-  const Box box = cell_box(grid, c);
-  c.triangles = decomposition::triangles_meeting(parent_triangles, triangle_bounds, box);
-  c.organ_volume = organ_volume(grid, c);
-  auto hull = decomposition::part_hull(decomposition::cell_points(mesh, c.triangles, box, grid));
-  if (hull) {
-    c.hull = std::move(*hull);
-    return Made::part;
-  }
-  // A flat piece of surface on the cell's face belongs to the neighbour too.
-  return c.organ_volume > 0 ? Made::degenerate : Made::empty;
+// Fills in the cell's triangles and parts; false when its organ spans no volume.
+bool make_exact(Work& w, const std::vector<int>& parent_triangles, Cell& c) {
+  c.triangles = decomposition::triangles_meeting(parent_triangles, w.triangle_bounds,
+                                                 decomposition::cell_box(w.grid, c.range));
+  c.parts = decomposition::cell_parts(w.mesh, c.triangles, w.grid, c.range, w.local);
+  c.hull_volume = 0;
+  for (const PartHull& h : c.parts.hulls) c.hull_volume += h.volume;
+  return !c.parts.degenerate;
+}
+
+std::size_t part_count(const std::vector<Cell>& cells) {
+  std::size_t n = 0;
+  for (const Cell& c : cells) n += c.parts.hulls.size();
+  return n;
 }
 
 // The hull's z-interval on the vertical line through (x, y); empty if lo > hi.
@@ -179,23 +173,42 @@ Interval hull_interval(const PartHull& hull, double x, double y) {
 }
 
 // Excess and coverage on the columns: exact along each line, sampled in x, y.
-// Each hull lies in its cell, and the cells do not overlap, so per-cell sums
-// are sums over the union.
+// A cell's hulls lie in the cell and cells do not overlap, so the union of
+// all hulls on a line is the union, cell by cell, of that cell's hulls.
 void measure(const ColumnGrid& grid, const std::vector<Cell>& cells, Decomposition& out) {
   double organ = 0, covered = 0, outside = 0;
   for (int j = 0; j < grid.ny(); ++j)
     for (int i = 0; i < grid.nx(); ++i)
       for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v) organ += v->hi - v->lo;
+  std::vector<Interval> on_line;
   for (const Cell& c : cells)
-    for (int j = c.j0; j < c.j1; ++j)
-      for (int i = c.i0; i < c.i1; ++i) {
-        const Interval h = hull_interval(c.hull, grid.x_centre(i), grid.y_centre(j));
-        if (!(h.hi > h.lo)) continue;
-        double inside = 0;
-        for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v)
-          inside += std::max(0.0, std::min(v->hi, h.hi) - std::max(v->lo, h.lo));
-        covered += inside;
-        outside += (h.hi - h.lo) - inside;
+    for (int j = c.range.j0; j < c.range.j1; ++j)
+      for (int i = c.range.i0; i < c.range.i1; ++i) {
+        on_line.clear();
+        for (const PartHull& hull : c.parts.hulls) {
+          const Interval h = hull_interval(hull, grid.x_centre(i), grid.y_centre(j));
+          if (h.hi > h.lo) on_line.push_back(h);
+        }
+        std::sort(on_line.begin(), on_line.end(),
+                  [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+        double lo = 0, hi = -INFINITY;
+        auto flush = [&] {
+          if (!(hi > lo)) return;
+          double inside = 0;
+          for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v)
+            inside += std::max(0.0, std::min(v->hi, hi) - std::max(v->lo, lo));
+          covered += inside;
+          outside += (hi - lo) - inside;
+        };
+        for (const Interval& h : on_line) {
+          if (h.lo > hi) {
+            flush();
+            lo = h.lo, hi = h.hi;
+          } else {
+            hi = std::max(hi, h.hi);
+          }
+        }
+        flush();
       }
   const double area = grid.spacing() * grid.spacing();
   out.measured_volume = organ * area;
@@ -212,11 +225,8 @@ double surface_area(const TriangleMesh& mesh) {
   return area;
 }
 
-}  // namespace
-
-Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
-  if (options.max_parts < 1) throw DecompositionError("max_parts must be at least 1");
-  if (options.surface_points < 8) throw DecompositionError("surface_points must be at least 8");
+// A finite, outward-facing copy of the input with a volume; throws otherwise.
+TriangleMesh checked_outward(const TriangleMesh& input, double& volume) {
   for (const Vec3& v : input.vertices)
     if (!v.allFinite()) throw DecompositionError("a vertex is not finite");
   for (const auto& t : input.triangles)
@@ -224,18 +234,24 @@ Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& o
       if (k < 0 || static_cast<std::size_t>(k) >= input.vertices.size())
         throw DecompositionError("a triangle refers to a vertex that does not exist");
   TriangleMesh mesh = input;
-  double volume = signed_volume(mesh);
+  volume = signed_volume(mesh);
   if (volume < 0) flip_orientation(mesh), volume = -volume;
-  const Box box = bounds(mesh);
-  const Vec3 extent = box.extent();
-  if (mesh.triangles.empty() || !(volume > 1e-9 * extent.prod()))
+  if (mesh.triangles.empty() || !(volume > 1e-9 * bounds(mesh).extent().prod()))
     throw DecompositionError("the surface encloses no volume (it is flat or not closed)");
+  return mesh;
+}
 
+}  // namespace
+
+Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
+  if (options.max_parts < 1) throw DecompositionError("max_parts must be at least 1");
+  if (options.surface_points < 8) throw DecompositionError("surface_points must be at least 8");
   Decomposition out;
-  out.volume = volume;
-  out.resolution = options.resolution > 0
-                       ? options.resolution
-                       : std::min(extent.maxCoeff() / 300.0, 0.25 * volume / surface_area(mesh));
+  const TriangleMesh mesh = checked_outward(input, out.volume);
+  const Box box = bounds(mesh);
+  out.resolution = options.resolution > 0 ? options.resolution
+                                          : std::min(box.extent().maxCoeff() / 300.0,
+                                                     0.25 * out.volume / surface_area(mesh));
   const ColumnGrid grid(mesh, out.resolution);
   out.lines = grid.lines();
   out.open_lines = grid.open_lines();
@@ -244,62 +260,78 @@ Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& o
                              " of " + std::to_string(grid.lines()) +
                              " vertical lines cross it an odd number of times");
 
-  std::vector<Box> triangle_bounds;
-  triangle_bounds.reserve(mesh.triangles.size());
+  Work work{mesh, grid, {}, std::vector<int>(mesh.triangles.size(), -1)};
+  work.triangle_bounds.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     Box b = Box::empty();
     for (int k : t) b.extend(mesh.vertices[k]);
-    triangle_bounds.push_back(b);
+    work.triangle_bounds.push_back(b);
   }
   std::vector<int> all(mesh.triangles.size());
   std::iota(all.begin(), all.end(), 0);
 
-  Cell root{0, grid.nx(), 0, grid.ny(), box.min.z(), box.max.z(), {}, 0, {}, false};
-  if (make_exact(mesh, triangle_bounds, grid, all, root) != Made::part)
+  Cell root;
+  root.range = {0, grid.nx(), 0, grid.ny(), box.min.z(), box.max.z()};
+  if (!make_exact(work, all, root) || root.parts.hulls.empty())
     throw DecompositionError("the surface encloses no volume (it is flat or not closed)");
-  std::vector<Cell> cells{std::move(root)};
+  const auto budget = static_cast<std::size_t>(options.max_parts);
+  if (root.parts.hulls.size() > budget) {
+    // More separate pieces than parts allowed: they share one hull.
+    std::vector<Vec3> points;
+    for (const PartHull& h : root.parts.hulls)
+      points.insert(points.end(), h.vertices.begin(), h.vertices.end());
+    root.parts.hulls.assign(1, *decomposition::part_hull(points));
+    root.hull_volume = root.parts.hulls[0].volume;
+  }
+  std::vector<Cell> cells;
+  cells.push_back(std::move(root));
 
   const double target = options.max_excess * grid.volume();
   for (int round = 0; round < 4 * options.max_parts; ++round) {
     double total = 0;
     for (const Cell& c : cells) total += std::max(0.0, c.excess());
-    if (total <= target) break;
-    if (static_cast<int>(cells.size()) >= options.max_parts) break;
+    if (total <= target || part_count(cells) >= budget) break;
     std::size_t worst = cells.size();
     for (std::size_t k = 0; k < cells.size(); ++k)
       if (!cells[k].whole && (worst == cells.size() || cells[k].excess() > cells[worst].excess()))
         worst = k;
     if (worst == cells.size() || cells[worst].excess() <= 0) break;
 
-    std::vector<Cut> cuts = ranked_cuts(grid, cells[worst], options.surface_points);
-    bool done = false;
-    for (int attempt = 0; attempt < kCutAttempts && attempt < static_cast<int>(cuts.size());
-         ++attempt) {
-      Cut& cut = cuts[attempt];
-      const Made low = make_exact(mesh, triangle_bounds, grid, cells[worst].triangles, cut.low);
-      const Made high = make_exact(mesh, triangle_bounds, grid, cells[worst].triangles, cut.high);
-      if (low == Made::degenerate || high == Made::degenerate) continue;
-      if (low == Made::empty && high == Made::empty) continue;
-      const double before = cells[worst].excess();
-      const double after =
-          (low == Made::part ? cut.low.excess() : 0) + (high == Made::part ? cut.high.excess() : 0);
-      if (!(after < before)) continue;
-      std::vector<Cell> halves;
-      if (low == Made::part) halves.push_back(std::move(cut.low));
-      if (high == Made::part) halves.push_back(std::move(cut.high));
-      cells[worst] = std::move(halves[0]);
-      if (halves.size() > 1) cells.push_back(std::move(halves[1]));
-      done = true;
-      break;
+    // The best few cuts by the sampled ranking, built exactly; the one that
+    // leaves the least excess within the part budget wins.
+    std::vector<Cut> cuts = ranked_cuts(grid, cells[worst].range, options.surface_points);
+    const std::size_t others = part_count(cells) - cells[worst].parts.hulls.size();
+    int best = -1;
+    double best_excess = cells[worst].excess();
+    for (int k = 0; k < kCutAttempts && k < static_cast<int>(cuts.size()); ++k) {
+      Cut& cut = cuts[k];
+      if (!make_exact(work, cells[worst].triangles, cut.low) ||
+          !make_exact(work, cells[worst].triangles, cut.high))
+        continue;
+      if (others + cut.low.parts.hulls.size() + cut.high.parts.hulls.size() > budget) continue;
+      const double excess = cut.low.excess() + cut.high.excess();
+      if (excess < best_excess) best_excess = excess, best = k;
     }
-    if (!done) cells[worst].whole = true;
+    if (best < 0) {
+      cells[worst].whole = true;
+      continue;
+    }
+    Cut& cut = cuts[best];
+    const bool low = !cut.low.parts.hulls.empty(), high = !cut.high.parts.hulls.empty();
+    if (low && high) {
+      cells[worst] = std::move(cut.low);
+      cells.push_back(std::move(cut.high));
+    } else {
+      cells[worst] = std::move(low ? cut.low : cut.high);
+    }
   }
 
   measure(grid, cells, out);
-  for (Cell& c : cells) {
-    out.hull_vertices += c.hull.vertices.size();
-    out.parts.push_back(PartSpec{std::move(c.hull.vertices)});
-  }
+  for (Cell& c : cells)
+    for (PartHull& h : c.parts.hulls) {
+      out.hull_vertices += h.vertices.size();
+      out.parts.push_back(PartSpec{std::move(h.vertices)});
+    }
   return out;
 }
 

@@ -149,6 +149,23 @@ TEST(Decomposition, UShapeNeedsThreePartsAndTheBudgetIsKept) {
   EXPECT_GE(capped.coverage, 0.999999);
 }
 
+TEST(Decomposition, SeparatePiecesOfACellGetOneHullEach) {
+  // Two bars side by side with a gap: one cell, two pieces, no empty space wrapped.
+  TriangleMesh bars = box_mesh({0, 0, 0}, {10, 40, 10});
+  const TriangleMesh other = box_mesh({30, 0, 0}, {40, 40, 10});
+  for (const auto& t : other.triangles) bars.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  bars.vertices.insert(bars.vertices.end(), other.vertices.begin(), other.vertices.end());
+  const Decomposition d = decompose(bars, {});
+  ASSERT_EQ(d.parts.size(), 2u);
+  EXPECT_NEAR(total_hull_volume(d), 8000.0, 1e-9);
+  EXPECT_NEAR(d.excess, 0.0, 1e-12);
+  EXPECT_NEAR(d.coverage, 1.0, 1e-12);
+  // With one part allowed, the pieces share it and the gap is wrapped.
+  const Decomposition one = decompose(bars, {1, 0.10, 0.0, 3000});
+  ASSERT_EQ(one.parts.size(), 1u);
+  EXPECT_NEAR(one.excess, 1.0, 1e-9);  // 40 x 40 x 10 around 2 x 4000
+}
+
 TEST(Decomposition, FlatOpenOrNonFiniteSurfacesAreRefused) {
   TriangleMesh flat;
   flat.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}};
