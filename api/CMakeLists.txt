@@ -6,6 +6,7 @@ add_library(mirsplan_api
   error_list.cpp
   errors.cpp
   evaluate_document.cpp
+  import_manifest.cpp
   json_failure_pointer.cpp
   json_pointer.cpp
   json_reader.cpp
@@ -13,10 +14,13 @@ add_library(mirsplan_api
   json_text_writer.cpp
   json_writer.cpp
   message_text.cpp
+  organ_presets.cpp
+  patient_frame.cpp
   plan_document.cpp
   probe_document.cpp
   resources.cpp
   result_document.cpp
+  scene_import.cpp
   scene_document.cpp
   totalsegmentator_labels.cpp)
 add_library(mirsplan::api ALIAS mirsplan_api)
@@ -26,4 +30,4 @@ target_include_directories(mirsplan_api
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # documents.h takes and returns nlohmann::json: a public dependency.
-target_link_libraries(mirsplan_api PUBLIC mirsplan_core nlohmann_json::nlohmann_json)
+target_link_libraries(mirsplan_api PUBLIC mirsplan_core nlohmann_json::nlohmann_json PRIVATE mirsplan_import)

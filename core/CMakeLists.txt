@@ -6,6 +6,7 @@
 #   cost/              Bézier trajectory, cost of a pose and of a path, the objective
 #   optimizers/        multistart (default), Nelder-Mead, CMA-ES, NLopt, projected gradient
 #   planner/           plan() and evaluate(): request -> optimiser -> result
+#   decomposition/     organ meshes -> convex parts, with excess and coverage measured
 #   import/            mesh and NIfTI files -> TriangleMesh, Labelmap (its own target:
 #                      Assimp, nifticlib and zlib stay out of the core)
 #   synthetic/         the synthetic abdomen generator (its own target)
@@ -26,6 +27,11 @@ add_library(mirsplan_core
   geometry/broad_phase.cpp
   geometry/probe.cpp
   geometry/scene.cpp
+  decomposition/column_grid.cpp
+  decomposition/part_hull.cpp
+  decomposition/cell_points.cpp
+  decomposition/cell_parts.cpp
+  decomposition/decompose.cpp
   narrow_phase/gjk_simplex.cpp
   narrow_phase/epa_polytope.cpp
   narrow_phase/clearance.cpp

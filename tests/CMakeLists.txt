@@ -24,7 +24,7 @@ function(mirsplan_layer_tests layer)
 endfunction()
 
 mirsplan_layer_tests(core
-  test_bezier.cpp test_broad_phase.cpp test_cmaes.cpp test_cost_planner.cpp
+  test_bezier.cpp test_broad_phase.cpp test_cmaes.cpp test_cost_planner.cpp test_decomposition.cpp
   test_global_optimizers.cpp test_labelmap.cpp test_mesh_reader.cpp test_multistart.cpp
   test_nelder_mead.cpp test_nifti_reader.cpp test_nlopt_optimizer.cpp
   test_objective.cpp test_penetration_accuracy.cpp test_penetration_floor.cpp
