@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -177,9 +178,16 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
   std::mutex progress_mutex;
   std::size_t done = 0;
   std::vector<json> object_reports(count);
+  // Largest surfaces first, so that a parallel runner does not end on one long organ.
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return surfaces[a].mesh.triangles.size() > surfaces[b].mesh.triangles.size();
+  });
   const SerialRunner serial;
   (runner ? *runner : static_cast<const TaskRunner&>(serial))
-      .run(static_cast<int>(count), [&](int k) {
+      .run(static_cast<int>(count), [&](int task) {
+        const std::size_t k = order[static_cast<std::size_t>(task)];
         const ImportObject& o = manifest.objects[k];
         const auto t0 = std::chrono::steady_clock::now();
         try {

@@ -5,9 +5,13 @@ include(GoogleTest)
 # there); MIRSPLAN_SHARED_DIR in the environment overrides the location.
 set(MIRSPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder")
 
-add_library(mirsplan_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+add_library(mirsplan_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/support/nifti_fixture.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_fixture.cpp)
+# The NIfTI fixture writer uses nifti1.h's header layout and zlib.
+target_include_directories(mirsplan_test_support PUBLIC ${NIFTI_INCLUDE_DIR})
 target_include_directories(mirsplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mirsplan_test_support PUBLIC mirsplan::api mirsplan::core mirsplan::synthetic
+target_link_libraries(mirsplan_test_support PUBLIC mirsplan::api mirsplan::core mirsplan::synthetic ZLIB::ZLIB
                       GTest::gtest)
 target_compile_definitions(mirsplan_test_support PRIVATE
   MIRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -39,7 +43,7 @@ target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
 mirsplan_layer_tests(api
   errors_test.cpp evaluate_document_test.cpp json_text_test.cpp optimizer_methods_test.cpp
   plan_document_test.cpp plan_warm_start_test.cpp result_document_test.cpp
-  scene_document_test.cpp totalsegmentator_labels_test.cpp)
+  scene_document_test.cpp scene_import_test.cpp totalsegmentator_labels_test.cpp)
 target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 
 mirsplan_layer_tests(cli test_cli.cpp)

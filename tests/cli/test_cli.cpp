@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,6 +11,7 @@
 
 #include <mirsplan/api/documents.h>
 
+#include "tests/support/mesh_fixture.h"
 #include "tests/support/test_paths.h"
 
 namespace mirsplan {
@@ -104,6 +106,60 @@ TEST_F(Cli, InvalidRequestPrintsEveryErrorExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find("/probe/radius:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("result.json")));
   EXPECT_EQ(r.out, "");
+}
+
+// Two organs as STL files beside a manifest (paths relative to its folder).
+void write_import(const std::function<void(const std::string&, const std::string&)>& write) {
+  write("meshes/box.stl",
+        testing_support::binary_stl(testing_support::box_mesh({0, 0, 0}, {10, 10, 10})));
+  TriangleMesh ball = testing_support::sphere_mesh(5.0, 2);
+  for (Vec3& v : ball.vertices) v += Vec3(30, 5, 5);
+  write("meshes/ball.stl", testing_support::ascii_stl(ball));
+  write("m.json", R"({"name": "two", "coordinate_system": "LPS", "units": "mm",
+    "objects": [{"name": "liver", "mesh": "meshes/box.stl"},
+                {"name": "lump", "mesh": "meshes/ball.stl", "stiffness": 3}]})");
+}
+
+TEST_F(Cli, SceneImportWritesASceneThatPlanTakesAndAReport) {
+  fs::create_directories(path("meshes"));
+  write_import([&](const std::string& n, const std::string& t) { write(n, t); });
+  const CommandRun r = run("scene-import --manifest m.json --scene-out s.json --report rep.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("[1/2]"), std::string::npos) << r.err;  // a progress line an organ
+  EXPECT_NE(r.err.find("[2/2]"), std::string::npos) << r.err;
+  const api::json report = api::parse_json_text(test::read_file(path("rep.json")));
+  ASSERT_EQ(report["objects"].size(), 2u);
+  EXPECT_EQ(report["objects"][0]["name"], "liver");
+  EXPECT_EQ(report["objects"][0]["stiffness_from"], "preset");
+  EXPECT_EQ(report["objects"][1]["stiffness"], 3.0);
+  write("r.json", R"({"entry_point": [-8, 5, 5], "start": [-5, 5, 5], "goal": [42, 5, 5]})");
+  const CommandRun plan = run("plan --scene s.json --request r.json --out result.json --quiet");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const api::json result = api::parse_json_text(test::read_file(path("result.json")));
+  // The straight first path runs through both imported organs, so it costs.
+  EXPECT_GT(result["initial_cost"].get<double>(), 0.0);
+  EXPECT_LT(result["cost"].get<double>(), result["initial_cost"].get<double>());
+  // Without --scene-out the scene goes to stdout.
+  const CommandRun to_stdout = run("scene-import --manifest m.json --quiet");
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  EXPECT_EQ(to_stdout.out, test::read_file(path("s.json")));
+}
+
+TEST_F(Cli, SceneImportOfABadFileExitsTwoAndWritesNothing) {
+  fs::create_directories(path("meshes"));
+  write_import([&](const std::string& n, const std::string& t) { write(n, t); });
+  write("meshes/ball.stl", "solid broken\n  facet normal 0 0 0\n");
+  const CommandRun r = run("scene-import --manifest m.json --scene-out s.json --report rep.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/objects/1/mesh: meshes/ball.stl: "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("s.json")));
+  EXPECT_FALSE(fs::exists(path("rep.json")));
+  fs::remove(path("meshes/box.stl"));
+  const CommandRun missing = run("scene-import --manifest m.json --scene-out s.json");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("/objects/0/mesh: meshes/box.stl: cannot read"), std::string::npos)
+      << missing.err;
+  EXPECT_FALSE(fs::exists(path("s.json")));
 }
 
 TEST_F(Cli, InvalidSceneNamesTheObjectAndPart) {

@@ -1,8 +1,6 @@
 // The convex decomposition on shapes with known answers: convex solids stay
 // one exact part; L and U solids need several parts and get them.
 #include <cmath>
-#include <initializer_list>
-#include <map>
 
 #include <gtest/gtest.h>
 
@@ -10,62 +8,13 @@
 #include <mirsplan/decomposition.h>
 #include <mirsplan/labelmap.h>
 
+#include "tests/support/mesh_fixture.h"
+
 namespace mirsplan {
 namespace {
 
-TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh m;
-  for (int c = 0; c < 8; ++c)
-    m.vertices.emplace_back(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
-                            c & 4 ? hi.z() : lo.z());
-  // Outward, counter-clockwise seen from outside.
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
-// An icosahedron subdivided `levels` times, its vertices pushed onto the sphere.
-TriangleMesh sphere_mesh(double radius, int levels) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  TriangleMesh m;
-  for (const auto& v : std::initializer_list<Vec3>{{-1, t, 0},
-                                                   {1, t, 0},
-                                                   {-1, -t, 0},
-                                                   {1, -t, 0},
-                                                   {0, -1, t},
-                                                   {0, 1, t},
-                                                   {0, -1, -t},
-                                                   {0, 1, -t},
-                                                   {t, 0, -1},
-                                                   {t, 0, 1},
-                                                   {-t, 0, -1},
-                                                   {-t, 0, 1}})
-    m.vertices.push_back(v.normalized() * radius);
-  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<int, int>, int> middle;
-    auto mid = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      auto it = middle.find(key);
-      if (it != middle.end()) return it->second;
-      m.vertices.push_back((m.vertices[a] + m.vertices[b]).normalized() * radius);
-      return middle[key] = static_cast<int>(m.vertices.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> finer;
-    for (const auto& f : m.triangles) {
-      const int ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
-      finer.push_back({f[0], ab, ca});
-      finer.push_back({f[1], bc, ab});
-      finer.push_back({f[2], ca, bc});
-      finer.push_back({ab, bc, ca});
-    }
-    m.triangles = finer;
-  }
-  return m;
-}
+using testing_support::box_mesh;
+using testing_support::sphere_mesh;
 
 // A solid of 10 mm voxels: `rows` from top (high y) to bottom, '#' filled.
 TriangleMesh voxel_solid(const std::vector<std::string>& rows, int depth) {
