@@ -23,7 +23,7 @@ info:
 
     - Bodies are `application/json` unless stated. Request bodies need
       `Content-Type: application/json` (a `charset` parameter is allowed),
-      else 415.
+      else 415; `POST /v1/scenes:import` takes `multipart/form-data`.
     - Times are RFC 3339 UTC strings with milliseconds,
       e.g. `2026-12-13T07:28:55.123Z`.
     - Ids are 128 random bits: scenes `sc_` + 32 lowercase hex characters,
@@ -144,6 +144,112 @@ paths:
           $ref: '#/components/responses/BadRequest'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes:import:
+    post:
+      tags: [scenes]
+      operationId: importScene
+      summary: Import organ meshes and CT labelmaps as a scene
+      description: |
+        The HTTP form of `mirsplan scene-import`, with the same code: an
+        import manifest (`ImportManifest`) and the files it names, uploaded
+        as `multipart/form-data`. Each object's surface (a mesh file, or the
+        voxels of one label of a NIfTI labelmap) is brought to LPS
+        millimetres and decomposed into at most `max_parts` convex parts;
+        the parts are stored as a scene, exactly as `POST /v1/scenes` would
+        store the scene document the CLI writes.
+
+        Answers like `POST /v1/scenes` (201, `Location`, the summary) with
+        the import report added as `import` (only in this answer; `GET
+        /v1/scenes/{id}` returns the plain summary).
+
+        Every problem in the manifest or in a file is a 422 `validation`
+        problem whose `errors` point into the manifest (a file's problem at
+        the field naming it, e.g. `/objects/2/mesh`, its message starting
+        with the file name; a label at `/objects/2/label`); problems with
+        the upload's parts themselves (no `manifest` part, a part without a
+        filename, a file the manifest does not name) are at pointer `""`.
+        A body over `--max-body-bytes` is 413. Nothing is stored on any
+        error.
+
+        The import runs in the request's thread on one core (seconds for a
+        dozen organs); plan workers are not used.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          multipart/form-data:
+            schema:
+              type: object
+              required: [manifest]
+              properties:
+                manifest:
+                  description: |
+                    The import manifest as JSON text (an `ImportManifest`).
+                    The part's filename, if any, is ignored; exactly one
+                    part is named `manifest`.
+                  type: string
+                  contentMediaType: application/json
+                  contentSchema:
+                    $ref: '#/components/schemas/ImportManifest'
+              additionalProperties:
+                description: |
+                  One part per file the manifest names, with the part's
+                  `filename` (Content-Disposition) equal to the path the
+                  manifest gives (`meshes/liver.stl`); the part's name is
+                  free (e.g. `file`). Each file once: two parts with the
+                  same filename, a file the manifest names but the upload
+                  lacks, and one it does not name are all 422. The format
+                  follows the file name's extension: `.stl` (binary or
+                  ASCII), `.obj`, `.ply` for meshes; `.nii`, `.nii.gz`
+                  (NIfTI-1 or -2) for labelmaps.
+                type: string
+                contentMediaType: application/octet-stream
+            encoding:
+              manifest:
+                contentType: application/json
+      responses:
+        '201':
+          description: The scene was imported and stored.
+          headers:
+            Location:
+              $ref: '#/components/headers/SceneLocation'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneImportAnswer'
+        '400':
+          description: |
+            The body is not readable multipart/form-data (no boundary, or
+            parts not terminated) (`bad-request`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          description: The body is not `multipart/form-data` (`unsupported-media-type`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
         '503':
           $ref: '#/components/responses/ShuttingDown'
         default:
@@ -917,8 +1023,13 @@ components:
         bounds:
           $ref: '#/components/schemas/Box'
     SceneSummary:
+      description: A stored scene's summary.
+      allOf:
+        - $ref: '#/components/schemas/SceneSummaryFields'
+      unevaluatedProperties: false
+    SceneSummaryFields:
+      description: The fields of a scene's summary (`SceneSummary`; `SceneImportAnswer` adds `import`).
       type: object
-      additionalProperties: false
       required: [id, name, created_at, objects, parts, points, bounds]
       properties:
         id:
@@ -959,6 +1070,297 @@ components:
         next_page_token:
           type: [string, 'null']
           description: Pass as `page_token` for the next page; null on the last page.
+    # ------------------------------------------------------------ scene import
+    ImportManifest:
+      type: object
+      description: |
+        What `POST /v1/scenes:import` (and `mirsplan scene-import --manifest`)
+        imports: which file holds which organ, the frame and units of the
+        mesh files, and how finely to decompose. Object order is the scene's.
+      additionalProperties: false
+      required: [objects]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+          description: The scene's name.
+        coordinate_system:
+          type: string
+          description: |
+            The patient frame of the mesh files: three letters, one of L/R,
+            one of P/A and one of S/I, each the direction its axis points to
+            (`LPS` is DICOM's and 3D Slicer's model files', `RAS` NIfTI's).
+            Meshes are converted to LPS. A `SPACE=RAS`/`SPACE=LPS` note in an
+            STL header wins (the report says so). Labelmaps always use their
+            own sform/qform (RAS world).
+          pattern: '^([LR][PA][SI]|[LR][SI][PA]|[PA][LR][SI]|[PA][SI][LR]|[SI][LR][PA]|[SI][PA][LR])$'
+          default: LPS
+          examples: [LPS, RAS, LSA]
+        units:
+          type: string
+          description: The length unit of the mesh files' coordinates; scenes are in mm.
+          enum: [mm, cm, m]
+          default: mm
+        objects:
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/ImportObject'
+        decomposition:
+          $ref: '#/components/schemas/ImportDecomposition'
+          description: Defaults for every object (an object's own `decomposition` wins field by field).
+      examples:
+        - name: patient-042
+          coordinate_system: LPS
+          units: mm
+          objects:
+            - {name: liver, mesh: meshes/liver.stl, stiffness: 2.0, max_penetration: 6.0}
+            - {name: colon, labelmap: seg.nii.gz, label: 20}
+            - {name: kidney_left, labelmap: seg.nii.gz, label: kidney_left}
+          decomposition: {max_parts: 32, max_excess: 0.10, surface_points: 3000}
+    ImportPath:
+      type: string
+      description: |
+        A relative path: `/`-separated, no leading `/`, no empty segment,
+        printable ASCII without `\`. The CLI reads it beside the manifest;
+        the server matches it against the uploaded parts' filenames.
+      minLength: 1
+      maxLength: 255
+      pattern: '^[ -.0-\[\]-~]+(/[ -.0-\[\]-~]+)*$'
+    ImportObject:
+      type: object
+      description: |
+        One organ: a surface mesh (`mesh`), or the voxels of one `label` of a
+        labelmap (`labelmap`). Names are unique in the manifest. `stiffness`
+        and `max_penetration` may be left out for organs the preset table
+        covers (by `name`, or by the TotalSegmentator name given as `label`);
+        a given value always wins.
+      additionalProperties: false
+      required: [name]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        mesh:
+          $ref: '#/components/schemas/ImportPath'
+          description: An STL (binary or ASCII), OBJ or PLY file, by its extension.
+        labelmap:
+          $ref: '#/components/schemas/ImportPath'
+          description: A NIfTI-1 or NIfTI-2 file, `.nii` or `.nii.gz`. Several objects may share one.
+        label:
+          description: |
+            The organ's label in the labelmap: its number, or its name in
+            TotalSegmentator's `total` task (e.g. `liver` = 5,
+            `kidney_left` = 3, `colon` = 20). A label no voxel carries is 422.
+          oneOf:
+            - type: integer
+              minimum: 1
+              maximum: 2147483647
+            - type: string
+              minLength: 1
+        stiffness:
+          type: number
+          exclusiveMinimum: 0
+          description: The weight of this organ's penetration depth; required unless a preset covers the organ.
+        max_penetration:
+          type: number
+          minimum: 0
+          description: Damage threshold in mm; from the preset table when left out and it has one.
+        decomposition:
+          $ref: '#/components/schemas/ImportDecomposition'
+      oneOf:
+        - required: [mesh]
+          not:
+            anyOf:
+              - required: [labelmap]
+              - required: [label]
+        - required: [labelmap, label]
+          not:
+            required: [mesh]
+    ImportDecomposition:
+      type: object
+      description: How finely an organ is cut into convex parts.
+      additionalProperties: false
+      properties:
+        max_parts:
+          type: integer
+          minimum: 1
+          maximum: 1024
+          default: 32
+          description: At most this many convex parts.
+        max_excess:
+          type: number
+          minimum: 0
+          default: 0.10
+          description: |
+            Stop cutting once the parts' hulls wrap at most this much space
+            outside the organ, as a fraction of its volume.
+        surface_points:
+          type: integer
+          minimum: 8
+          maximum: 1000000
+          default: 3000
+          description: Points sampled on the surface to rank candidate cuts (more choose better cuts, more slowly).
+        resolution:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+          description: |
+            Spacing in mm of the vertical lines excess and coverage are
+            measured on. Left out, it is chosen from the organ's size and
+            thickness (a quarter of volume / area, at most 1/300 of its
+            largest extent).
+    ImportObjectReport:
+      type: object
+      description: How one object was read, converted and decomposed.
+      additionalProperties: false
+      required: [name, file, format, coordinate_system, coordinate_system_from, triangles, volume_mm3,
+                 parts, points, excess, coverage, resolution_mm, open_lines, max_parts, max_excess,
+                 excess_goal_met, seconds, stiffness, stiffness_from]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        file:
+          $ref: '#/components/schemas/ImportPath'
+        format:
+          type: string
+          enum: [stl, obj, ply, nifti1, nifti2]
+        coordinate_system:
+          type: string
+          description: The frame the file's coordinates were read in (RAS for labelmaps); converted to LPS.
+          pattern: '^[LRPASI]{3}$'
+        coordinate_system_from:
+          type: string
+          enum: [manifest, file]
+          description: '`file`: an STL `SPACE=` note, or a labelmap''s own transform.'
+        transform:
+          type: string
+          enum: [sform, qform]
+          description: Labelmaps only; the NIfTI transform used for voxel to world.
+        label:
+          type: integer
+          minimum: 1
+          description: Labelmaps only.
+        label_name:
+          type: string
+          description: Labelmaps only, when the manifest gave the label by its TotalSegmentator name.
+        voxels:
+          type: integer
+          minimum: 1
+          description: Labelmaps only; voxels carrying the label.
+        triangles:
+          type: integer
+          minimum: 0
+          description: Triangles of the organ's surface (for labelmaps, of the voxels' boundary).
+        volume_mm3:
+          type: number
+          description: The organ's volume in mm³.
+        parts:
+          type: integer
+          minimum: 1
+          description: Convex parts.
+        points:
+          type: integer
+          minimum: 4
+          description: Hull vertices over all parts (the scene's points for this object).
+        excess:
+          type: number
+          description: |
+            Volume of the union of the parts' hulls outside the organ / the
+            organ's volume (0 for a convex organ, up to rounding).
+        coverage:
+          type: number
+          description: The fraction of the organ's volume inside some part's hull (1 by construction, up to rounding).
+        resolution_mm:
+          type: number
+          exclusiveMinimum: 0
+          description: Spacing of the measuring lines (see `excess_method`).
+        open_lines:
+          type: integer
+          minimum: 0
+          description: Measuring lines that cross the surface an odd number of times (0 for a closed surface).
+        max_parts:
+          type: integer
+          minimum: 1
+        max_excess:
+          type: number
+          minimum: 0
+        excess_goal_met:
+          type: boolean
+          description: '`excess` <= `max_excess`.'
+        seconds:
+          type: number
+          minimum: 0
+          description: Time to decompose this object.
+        stiffness:
+          type: number
+          exclusiveMinimum: 0
+        stiffness_from:
+          type: string
+          enum: [manifest, preset]
+        max_penetration:
+          type: number
+          minimum: 0
+        max_penetration_from:
+          type: string
+          enum: [manifest, preset]
+      dependentRequired:
+        max_penetration: [max_penetration_from]
+        max_penetration_from: [max_penetration]
+        transform: [label, voxels]
+        label: [transform, voxels]
+        label_name: [label]
+    SceneImportReport:
+      type: object
+      description: The import report, as `mirsplan scene-import --report` writes it.
+      additionalProperties: false
+      required: [coordinate_system, units, objects, parts, points, excess_method, warnings, seconds]
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+          description: The manifest's name, when it has one.
+        coordinate_system:
+          const: LPS
+          description: The scene's frame.
+        units:
+          const: mm
+          description: The scene's unit.
+        objects:
+          type: array
+          minItems: 1
+          description: One entry per manifest object, in its order.
+          items:
+            $ref: '#/components/schemas/ImportObjectReport'
+        parts:
+          type: integer
+          minimum: 1
+          description: Parts over all objects.
+        points:
+          type: integer
+          minimum: 4
+          description: Hull vertices over all objects.
+        excess_method:
+          type: string
+          description: How `excess` and `coverage` were measured.
+        warnings:
+          type: array
+          description: |
+            Things to check: an STL `SPACE=` note overriding the manifest, a
+            NIfTI sform and qform that disagree by more than half a voxel, an
+            open surface, an excess goal not met within `max_parts`.
+          items:
+            type: string
+        seconds:
+          type: number
+          minimum: 0
+          description: Wall time of the whole import.
+    SceneImportAnswer:
+      description: The answer to `POST /v1/scenes:import`, the scene's summary plus the import report.
+      allOf:
+        - $ref: '#/components/schemas/SceneSummaryFields'
+      required: [import]
+      properties:
+        import:
+          $ref: '#/components/schemas/SceneImportReport'
+      unevaluatedProperties: false
     # ------------------------------------------------------------ plan request
     Engine:
       type: string
@@ -1716,12 +2118,12 @@ components:
         | kind | status | when |
         |---|---|---|
         | malformed-json | 400 | the body is not JSON (errors: one at pointer "") |
-        | bad-request | 400 | a bad query parameter |
+        | bad-request | 400 | a bad query parameter, or a multipart body that does not parse |
         | unauthorized | 401 | no or a wrong bearer token (with `WWW-Authenticate: Bearer`) |
         | not-found | 404 | unknown path, scene or plan |
         | method-not-allowed | 405 | a known path with a wrong method (with `Allow`) |
         | payload-too-large | 413 | the body is over `--max-body-bytes` |
-        | unsupported-media-type | 415 | a body that is not `application/json` |
+        | unsupported-media-type | 415 | a body that is not `application/json` (`multipart/form-data` for `/v1/scenes:import`) |
         | validation | 422 | JSON that is not a valid document (errors: every problem) |
         | queue-full | 429 | the job queue is full (with `Retry-After`) |
         | shutting-down | 503 | the server is stopping |

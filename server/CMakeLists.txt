@@ -31,6 +31,7 @@ add_library(mirsplan_server STATIC
   plan_service.cpp
   routes_operations.cpp
   routes_plans.cpp
+  routes_scene_import.cpp
   routes_scenes.cpp
   scene_registry.cpp
   sqlite_store.cpp

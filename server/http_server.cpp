@@ -76,7 +76,7 @@ const std::string& HttpServer::route_label(const std::string& path) const {
 
 void HttpServer::install_routes() {
   std::vector<Route> routes = scene_routes(s_);
-  for (auto* more : {&plan_routes, &operation_routes})
+  for (auto* more : {&scene_import_routes, &plan_routes, &operation_routes})
     for (Route& r : (*more)(s_)) routes.push_back(std::move(r));
   for (const Route& route : routes) {
     labels_.emplace_back(std::regex(route.pattern), route.label);

@@ -69,6 +69,7 @@ struct Route {
 };
 
 std::vector<Route> scene_routes(Services& s);
+std::vector<Route> scene_import_routes(Services& s);
 std::vector<Route> plan_routes(Services& s);
 std::vector<Route> operation_routes(Services& s);
 

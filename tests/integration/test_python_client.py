@@ -19,6 +19,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "clients", "python"))
 
+from anatomy_fixtures import binary_stl, box_triangles, octahedron_obj  # noqa: E402
 from mirsplan_http import EXAMPLE_REQUEST, EXAMPLE_SCENE, Http, ServerProcess, server_binary, strict_json  # noqa: E402
 
 import mirsplan_client  # noqa: E402
@@ -115,6 +116,29 @@ class ClientTest(ServerCase):
         self.assertIsNone(self.client.delete_scene(again["id"]))
         with self.assertRaises(NotFoundError):
             self.client.get_scene(again["id"])
+
+    def test_import_scene_uploads_the_manifest_and_its_files(self):
+        manifest = {"name": "imported", "units": "cm",
+                    "objects": [{"name": "block", "mesh": "parts/block.stl", "stiffness": 1.5},
+                                {"name": "gem", "mesh": "gem.obj", "stiffness": 0.5, "max_penetration": 2.0}]}
+        files = {"parts/block.stl": binary_stl(box_triangles((0, 0, 0), (4, 3, 2))),
+                 "gem.obj": octahedron_obj((10, 1.5, 1), 1.5)}
+        summary = self.client.import_scene(manifest, files)
+        self.assertRegex(summary["id"], SCENE_ID)
+        self.assertEqual(summary["name"], "imported")
+        report = summary.pop("import")
+        self.assertEqual([(o["name"], o["file"], o["format"]) for o in report["objects"]],
+                         [("block", "parts/block.stl", "stl"), ("gem", "gem.obj", "obj")])
+        self.assertAlmostEqual(report["objects"][0]["volume_mm3"], 40 * 30 * 20, delta=0.05, msg="cm became mm")
+        self.assertEqual(self.client.get_scene(summary["id"]), summary)
+        for got, want in zip(summary["bounds"]["min"] + summary["bounds"]["max"], [0, 0, -5, 115, 30, 25]):
+            self.assertAlmostEqual(got, want, delta=1e-4)
+        # A file the manifest names but the call lacks: the server's pointer.
+        with self.assertRaises(ValidationError) as caught:
+            self.client.import_scene(manifest, {"gem.obj": files["gem.obj"]})
+        self.assertEqual(caught.exception.pointers, ["/objects/0/mesh"])
+        self.assertIn("parts/block.stl: ", caught.exception.errors[0]["message"])
+        self.assertTrue(self.client.delete_scene(summary["id"]) is None)
 
     # ------------------------------------------------------------- plans
 

@@ -352,6 +352,7 @@ class ServiceTest(ServerTestCase):
     def test_openapi_describes_every_route_of_the_contract(self):
         expected = {
             "/v1/scenes": {"get", "post"},
+            "/v1/scenes:import": {"post"},
             "/v1/scenes/{id}": {"get", "delete"},
             "/v1/scenes/{id}/evaluate": {"post"},
             "/v1/plans": {"get", "post"},
@@ -368,7 +369,8 @@ class ServiceTest(ServerTestCase):
             self.assertEqual({m for m in paths[route] if m != "parameters"}, methods, route)
         self.assertEqual(CONTRACT.doc["openapi"], "3.1.0")
         for name in ("SceneDocument", "SceneSummary", "PlanRequest", "PlanCreateRequest", "Plan", "PlanList",
-                     "SceneList", "EvaluateRequest", "EvaluateAnswer", "Result", "Problem", "Progress"):
+                     "SceneList", "EvaluateRequest", "EvaluateAnswer", "Result", "Problem", "Progress",
+                     "ImportManifest", "SceneImportAnswer"):
             self.assertIn(name, CONTRACT.doc["components"]["schemas"])
 
     def test_request_id_is_echoed_or_generated(self):

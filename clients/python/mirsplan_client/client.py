@@ -7,11 +7,11 @@ new field needs no client release.
 
 import time
 import urllib.parse
-from typing import Any, Callable, Dict, Iterator, Optional
+from typing import Any, Callable, Dict, Iterator, Mapping, Optional
 
 from .errors import RequestTimeoutError, ResponseError
 from .events import Event, parse_events
-from .transport import Transport, decode_json
+from .transport import Transport, decode_json, encode_json, encode_multipart
 
 Document = Dict[str, Any]
 EventCallback = Callable[[Event], None]
@@ -55,6 +55,18 @@ class Client:
         returns its summary; `summary["id"]` names it in later calls. The
         server builds the hulls here, once, so plans on it start at once."""
         return self._http.send_json("POST", "/v1/scenes", body=scene, timeout=timeout)
+
+    def import_scene(self, manifest: Document, files: Mapping[str, bytes], timeout: Optional[float] = None) -> Document:
+        """Imports organ meshes and CT labelmaps as a scene (the server's
+        `mirsplan scene-import`): `manifest` is an import manifest (a dict),
+        `files` the bytes of every file it names, keyed by the path it names
+        them by. Returns the scene's summary, as upload_scene does, with the
+        import report (parts, excess, coverage per organ) under `import`.
+        The server decomposes the organs before it answers: seconds for a
+        dozen organs, so give `timeout` room."""
+        body, content_type = encode_multipart({"manifest": encode_json(manifest)}, files)
+        return self._http.send_json("POST", "/v1/scenes:import", body=body, timeout=timeout,
+                                    content_type=content_type)
 
     def get_scene(self, scene_id: str, include_points: bool = False, timeout: Optional[float] = None) -> Document:
         """The scene's summary; with `include_points` also its whole document

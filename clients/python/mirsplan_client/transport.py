@@ -12,10 +12,11 @@ import json
 import platform
 import socket
 import time
+import uuid
 import urllib.error
 import urllib.parse
 import urllib.request
-from typing import Any, Dict, Iterator, Mapping, NamedTuple, Optional
+from typing import Any, Dict, Iterator, Mapping, NamedTuple, Optional, Tuple
 
 from .errors import ConnectionFailedError, RequestTimeoutError, ResponseError, error_for_status
 
@@ -44,6 +45,31 @@ def encode_json(doc: Any) -> bytes:
         raise ValueError("the request body is not valid JSON (%s); NaN and Infinity are not allowed" % e)
 
 
+def encode_multipart(fields: Mapping[str, bytes], files: Mapping[str, bytes]) -> Tuple[bytes, str]:
+    """multipart/form-data, as curl -F sends it: one part per field (no
+    filename), then one part named "file" per file, whose filename is the
+    file's key. Returns the body and its Content-Type."""
+    for path in files:
+        if any(c in path for c in '"\r\n'):
+            raise ValueError("a file name for upload cannot hold a quote or a line break: %r" % path)
+    contents = list(fields.values()) + list(files.values())
+    boundary = "mirsplan-" + uuid.uuid4().hex
+    while any(boundary.encode("ascii") in content for content in contents):
+        boundary = "mirsplan-" + uuid.uuid4().hex
+    out = []
+
+    def part(disposition: str, content: bytes) -> None:
+        out.append(("--%s\r\nContent-Disposition: form-data; %s\r\n" % (boundary, disposition)).encode("utf-8"))
+        out.append(b"Content-Type: application/octet-stream\r\n\r\n" + bytes(content) + b"\r\n")
+
+    for name, content in fields.items():
+        part('name="%s"' % name, content)
+    for path, content in files.items():
+        part('name="file"; filename="%s"' % path, content)
+    out.append(("--%s--\r\n" % boundary).encode("ascii"))
+    return b"".join(out), "multipart/form-data; boundary=" + boundary
+
+
 def decode_json(body: bytes, what: str) -> Any:
     """Strict JSON, as the server writes it; anything else is a ResponseError."""
 
@@ -70,17 +96,19 @@ class Transport:
         pairs = {k: v for k, v in (query or {}).items() if v is not None}
         return self.base_url + path + ("?" + urllib.parse.urlencode(pairs) if pairs else "")
 
-    def _request(self, method: str, url: str, body: Optional[bytes], accept: str) -> urllib.request.Request:
+    def _request(self, method: str, url: str, body: Optional[bytes], accept: str,
+                 content_type: str) -> urllib.request.Request:
         headers = {"Accept": accept, "User-Agent": USER_AGENT}
         if body is not None:
-            headers["Content-Type"] = "application/json"
+            headers["Content-Type"] = content_type
         if self.token:
             headers["Authorization"] = "Bearer " + self.token
         return urllib.request.Request(url, data=body, method=method, headers=headers)
 
-    def open(self, method: str, url: str, body: Optional[bytes], timeout: float, accept: str) -> Any:
+    def open(self, method: str, url: str, body: Optional[bytes], timeout: float, accept: str,
+             content_type: str = "application/json") -> Any:
         """The open response (status < 400), for reading; raises the typed error otherwise."""
-        request = self._request(method, url, body, accept)
+        request = self._request(method, url, body, accept, content_type)
         try:
             return self._opener.open(request, timeout=timeout)
         except urllib.error.HTTPError as e:
@@ -95,18 +123,18 @@ class Transport:
             raise failure(e, method, url, timeout) from None
 
     def send(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
-             timeout: Optional[float] = None) -> Reply:
+             timeout: Optional[float] = None, content_type: str = "application/json") -> Reply:
         """A whole exchange: the status, headers and body of a successful answer."""
         seconds = self.timeout if timeout is None else float(timeout)
         url = self.url(path, query)
         data = body if body is None or isinstance(body, (bytes, bytearray)) else encode_json(body)
-        with self.open(method, url, data, seconds, "application/json") as response:
+        with self.open(method, url, data, seconds, "application/json", content_type) as response:
             return Reply(response.status, response.headers, read_all(response, method, url, seconds))
 
     def send_json(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
-                  timeout: Optional[float] = None) -> Any:
+                  timeout: Optional[float] = None, content_type: str = "application/json") -> Any:
         """The answer's JSON document (None for an empty answer such as 204)."""
-        reply = self.send(method, path, query, body, timeout)
+        reply = self.send(method, path, query, body, timeout, content_type)
         if not reply.body:
             return None
         return decode_json(reply.body, "%s %s" % (method, self.url(path, query)))
