@@ -216,6 +216,12 @@ LabelmapFile read_nifti(const std::string& file_bytes) {
         "neither sform nor qform is set (sform_code and qform_code are 0): the voxels have no "
         "position in patient coordinates");
   }
+  // The forms are in the header's spatial unit (NIfTI: unknown means mm).
+  const int units = XYZT_TO_SPACE(image->xyz_units);
+  file.millimetres_per_unit = units == NIFTI_UNITS_METER    ? 1000.0
+                              : units == NIFTI_UNITS_MICRON ? 1e-3
+                                                            : 1.0;
+  map.voxel_to_world.topRows<3>() *= file.millimetres_per_unit;
   if (file.sform_code > 0 && file.qform_code > 0 && file.qform.allFinite()) {
     file.form_disagreement_voxels = disagreement_voxels(file.sform, file.qform, map.dims);
   }

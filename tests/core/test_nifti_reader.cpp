@@ -71,6 +71,21 @@ void expect_same(const LabelmapFile& a, const LabelmapFile& b) {
   EXPECT_EQ(a.qform_code, b.qform_code);
 }
 
+TEST(NiftiReader, FormsInMetresAreScaledToMillimetres) {
+  for (int version : {1, 2}) {
+    Fixture f = sform_ball(version);
+    f.sform = Eigen::Matrix4d::Identity();
+    f.sform.topLeftCorner<3, 3>() *= 0.002;  // 2 mm voxels, in metres
+    f.sform(0, 3) = 0.1;
+    f.xyzt_units = NIFTI_UNITS_METER;
+    const LabelmapFile file = read_nifti(nifti(f, version == 2));
+    EXPECT_EQ(file.millimetres_per_unit, 1000.0);
+    EXPECT_NEAR(file.labelmap.voxel_to_world(0, 0), 2.0, 1e-6);
+    EXPECT_NEAR(file.labelmap.voxel_to_world(0, 3), 100.0, 1e-4);
+    EXPECT_NEAR(file.sform(0, 0), 0.002, 1e-9);  // the header's own numbers stay as they are
+  }
+}
+
 TEST(NiftiReader, ABallWithASformLandsWhereTheSformSays) {
   const Fixture f = sform_ball(1);
   const LabelmapFile file = read_nifti(nifti(f));

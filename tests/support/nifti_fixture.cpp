@@ -91,6 +91,7 @@ void fill(H& h, const Fixture& f) {
   h.scl_inter = f.scl_inter;
   h.qform_code = f.qform_code;
   h.sform_code = f.sform_code;
+  h.xyzt_units = static_cast<decltype(h.xyzt_units)>(f.xyzt_units);
   h.quatern_b = f.qform.b;
   h.quatern_c = f.qform.c;
   h.quatern_d = f.qform.d;
@@ -130,6 +131,7 @@ void flip_header(H& h) {
   flip(h.scl_inter);
   flip(h.qform_code);
   flip(h.sform_code);
+  flip(h.xyzt_units);
   flip(h.quatern_b);
   flip(h.quatern_c);
   flip(h.quatern_d);

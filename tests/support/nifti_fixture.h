@@ -36,6 +36,7 @@ struct Fixture {
   int qform_code = 0;
   Qform qform;
   double scl_slope = 0, scl_inter = 0;
+  int xyzt_units = 0;          // e.g. NIFTI_UNITS_METER
   std::vector<double> values;  // voxel values to store instead of the labels
 };
 

@@ -41,8 +41,11 @@ struct MeshFile {
 MeshFile read_mesh(const std::string& bytes, MeshFormat format);
 
 struct LabelmapFile {
-  Labelmap labelmap;      // voxel_to_world = the sform if sform_code > 0, else the qform
-  int nifti_version = 1;  // 1 or 2
+  // voxel_to_world = the sform if sform_code > 0, else the qform, scaled from
+  // the header's spatial unit (xyz_units) to millimetres.
+  Labelmap labelmap;
+  double millimetres_per_unit = 1.0;  // 1000 for metres, 0.001 for microns, else 1
+  int nifti_version = 1;              // 1 or 2
   int sform_code = 0;
   int qform_code = 0;
   // As the header gives them (the qform from its quaternion, spacings and
