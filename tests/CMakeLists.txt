@@ -75,6 +75,12 @@ add_test(NAME consumer_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:mirsplan>)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
 
+# The HuBMAP meshes imported with the shipped manifest, and the
+# cholecystectomy planned on them (clients/examples/import-hubmap.sh).
+add_test(NAME import_hubmap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_hubmap.sh $<TARGET_FILE:mirsplan>)
+set_tests_properties(import_hubmap PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
+
 # The layers point one way and the core's private headers stay private.
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
 
