@@ -61,6 +61,8 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
                                      flags, nullptr, errors.file());
   ConvexHull hull;
   if (exit_code == 0) {
+    hull.vertices_.reserve(static_cast<std::size_t>(qh->num_vertices));
+    hull.facets_.reserve(static_cast<std::size_t>(qh->num_facets));
     std::vector<int> hull_index(points.size(), -1);
     vertexT* vertex;
     FORALLvertices {
@@ -93,24 +95,36 @@ ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
   qh_memfreeshort(qh, &curlong, &totlong);
   if (exit_code != 0) throw HullError("convex hull failed (points degenerate?): " + message);
 
-  // Vertex adjacency from the triangle edges, and the volume by the divergence theorem.
-  std::vector<std::vector<int>> adjacent(hull.vertices_.size());
+  // Vertex adjacency from the triangle edges, and the volume by the divergence
+  // theorem. The adjacency is filled in place (compressed rows): every edge
+  // is met twice, once from each of its triangles, so each row is sorted and
+  // its duplicates dropped.
+  const std::size_t n = hull.vertices_.size();
+  std::vector<int> row_start(n + 1, 0);
+  for (const HullFacet& f : hull.facets_)
+    for (int e = 0; e < 3; ++e) row_start[f.vertices[e] + 1] += 2;
+  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+  std::vector<int> entries(static_cast<std::size_t>(row_start[n]));
+  std::vector<int> fill(row_start.begin(), row_start.end() - 1);
   const Vec3 origin = hull.vertices_[0];
   for (const HullFacet& f : hull.facets_) {
     for (int e = 0; e < 3; ++e) {
-      adjacent[f.vertices[e]].push_back(f.vertices[(e + 1) % 3]);
-      adjacent[f.vertices[(e + 1) % 3]].push_back(f.vertices[e]);
+      const int a = f.vertices[e], b = f.vertices[(e + 1) % 3];
+      entries[fill[a]++] = b;
+      entries[fill[b]++] = a;
     }
     const Vec3 a = hull.vertices_[f.vertices[0]] - origin;
     const Vec3 b = hull.vertices_[f.vertices[1]] - origin;
     const Vec3 c = hull.vertices_[f.vertices[2]] - origin;
     hull.volume_ += a.dot(b.cross(c)) / 6.0;
   }
+  hull.neighbour_offsets_.reserve(n + 1);
   hull.neighbour_offsets_.push_back(0);
-  for (auto& list : adjacent) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    hull.neighbours_.insert(hull.neighbours_.end(), list.begin(), list.end());
+  hull.neighbours_.reserve(entries.size() / 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto begin = entries.begin() + row_start[i], end = entries.begin() + row_start[i + 1];
+    std::sort(begin, end);
+    hull.neighbours_.insert(hull.neighbours_.end(), begin, std::unique(begin, end));
     hull.neighbour_offsets_.push_back(static_cast<int>(hull.neighbours_.size()));
   }
   if (!(hull.volume_ > 0.0)) throw HullError("the points enclose no volume");

@@ -11,6 +11,7 @@
 #include <mirsplan/broad_phase.h>
 #include <mirsplan/convex_hull.h>
 #include <mirsplan/geometry.h>
+#include <mirsplan/task_runner.h>
 
 namespace mirsplan {
 
@@ -65,7 +66,9 @@ class Scene {
   // Builds every part's hull once. Throws SceneError (first error found) for
   // degenerate input: fewer than 4 points, non-finite coordinates, points that
   // are collinear or coplanar, stiffness <= 0, max_penetration < 0, no parts.
-  static Scene build(const SceneSpec& spec);
+  // With a runner the hulls are built in parallel (one task a part, largest
+  // first); the scene and the error thrown are the same as without.
+  static Scene build(const SceneSpec& spec, const TaskRunner* runner = nullptr);
 
   const std::string& name() const { return name_; }
   const std::vector<Object>& objects() const { return objects_; }
