@@ -22,6 +22,8 @@ add_library(mirsplan_api
   result_document.cpp
   scene_import.cpp
   scene_document.cpp
+  scene_text_reader.cpp
+  scene_text_writer.cpp
   totalsegmentator_labels.cpp)
 add_library(mirsplan::api ALIAS mirsplan_api)
 set_target_properties(mirsplan_api PROPERTIES EXPORT_NAME api)

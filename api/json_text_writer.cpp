@@ -40,6 +40,11 @@ void JsonTextWriter::boolean(bool value) {
   out_ += value ? "true" : "false";
 }
 
+void JsonTextWriter::string(std::string_view value) {
+  before_value();
+  out_ += nlohmann::json(value).dump();
+}
+
 void JsonTextWriter::open(char bracket) {
   before_value();
   out_ += bracket;

@@ -27,6 +27,7 @@ class JsonTextWriter {
   void quoted_key(std::string_view quoted);
   void number(double value);  // non-finite: null, as nlohmann writes it
   void boolean(bool value);
+  void string(std::string_view value);  // quoted and escaped as dump() does
 
  private:
   void open(char bracket);

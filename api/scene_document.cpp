@@ -121,24 +121,47 @@ SceneSpec parse_scene(const json& doc) {
   return spec;
 }
 
-Scene build_scene(const SceneSpec& spec, const json* doc) {
-  try {
-    return Scene::build(spec);
-  } catch (const SceneError& e) {
-    // Point at the part's points in the form the document used.
-    std::string pointer = "/objects";
-    if (e.object_index() >= 0) {
-      const auto i = static_cast<std::size_t>(e.object_index());
-      pointer = child_pointer(pointer, i);
-      if (e.part_index() >= 0) {
-        pointer = uses_shorthand(doc, i)
-                      ? child_pointer(pointer, "points")
-                      : child_pointer(child_pointer(child_pointer(pointer, "parts"),
-                                                    static_cast<std::size_t>(e.part_index())),
-                                      "points");
-      }
+namespace {
+
+// Where a SceneError is, in the form the document used (doc may be null).
+std::string scene_error_pointer(const SceneError& e, const json* doc) {
+  std::string pointer = "/objects";
+  if (e.object_index() >= 0) {
+    const auto i = static_cast<std::size_t>(e.object_index());
+    pointer = child_pointer(pointer, i);
+    if (e.part_index() >= 0) {
+      pointer = uses_shorthand(doc, i)
+                    ? child_pointer(pointer, "points")
+                    : child_pointer(child_pointer(child_pointer(pointer, "parts"),
+                                                  static_cast<std::size_t>(e.part_index())),
+                                    "points");
     }
-    throw ValidationError({{pointer, e.detail()}});
+  }
+  return pointer;
+}
+
+}  // namespace
+
+Scene build_scene(const SceneSpec& spec, const json* doc, const TaskRunner* runner) {
+  try {
+    return Scene::build(spec, runner);
+  } catch (const SceneError& e) {
+    throw ValidationError({{scene_error_pointer(e, doc), e.detail()}});
+  }
+}
+
+SceneSpec parse_scene_text(const std::string& text) {
+  if (std::optional<SceneSpec> spec = read_valid_scene_text(text)) return std::move(*spec);
+  return parse_scene(parse_json_text(text));
+}
+
+Scene build_scene_from_text(const SceneSpec& spec, const std::string& text,
+                            const TaskRunner* runner) {
+  try {
+    return Scene::build(spec, runner);
+  } catch (const SceneError& e) {
+    const json doc = parse_json_text(text);
+    throw ValidationError({{scene_error_pointer(e, &doc), e.detail()}});
   }
 }
 

@@ -32,7 +32,8 @@ mirsplan_layer_tests(core
   test_global_optimizers.cpp test_labelmap.cpp test_mesh_reader.cpp test_multistart.cpp
   test_nelder_mead.cpp test_nifti_reader.cpp test_nlopt_optimizer.cpp
   test_objective.cpp test_penetration_accuracy.cpp test_penetration_floor.cpp
-  test_penetration_known.cpp test_penetration_warm.cpp test_scene.cpp test_synthetic_scene.cpp
+  test_penetration_known.cpp test_penetration_warm.cpp test_scene.cpp test_scene_parallel.cpp
+  test_synthetic_scene.cpp
   test_warm_start.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(core_tests PRIVATE mirsplan::thread_pool mirsplan::import)
@@ -43,7 +44,8 @@ target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
 mirsplan_layer_tests(api
   errors_test.cpp evaluate_document_test.cpp json_text_test.cpp optimizer_methods_test.cpp
   plan_document_test.cpp plan_warm_start_test.cpp result_document_test.cpp
-  scene_document_test.cpp scene_import_test.cpp totalsegmentator_labels_test.cpp)
+  scene_document_test.cpp scene_import_test.cpp scene_text_test.cpp
+  totalsegmentator_labels_test.cpp)
 target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 
 mirsplan_layer_tests(cli test_cli.cpp)

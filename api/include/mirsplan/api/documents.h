@@ -4,7 +4,9 @@
 // ValidationError; unknown fields are errors.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,9 +28,23 @@ json parse_json_text(const std::string& text);
 SceneSpec parse_scene(const json& doc);
 // Builds the hulls; a degenerate part becomes a ValidationError whose pointer
 // is /objects/i/parts/j/points (or /objects/i/points for the shorthand form,
-// when `doc` is given and used it).
-Scene build_scene(const SceneSpec& spec, const json* doc = nullptr);
+// when `doc` is given and used it). With a runner the hulls are built in parallel.
+Scene build_scene(const SceneSpec& spec, const json* doc = nullptr,
+                  const TaskRunner* runner = nullptr);
 json scene_to_json(const SceneSpec& spec);
+
+// The fast path for large scenes, without a JSON tree of the points: for a
+// valid scene document, exactly parse_scene(parse_json_text(text)); nullopt
+// for any other text (then those two give the errors).
+std::optional<SceneSpec> read_valid_scene_text(std::string_view text);
+// read_valid_scene_text, else parse_json_text and parse_scene (ValidationError).
+SceneSpec parse_scene_text(const std::string& text);
+// build_scene for a spec read from `text`: the text is parsed into a tree
+// only when a part is degenerate, to point at it in the form it was given.
+Scene build_scene_from_text(const SceneSpec& spec, const std::string& text,
+                            const TaskRunner* runner = nullptr);
+// scene_to_json(spec).dump(), byte for byte, written without the tree.
+std::string scene_text(const SceneSpec& spec);
 
 // Plan request; defaults filled, the box defaulting to the scene bounds grown
 // by kDefaultBoxMargin; start and goal must lie inside the box.
