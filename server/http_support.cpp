@@ -37,15 +37,15 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
                std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
 }
 
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
-                                   std::size_t max_bytes) {
+bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
+                          std::size_t max_bytes) {
   // httplib enforces the limit only for bodies with a Content-Length; a
   // chunked one arrives whole and is refused here.
   if (req.body.size() > max_bytes) {
     send_problem(
         res, 413, "payload-too-large", "Payload too large",
         "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
-    return std::nullopt;
+    return false;
   }
   std::string type = req.get_header_value("Content-Type");
   type = type.substr(0, type.find(';'));
@@ -58,8 +58,14 @@ std::optional<api::json> json_body(const httplib::Request& req, httplib::Respons
     send_problem(
         res, 415, "unsupported-media-type", "Unsupported media type",
         "the body must be application/json, got '" + req.get_header_value("Content-Type") + "'");
-    return std::nullopt;
+    return false;
   }
+  return true;
+}
+
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
+                                   std::size_t max_bytes) {
+  if (!json_body_acceptable(req, res, max_bytes)) return std::nullopt;
   try {
     return api::parse_json_text(req.body);
   } catch (const api::ValidationError& e) {

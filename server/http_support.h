@@ -55,6 +55,10 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
 // an error answer has been written.
 std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
                                    std::size_t max_bytes);
+// Only the checks before the parse (413, 415), for a route that reads the
+// text itself; false when an error answer has been written.
+bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
+                          std::size_t max_bytes);
 
 // A query parameter as an integer in [min, max], or the fallback; nullopt
 // (and a 400 written) when it is malformed.

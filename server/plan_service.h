@@ -79,6 +79,10 @@ class PlanService {
 
   std::size_t queue_depth() const { return queue_.size(); }
   int workers() const { return options_.workers; }
+  // The workers' pool, for other parallel work (an uploaded scene's hulls):
+  // idle workers help, ahead of queued plans; when all are planning, the
+  // caller runs the tasks itself. nullptr before start().
+  const TaskRunner* runner() const { return pool_.get(); }
   int busy_workers() const { return busy_; }
   std::uint64_t cost_evaluations() const { return evaluations_; }
 

@@ -1,4 +1,5 @@
 // /v1/scenes: upload (hulls built here, once), list, read, delete, evaluate.
+#include <chrono>
 #include <limits>
 
 #include <mirsplan/api/resources.h>
@@ -6,6 +7,7 @@
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"
+#include "server/log.h"
 
 namespace mirsplan::server {
 namespace {
@@ -16,18 +18,45 @@ void scene_not_found(httplib::Response& res, const std::string& id) {
   send_problem(res, 404, "not-found", "Not found", "no scene with id '" + id + "'");
 }
 
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+std::string ms_text(double ms) { return std::to_string(static_cast<long>(ms + 0.5)) + " ms"; }
+
+// A valid document is read straight from the text (read_valid_scene_text);
+// anything else goes through the JSON tree, which names every error. The
+// hulls are built on the plan workers' pool. The log line says where the
+// time went.
 void create_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
-  const auto doc = json_body(req, res, s.config.max_body_bytes);
-  if (!doc) return;
+  if (!json_body_acceptable(req, res, s.config.max_body_bytes)) return;
+  auto start = std::chrono::steady_clock::now();
+  std::optional<SceneSpec> spec = api::read_valid_scene_text(req.body);
+  std::optional<api::json> doc;
+  if (!spec) {
+    doc = json_body(req, res, s.config.max_body_bytes);
+    if (!doc) return;
+  }
   try {
-    const SceneSpec spec = api::parse_scene(*doc);
-    auto scene = std::make_shared<const Scene>(api::build_scene(spec, &*doc));
+    if (!spec) spec = api::parse_scene(*doc);
+    const double parse_ms = ms_since(start);
+    start = std::chrono::steady_clock::now();
+    const TaskRunner* runner = s.plans.runner();
+    auto scene =
+        std::make_shared<const Scene>(doc ? api::build_scene(*spec, &*doc, runner)
+                                          : api::build_scene_from_text(*spec, req.body, runner));
+    const double hulls_ms = ms_since(start);
+    start = std::chrono::steady_clock::now();
     StoredScene record;
     record.id = random_id("sc_");
     record.summary = api::scene_summary_to_json(record.id, now_rfc3339(), *scene).dump();
-    record.document = api::scene_to_json(spec).dump();
+    record.document = api::scene_text(*spec);
     s.store.put_scene(record);
     s.scenes.add(record.id, std::move(scene));
+    log_info("scene " + record.id + " created: " + std::to_string(spec->objects.size()) +
+             " objects, parse " + ms_text(parse_ms) + ", hulls and broad phase " +
+             ms_text(hulls_ms) + ", store " + ms_text(ms_since(start)));
     res.set_header("Location", "/v1/scenes/" + record.id);
     send_json(res, 201, record.summary);
   } catch (const api::ValidationError& e) {

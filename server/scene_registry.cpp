@@ -19,8 +19,8 @@ std::shared_ptr<const Scene> SceneRegistry::get(const std::string& id) {
   if (!stored) return nullptr;
   // Built outside the lock: other scenes stay available meanwhile. The stored
   // document passed validation when it was uploaded.
-  const api::json doc = api::parse_json_text(stored->document);
-  auto scene = std::make_shared<const Scene>(api::build_scene(api::parse_scene(doc), &doc));
+  auto scene = std::make_shared<const Scene>(
+      api::build_scene_from_text(api::parse_scene_text(stored->document), stored->document));
   std::lock_guard lock(mutex_);
   if (deleted_.count(id)) return nullptr;  // deleted while it was being rebuilt
   return scenes_.emplace(id, std::move(scene)).first->second;
