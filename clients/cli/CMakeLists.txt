@@ -6,6 +6,7 @@ add_executable(mirsplan
   cmd_bench.cpp
   cmd_bench_compare.cpp
   cmd_bench_evaluate.cpp
+  cmd_bench_ingest.cpp
   cmd_bench_optimum.cpp
   cmd_bench_pd.cpp
   cmd_bench_replan.cpp

@@ -126,6 +126,7 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "evaluate") return bench_evaluate(args);
   if (!words.empty() && words[0] == "replan") return bench_replan(args);
   if (!words.empty() && words[0] == "optimum") return bench_optimum(args);
+  if (!words.empty() && words[0] == "ingest") return bench_ingest(args);
   std::fprintf(stderr,
                "usage: mirsplan bench table1 [--scene S.json --request R.json] "
                "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
@@ -136,7 +137,9 @@ int run_bench(Arguments& args) {
                "       mirsplan bench evaluate [--scene S.json --request R.json] "
                "[--poses N] [--repeats K] [--json]\n"
                "       mirsplan bench replan [--scene S.json --request R.json] [--seeds N] "
-               "[--moves M] [--json]\n");
+               "[--moves M] [--json]\n"
+               "       mirsplan bench ingest [--scene S.json | --points P] [--repeats K] "
+               "[--json]\n");
   return 2;
 }
 

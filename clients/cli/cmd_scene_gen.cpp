@@ -28,7 +28,7 @@ int run_scene_gen(Arguments& args) {
   try {
     const SyntheticAbdomen abdomen = make_synthetic_abdomen(options);
     // Serialise both before writing either, so a failure leaves no half pair.
-    const std::string scene_text = api::scene_to_json(abdomen.scene).dump() + "\n";
+    const std::string scene_text = api::scene_text(abdomen.scene) + "\n";
     const std::string request_text = api::plan_request_to_json(abdomen.request).dump(1) + "\n";
     write_file_atomically(scene_out, scene_text);
     write_file_atomically(request_out, request_text);

@@ -44,6 +44,9 @@ int bench_pd(Arguments& args);
 int bench_evaluate(Arguments& args);
 // mirsplan bench replan (cmd_bench_replan.cpp): warm re-planning after a 5 mm goal move.
 int bench_replan(Arguments& args);
+// mirsplan bench ingest (cmd_bench_ingest.cpp): parse, hulls, broad phase and stored text of a
+// large scene, the old way and the new way.
+int bench_ingest(Arguments& args);
 struct Workload;
 struct MethodSpec;
 struct Optima;

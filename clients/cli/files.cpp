@@ -11,11 +11,15 @@
 namespace mirsplan::cli {
 
 api::json read_json_file(const std::string& path) {
+  return api::parse_json_text(read_text_file(path));
+}
+
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw api::ValidationError({{"", "cannot read file '" + path + "'"}});
   std::ostringstream text;
   text << in.rdbuf();
-  return api::parse_json_text(text.str());
+  return std::move(text).str();
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

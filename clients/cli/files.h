@@ -10,6 +10,8 @@ namespace mirsplan::cli {
 // Reads and parses a JSON file; unreadable files and syntax errors become a
 // ValidationError (pointer "") naming the file.
 api::json read_json_file(const std::string& path);
+// The file's bytes; an unreadable file is the same ValidationError.
+std::string read_text_file(const std::string& path);
 
 // Writes `text` to `path` through a temporary file and a rename, so a failed
 // run never leaves a partial file behind. Throws std::runtime_error.

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include <mirsplan/synthetic_scene.h>
+#include <mirsplan/thread_pool.h>
 
 #include "clients/cli/files.h"
 
@@ -16,10 +17,28 @@ api::json load_document(const std::string& path, const std::string& what) {
   return validated(what + " '" + path + "'", [&] { return read_json_file(path); });
 }
 
-Scene load_scene(const std::string& path) {
-  const api::json doc = load_document(path, "scene");
+namespace {
+
+// The scene's text read without a JSON tree when it is valid (a million
+// points take a second less so) and its hulls built on a pool of its own.
+SceneSpec read_scene(const std::string& path, std::string* text) {
+  const std::string what = "scene '" + path + "'";
+  *text = validated(what, [&] { return read_text_file(path); });
+  return validated(what, [&] { return api::parse_scene_text(*text); });
+}
+
+Scene build(const std::string& path, const SceneSpec& spec, const std::string& text) {
+  const ThreadPool pool(hardware_threads());
   return validated("scene '" + path + "'",
-                   [&] { return api::build_scene(api::parse_scene(doc), &doc); });
+                   [&] { return api::build_scene_from_text(spec, text, &pool); });
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path) {
+  std::string text;
+  const SceneSpec spec = read_scene(path, &text);
+  return build(path, spec, text);
 }
 
 Workload example_workload() {
@@ -30,10 +49,9 @@ Workload example_workload() {
 }
 
 Workload load_workload(const std::string& scene_path, const std::string& request_path) {
-  const api::json scene_doc = load_document(scene_path, "scene");
-  const std::string what = "scene '" + scene_path + "'";
-  SceneSpec spec = validated(what, [&] { return api::parse_scene(scene_doc); });
-  Scene scene = validated(what, [&] { return api::build_scene(spec, &scene_doc); });
+  std::string scene_text;
+  SceneSpec spec = read_scene(scene_path, &scene_text);
+  Scene scene = build(scene_path, spec, scene_text);
   const api::json doc = load_document(request_path, "plan request");
   PlanRequest request = validated("plan request '" + request_path + "'",
                                   [&] { return api::parse_plan_request(doc, scene); });

@@ -26,6 +26,7 @@ void usage() {
       "[--json]\n"
       "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"
       "  bench      replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n"
+      "  bench      ingest [--scene S.json | --points P] [--repeats K] [--json]\n"
       "\n"
       "Exit codes: 0 success, 1 failure, 2 invalid input or usage.\n",
       stderr);
