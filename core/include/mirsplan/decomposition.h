@@ -1,12 +1,12 @@
 // Automatic convex decomposition of an organ (docs/model.md, item 1: an organ
 // is the union of the convex hulls of its parts' points). The organ's bounding
 // box is cut, one axis-aligned plane at a time, into cells; each part is the
-// convex hull of the organ inside one cell. The hull of (organ ∩ cell) is
-// computed from exact points (the surface clipped to the cell, and the cell's
-// corners that lie inside the organ), so the parts cover the organ by
-// construction and never overlap. The cell whose hull wraps the most empty
-// space is cut next, by the plane that leaves the least, until the excess
-// meets the goal or the part budget is spent.
+// convex hull of one connected piece of the organ inside a cell, computed from
+// exact points (the surface clipped to the cell, and the cell's corners that
+// lie inside the organ), so the parts cover the organ by construction and
+// never overlap. The cell whose hulls wrap the most empty space is cut next,
+// by the plane that leaves the least, until the excess meets the goal or the
+// part budget is spent.
 #pragma once
 
 #include <cstddef>
