@@ -5,11 +5,7 @@
 
 #include <mirsplan/convex_hull.h>
 
-#include "geometry/qhull_errors.h"
-
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include "geometry/qhull_run.h"
 
 namespace mirsplan {
 namespace {
@@ -48,52 +44,42 @@ void check_input(const std::vector<Vec3>& points) {
 
 ConvexHull ConvexHull::build(const std::vector<Vec3>& points) {
   check_input(points);
-  std::vector<coordT> coords(points.size() * 3);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (int k = 0; k < 3; ++k) coords[3 * i + k] = points[i][k];
-
-  QhullErrorCapture errors;
-  qhT qh_storage;
-  qhT* qh = &qh_storage;
-  qh_zero(qh, errors.file());
-  char flags[] = "qhull Qt";  // triangulated output: every facet has 3 vertices
-  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False,
-                                     flags, nullptr, errors.file());
   ConvexHull hull;
-  if (exit_code == 0) {
-    hull.vertices_.reserve(static_cast<std::size_t>(qh->num_vertices));
-    hull.facets_.reserve(static_cast<std::size_t>(qh->num_facets));
-    std::vector<int> hull_index(points.size(), -1);
-    vertexT* vertex;
-    FORALLvertices {
-      const int id = qh_pointid(qh, vertex->point);
-      hull_index[id] = static_cast<int>(hull.vertices_.size());
-      hull.vertices_.push_back(points[id]);
-    }
-    facetT* facet;
-    FORALLfacets {
-      HullFacet f;
-      f.normal = Vec3(facet->normal[0], facet->normal[1], facet->normal[2]);
-      f.offset = -facet->offset;
-      int k = 0;
-      vertexT** vertexp;
-      FOREACHvertex_(facet->vertices) {
-        if (k < 3) f.vertices[k] = hull_index[qh_pointid(qh, vertex->point)];
-        ++k;
-      }
-      if (k != 3) continue;  // cannot happen with Qt; be safe
-      const Vec3& a = hull.vertices_[f.vertices[0]];
-      const Vec3& b = hull.vertices_[f.vertices[1]];
-      const Vec3& c = hull.vertices_[f.vertices[2]];
-      if ((b - a).cross(c - a).dot(f.normal) < 0) std::swap(f.vertices[1], f.vertices[2]);
-      hull.facets_.push_back(f);
-    }
-  }
-  const std::string message = errors.first_line();
-  qh_freeqhull(qh, !qh_ALL);
-  int curlong, totlong;
-  qh_memfreeshort(qh, &curlong, &totlong);
-  if (exit_code != 0) throw HullError("convex hull failed (points degenerate?): " + message);
+  // Qt: triangulated output, every facet has 3 vertices.
+  std::string message;
+  const bool built = run_qhull(
+      points, "qhull Qt",
+      [&](qhT* qh) {
+        hull.vertices_.reserve(static_cast<std::size_t>(qh->num_vertices));
+        hull.facets_.reserve(static_cast<std::size_t>(qh->num_facets));
+        std::vector<int> hull_index(points.size(), -1);
+        vertexT* vertex;
+        FORALLvertices {
+          const int id = qh_pointid(qh, vertex->point);
+          hull_index[id] = static_cast<int>(hull.vertices_.size());
+          hull.vertices_.push_back(points[id]);
+        }
+        facetT* facet;
+        FORALLfacets {
+          HullFacet f;
+          f.normal = Vec3(facet->normal[0], facet->normal[1], facet->normal[2]);
+          f.offset = -facet->offset;
+          int k = 0;
+          vertexT** vertexp;
+          FOREACHvertex_(facet->vertices) {
+            if (k < 3) f.vertices[k] = hull_index[qh_pointid(qh, vertex->point)];
+            ++k;
+          }
+          if (k != 3) continue;  // cannot happen with Qt; be safe
+          const Vec3& a = hull.vertices_[f.vertices[0]];
+          const Vec3& b = hull.vertices_[f.vertices[1]];
+          const Vec3& c = hull.vertices_[f.vertices[2]];
+          if ((b - a).cross(c - a).dot(f.normal) < 0) std::swap(f.vertices[1], f.vertices[2]);
+          hull.facets_.push_back(f);
+        }
+      },
+      &message);
+  if (!built) throw HullError("convex hull failed (points degenerate?): " + message);
 
   // Vertex adjacency from the triangle edges, and the volume by the divergence
   // theorem. The adjacency is filled in place (compressed rows): every edge
