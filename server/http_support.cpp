@@ -37,6 +37,17 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
                std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
 }
 
+std::string media_type(const httplib::Request& req) {
+  std::string type = req.get_header_value("Content-Type");
+  type = type.substr(0, type.find(';'));
+  type.erase(
+      std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }),
+      type.end());
+  std::transform(type.begin(), type.end(), type.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return type;
+}
+
 bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
                           std::size_t max_bytes) {
   // httplib enforces the limit only for bodies with a Content-Length; a
@@ -47,14 +58,7 @@ bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
         "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
     return false;
   }
-  std::string type = req.get_header_value("Content-Type");
-  type = type.substr(0, type.find(';'));
-  type.erase(
-      std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }),
-      type.end());
-  std::transform(type.begin(), type.end(), type.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (type != "application/json") {
+  if (media_type(req) != "application/json") {
     send_problem(
         res, 415, "unsupported-media-type", "Unsupported media type",
         "the body must be application/json, got '" + req.get_header_value("Content-Type") + "'");

@@ -55,6 +55,9 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
 // an error answer has been written.
 std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
                                    std::size_t max_bytes);
+// The Content-Type without its parameters, spaces or upper case:
+// "multipart/form-data" for "Multipart/Form-Data; boundary=x".
+std::string media_type(const httplib::Request& req);
 // Only the checks before the parse (413, 415), for a route that reads the
 // text itself; false when an error answer has been written.
 bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,

@@ -1,8 +1,6 @@
 // POST /v1/scenes:import: a manifest and the files it names, uploaded as
 // multipart/form-data, become a stored scene (the same api code as
 // `mirsplan scene-import`); the answer is POST /v1/scenes's plus the report.
-#include <algorithm>
-#include <cctype>
 #include <cstdlib>
 #include <map>
 
@@ -17,17 +15,6 @@ namespace mirsplan::server {
 namespace {
 
 constexpr const char* kManifestPart = "manifest";
-
-bool is_multipart(const httplib::Request& req) {
-  std::string type = req.get_header_value("Content-Type");
-  type = type.substr(0, type.find(';'));
-  type.erase(
-      std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }),
-      type.end());
-  std::transform(type.begin(), type.end(), type.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return type == "multipart/form-data";
-}
 
 // Pointers are into the manifest; a problem with the upload's parts
 // themselves is at pointer "" and named in the message.
@@ -106,7 +93,7 @@ api::ValidationError in_manifest_terms(const api::ValidationError& e,
 }
 
 void import_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
-  if (!is_multipart(req))
+  if (media_type(req) != "multipart/form-data")
     return send_problem(res, 415, "unsupported-media-type", "Unsupported media type",
                         "the body must be multipart/form-data (a \"manifest\" part and one part "
                         "per file), got '" +
