@@ -1,0 +1,17 @@
+// The README's picture of a finished plan (docs/web-plan.png with
+// MIRSPLAN_SCREENSHOT_DIR=docs): the example's organs, the tip curve, the
+// probe part-way along it, the convergence and PD plots.
+import { test, expect, exampleRequest, openPlan, readmeScreenshot } from "./fixtures";
+
+test("a finished plan with the probe at u = 0.6", async ({ page, api }, testInfo) => {
+  const scene = await api.uploadScene();
+  const plan = await api.runPlan({ ...exampleRequest(), scene_id: scene.id });
+  await openPlan(page, plan);
+  const slider = page.getByTestId("u-slider");
+  await slider.fill("0.6");
+  const u = await slider.inputValue();
+  await expect(page.getByTestId("viewer")).toHaveAttribute("data-probe-u", u);
+  await expect(page.getByTestId("pd-plot")).toBeVisible();
+  await expect(page.getByTestId("convergence-plot")).toBeVisible();
+  await readmeScreenshot(page, "web-plan.png", testInfo);
+});
