@@ -22,6 +22,7 @@ add_library(mirsplan_api
   result_document.cpp
   scene_import.cpp
   scene_document.cpp
+  scene_geometry.cpp
   scene_text_reader.cpp
   scene_text_writer.cpp
   totalsegmentator_labels.cpp)

@@ -35,6 +35,16 @@ void JsonTextWriter::number(double value) {
   out_.append(buffer, static_cast<std::size_t>(end - buffer));
 }
 
+void JsonTextWriter::integer(long long value) {
+  before_value();
+  out_ += std::to_string(value);
+}
+
+void JsonTextWriter::null() {
+  before_value();
+  out_ += "null";
+}
+
 void JsonTextWriter::boolean(bool value) {
   before_value();
   out_ += value ? "true" : "false";

@@ -25,8 +25,10 @@ class JsonTextWriter {
   void key(std::string_view name);
   // A key already quoted and escaped, as json(name).dump() writes it.
   void quoted_key(std::string_view quoted);
-  void number(double value);  // non-finite: null, as nlohmann writes it
+  void number(double value);      // non-finite: null, as nlohmann writes it
+  void integer(long long value);  // 3, not 3.0
   void boolean(bool value);
+  void null();
   void string(std::string_view value);  // quoted and escaped as dump() does
 
  private:

@@ -32,7 +32,24 @@ info:
       schema. An unknown path is a 404 problem; a known path with a method it
       does not have is a 405 problem with an `Allow` header listing the
       methods it has (this is a property of every path below and is not
-      repeated per operation).
+      repeated per operation). `OPTIONS` on a known path answers 204 with
+      `Allow`, and needs no token.
+    - **CORS.** With `--cors-origin ORIGIN` (repeatable; `*` for any), a
+      request whose `Origin` is listed gets `Access-Control-Allow-Origin`
+      on every answer (errors included) and `Access-Control-Expose-Headers:
+      Location, ETag, Retry-After, X-Request-Id, WWW-Authenticate`; a
+      preflight (`OPTIONS` with `Access-Control-Request-Method`) also gets
+      `Access-Control-Allow-Methods` (the path's methods),
+      `Access-Control-Allow-Headers: Authorization, Content-Type,
+      If-None-Match, Last-Event-ID, X-Request-Id` and `Access-Control-Max-Age:
+      600`. Without the flag no CORS header is sent.
+    - **The web UI.** Every other `GET` outside `/v1` is a file of the
+      planning web UI (`/` is its page), served from memory with its content
+      type, a strong `ETag` (304 on `If-None-Match`) and `Cache-Control`
+      (`assets/*`, whose names carry their content hash: a year,
+      `immutable`; the rest: `no-cache`); an unknown file is a 404 problem.
+      `--web-root DIR` serves another build, `--no-web` none. The UI uses
+      only the routes below.
     - Every response carries `X-Request-Id`: the client's own value when it
       sent a valid one (1 to 128 characters of `[A-Za-z0-9._-]`), otherwise a
       generated one. Problems repeat it in `request_id`.
@@ -61,7 +78,9 @@ info:
     `--max-plan-seconds` (600), `--max-wait-seconds` (60),
     `--max-body-bytes` (67108864), `--data-dir` (./data),
     `--auth-token-file`, `--log-format` (text|json),
-    `--shutdown-grace-seconds` (10).
+    `--shutdown-grace-seconds` (10), `--web-root` (share/mirsplan/web of the
+    install), `--no-web`, `--cors-origin` (repeatable; the variable
+    `MIRSPLAN_CORS_ORIGINS` takes a comma-separated list).
   license:
     name: Proprietary
     identifier: LicenseRef-mirsplan
@@ -309,6 +328,59 @@ paths:
           headers:
             X-Request-Id:
               $ref: '#/components/headers/RequestId'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes/{id}/geometry:
+    parameters:
+      - $ref: '#/components/parameters/SceneId'
+    get:
+      tags: [scenes]
+      operationId: getSceneGeometry
+      summary: Every part's convex hull as a triangle mesh, for a viewer
+      description: |
+        Exactly the hulls the planner uses, as flat arrays a browser can put
+        on the GPU as they are: per part `vertices` [x0, y0, z0, x1, ...] in
+        mm (LPS, as the scene) and `triangles` [i0, j0, k0, ...], indices
+        into the part's vertices, each triangle counter-clockwise seen from
+        outside (its normal points out). With `points=true` each part also
+        has `points`: its surface points as uploaded, flat.
+
+        Scenes never change, so the `ETag` depends only on the id and the
+        variant: a request with a matching `If-None-Match` gets 304 with no
+        body and no work.
+      parameters:
+        - name: points
+          in: query
+          required: false
+          description: '`true` adds each part''s surface points; default `false`.'
+          schema:
+            type: string
+            enum: ['true', 'false']
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The hulls as meshes.
+          headers:
+            ETag:
+              description: A strong validator of this variant of the scene's geometry.
+              schema:
+                type: string
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneGeometry'
+        '304':
+          description: '`If-None-Match` names the current ETag. No body.'
+        '400':
+          $ref: '#/components/responses/BadRequest'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '404':
@@ -1058,6 +1130,59 @@ components:
         document:
           $ref: '#/components/schemas/SceneDocument'
           description: Only with `?include=points`; every object in the `parts` form.
+    SceneGeometry:
+      type: object
+      additionalProperties: false
+      required: [scene_id, bounds, objects]
+      properties:
+        scene_id:
+          $ref: '#/components/schemas/SceneIdValue'
+        bounds:
+          $ref: '#/components/schemas/Box'
+        objects:
+          type: array
+          description: In the scene's order.
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, stiffness, max_penetration, parts]
+            properties:
+              name:
+                $ref: '#/components/schemas/Name'
+              stiffness:
+                type: number
+                exclusiveMinimum: 0
+              max_penetration:
+                description: mm; null when the object has none.
+                type: [number, 'null']
+                minimum: 0
+              parts:
+                type: array
+                minItems: 1
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [vertices, triangles]
+                  properties:
+                    vertices:
+                      type: array
+                      description: The hull's vertices, flat; a multiple of 3 numbers, at least 12.
+                      items:
+                        type: number
+                      minItems: 12
+                    triangles:
+                      type: array
+                      description: Vertex indices, flat, 3 a triangle, outward; at least 4 triangles.
+                      items:
+                        type: integer
+                        minimum: 0
+                      minItems: 12
+                    points:
+                      type: array
+                      description: (points=true only) the part's surface points, flat.
+                      items:
+                        type: number
+                      minItems: 12
     SceneList:
       type: object
       additionalProperties: false

@@ -20,10 +20,12 @@ RUN MIRSPLAN_NO_TEST_DEPS=1 bash docker/install-deps.sh \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 
 COPY . .
-# The programs go to /usr/local/bin through the project's own install rules
-# (component Runtime), the same rules `cmake --install` uses everywhere.
+# The programs go to /usr/local/bin and the web UI to /usr/local/share/mirsplan/web
+# through the project's own install rules (component Runtime), the same rules
+# `cmake --install` uses everywhere. The UI is built here with npm (packages from
+# the committed lockfile); the runtime stage needs no Node.
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMIRSPLAN_BUILD_TESTS=OFF \
- && cmake --build build -j"$(nproc)" --target mirsplan-server mirsplan \
+ && cmake --build build -j"$(nproc)" --target mirsplan-server mirsplan mirsplan_web \
  && cmake --install build --prefix /usr/local --component Runtime --strip \
  && bash docker/runtime-packages.sh /usr/local/bin/mirsplan-server /usr/local/bin/mirsplan \
       > /usr/local/share/mirsplan-runtime-packages.txt \
@@ -41,6 +43,7 @@ RUN apt-get update -qq \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/cache/apt/archives/*.deb /tmp/runtime-packages.txt
 
 COPY --from=build /usr/local/bin/mirsplan-server /usr/local/bin/mirsplan /usr/local/bin/
+COPY --from=build /usr/local/share/mirsplan/web /usr/local/share/mirsplan/web
 RUN ! ldd /usr/local/bin/mirsplan-server /usr/local/bin/mirsplan | grep -F 'not found' \
  && mirsplan-server --help > /dev/null && mirsplan --help > /dev/null
 

@@ -9,20 +9,31 @@ packages=(
   libeigen3-dev libccd-dev libqhull-dev libnlopt-dev nlohmann-json3-dev
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev
   libassimp-dev libnifti2-dev zlib1g-dev
+  nodejs
 )
 # The test suites: GoogleTest, Google Benchmark, and the HTTP integration
 # tests (Debian's python3 with jsonschema and yaml, curl for the scripts), and
-# clang-format for the format test.
+# clang-format for the format test, and Debian's chromium for the web UI's
+# browser tests (Playwright drives it; it downloads no browser).
 # MIRSPLAN_NO_TEST_DEPS=1 (the Dockerfile's build stage) leaves them out.
 if [ "${MIRSPLAN_NO_TEST_DEPS:-0}" != 1 ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema python3-yaml curl
-             clang-format)
+             clang-format chromium)
 fi
 
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
+# The web UI is built with npm. Some nodejs packages bring it (and conflict
+# with Debian's npm package); Debian bookworm's own nodejs 18 does not, and
+# then its npm package is needed.
+if ! command -v npm >/dev/null && ! installed npm; then
+  if ! installed nodejs || ! dpkg -L nodejs 2>/dev/null | grep -q '/bin/npm$'; then
+    missing+=(npm)
+  fi
+fi
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi

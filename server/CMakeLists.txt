@@ -33,14 +33,21 @@ add_library(mirsplan_server STATIC
   routes_plans.cpp
   routes_scene_import.cpp
   routes_scenes.cpp
+  routes_web.cpp
   scene_registry.cpp
   sqlite_store.cpp
+  web_assets.cpp
   ${OPENAPI_CPP})
 # The server's own headers are included as "server/..." (the tests use them too).
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
 # httplib, the api and the thread pool are in its headers; logging and storage are not.
 target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
                       PkgConfig::HTTPLIB Threads::Threads PRIVATE spdlog::spdlog SQLite::SQLite3)
+
+# Where a server run from the build tree finds the UI (clients/web builds it
+# there); an installed server looks in share/mirsplan/web first.
+target_compile_definitions(mirsplan_server PRIVATE
+  MIRSPLAN_BUILD_WEB_ROOT="${PROJECT_BINARY_DIR}/clients/web/dist")
 
 add_executable(mirsplan-server main.cpp)
 target_link_libraries(mirsplan-server PRIVATE mirsplan_server)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
+#include <regex>
 
 #include <mirsplan/thread_pool.h>
 
@@ -14,7 +15,34 @@ struct Flag {
   const char* env;
   const char* help;
   std::function<bool(ServerConfig&, const std::string&)> set;
+  bool boolean = false;  // given alone; its variable is 1, true, 0 or false
 };
+
+bool to_bool(const std::string& s, bool* out) {
+  if (s == "1" || s == "true") return *out = true, true;
+  if (s == "0" || s == "false") return *out = false, true;
+  return false;
+}
+
+// scheme://host[:port] with no path, as a browser sends it in Origin; or "*".
+bool valid_origin(const std::string& s) {
+  static const std::regex origin(
+      R"(\*|https?://[A-Za-z0-9.-]+(:[0-9]{1,5})?|https?://\[[0-9A-Fa-f:.]+\](:[0-9]{1,5})?)");
+  return std::regex_match(s, origin);
+}
+
+// A comma-separated list of origins, appended (the flag may be repeated).
+bool add_origins(ServerConfig& c, const std::string& list) {
+  std::size_t from = 0;
+  while (from <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', from), list.size());
+    const std::string origin = list.substr(from, comma - from);
+    if (!valid_origin(origin)) return false;
+    c.cors_origins.push_back(origin);
+    from = comma + 1;
+  }
+  return true;
+}
 
 bool to_long(const std::string& s, long min, long max, long* out) {
   char* end = nullptr;
@@ -83,6 +111,15 @@ const std::vector<Flag>& flags() {
        [](ServerConfig& c, const std::string& v) {
          return to_double(v, 0, 3600, &c.shutdown_grace_seconds);
        }},
+      {"web-root", "MIRSPLAN_WEB_ROOT",
+       "folder of the built web UI served at / (default: share/mirsplan/web of the install)",
+       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.web_root = v, true); }},
+      {"no-web", "MIRSPLAN_NO_WEB", "serve no web UI at / (a flag; its variable is 1 or 0)",
+       [](ServerConfig& c, const std::string& v) { return to_bool(v, &c.no_web); }, true},
+      {"cors-origin", "MIRSPLAN_CORS_ORIGINS",
+       "an origin (https://host[:port], or *) whose pages may call the API; repeatable "
+       "(the variable takes a comma-separated list)",
+       [](ServerConfig& c, const std::string& v) { return add_origins(c, v); }},
   };
   return table;
 }
@@ -112,6 +149,7 @@ std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std:
       }
     }
   }
+  bool origins_from_flags = false;
   for (int i = 1; i < argc; ++i) {
     std::string word = argv[i];
     if (word == "--help" || word == "-h") {
@@ -130,12 +168,19 @@ std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std:
       *message = "unknown flag '" + word + "' (see --help)";
       return std::nullopt;
     }
-    if (!has_value) {
+    if (flag->boolean) {
+      if (!has_value) value = "1";
+    } else if (!has_value) {
       if (i + 1 >= argc) {
         *message = word + " needs a value";
         return std::nullopt;
       }
       value = argv[++i];
+    }
+    // Repeated --cors-origin flags add up; the first replaces the variable's list.
+    if (std::string(flag->name) == "cors-origin" && !origins_from_flags) {
+      config.cors_origins.clear();
+      origins_from_flags = true;
     }
     if (!flag->set(config, value)) {
       *message = "invalid value for " + word + ": '" + value + "'";

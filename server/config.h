@@ -21,6 +21,9 @@ struct ServerConfig {
   std::string auth_token_file;
   std::string log_format = "text";  // text | json
   double shutdown_grace_seconds = 10;
+  std::string web_root;  // the built web UI; empty: the install tree's (see web_assets.h)
+  bool no_web = false;   // serve no UI at /
+  std::vector<std::string> cors_origins;  // origins allowed cross-origin; "*" for any
 };
 
 // Parses argv and the environment. Returns nullopt and fills `message` on a

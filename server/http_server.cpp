@@ -1,10 +1,12 @@
 #include "server/http_server.h"
 
+#include <algorithm>
 #include <regex>
 #include <thread>
 
 #include "server/ids.h"
 #include "server/log.h"
+#include "server/web_assets.h"
 
 namespace mirsplan::server {
 namespace {
@@ -67,11 +69,56 @@ HttpServer::HttpServer(Services& services) : s_(services) {
   install_routes();
 }
 
+const HttpServer::RouteInfo* HttpServer::route_of(const std::string& path) const {
+  for (const RouteInfo& route : routes_)
+    if (std::regex_match(path, route.pattern)) return &route;
+  return nullptr;
+}
+
 const std::string& HttpServer::route_label(const std::string& path) const {
   static const std::string unmatched = "unmatched";
-  for (const auto& [pattern, label] : labels_)
-    if (std::regex_match(path, pattern)) return label;
-  return unmatched;
+  const RouteInfo* route = route_of(path);
+  return route ? route->label : unmatched;
+}
+
+bool HttpServer::origin_allowed(const std::string& origin) const {
+  for (const std::string& allowed : s_.config.cors_origins)
+    if (allowed == "*" || allowed == origin) return true;
+  return false;
+}
+
+// CORS (Fetch standard): an allowed Origin gets Access-Control-Allow-Origin on
+// every answer, errors included, so a page elsewhere can read them.
+void HttpServer::add_cors_headers(const httplib::Request& req, httplib::Response& res) const {
+  if (s_.config.cors_origins.empty()) return;
+  const std::string origin = req.get_header_value("Origin");
+  const auto& origins = s_.config.cors_origins;
+  const bool any = std::find(origins.begin(), origins.end(), "*") != origins.end();
+  if (!any) res.set_header("Vary", "Origin");
+  if (origin.empty() || !origin_allowed(origin)) return;
+  res.set_header("Access-Control-Allow-Origin", any ? "*" : origin);
+  res.set_header("Access-Control-Expose-Headers",
+                 "Location, ETag, Retry-After, X-Request-Id, WWW-Authenticate");
+}
+
+// OPTIONS on a known path: 204 with Allow; a CORS preflight from an allowed
+// origin also gets the methods and headers it may use. Needs no token (a
+// browser sends none on a preflight).
+void HttpServer::answer_options(const httplib::Request& req, httplib::Response& res) const {
+  const RouteInfo* route = route_of(req.path);
+  const bool web_route = s_.web && route == &routes_.back();
+  if (!route || (web_route && !s_.web->find(req.path)))
+    return send_problem(res, 404, "not-found", "Not found", "no route for OPTIONS " + req.path);
+  const std::string allow = route->allow + ", OPTIONS";
+  res.status = 204;
+  res.set_header("Allow", allow);
+  if (res.has_header("Access-Control-Allow-Origin") &&
+      req.has_header("Access-Control-Request-Method")) {
+    res.set_header("Access-Control-Allow-Methods", allow);
+    res.set_header("Access-Control-Allow-Headers",
+                   "Authorization, Content-Type, If-None-Match, Last-Event-ID, X-Request-Id");
+    res.set_header("Access-Control-Max-Age", "600");
+  }
 }
 
 void HttpServer::install_routes() {
@@ -79,10 +126,10 @@ void HttpServer::install_routes() {
   for (auto* more : {&scene_import_routes, &plan_routes, &operation_routes})
     for (Route& r : (*more)(s_)) routes.push_back(std::move(r));
   for (const Route& route : routes) {
-    labels_.emplace_back(std::regex(route.pattern), route.label);
     std::string allow;
     for (const auto& [method, handler] : route.methods)
       allow += (allow.empty() ? "" : ", ") + method;
+    routes_.push_back({std::regex(route.pattern), route.label, allow});
     for (const char* method : kMethods) {
       RouteHandler handler;
       for (const auto& [m, h] : route.methods)
@@ -103,6 +150,14 @@ void HttpServer::install_routes() {
       if (m == "DELETE") server_.Delete(route.pattern, handler);
     }
   }
+  // Last: a GET that no route above took is a file of the UI (or a 404).
+  if (s_.web) {
+    const WebAssets& web = *s_.web;
+    routes_.push_back({std::regex("/(?!v1(/|$)).*"), "/{web asset}", "GET, HEAD"});
+    server_.Get(".*", [&web](const httplib::Request& req, httplib::Response& res) {
+      serve_web_asset(web, req, res);
+    });
+  }
 }
 
 void HttpServer::install_hooks() {
@@ -114,6 +169,11 @@ void HttpServer::install_hooks() {
     context.request_id = std::regex_match(given, kRequestId) ? given : random_id("rq_");
     context.route = route_label(req.path);
     res.set_header("X-Request-Id", context.request_id);
+    add_cors_headers(req, res);
+    if (req.method == "OPTIONS") {
+      answer_options(req, res);
+      return Handled::Handled;
+    }
     const bool api = req.path.rfind("/v1/", 0) == 0 || req.path == "/v1";
     if (api && s_.auth.enabled() && !s_.auth.allows(req.get_header_value("Authorization"))) {
       res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");

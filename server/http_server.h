@@ -1,5 +1,6 @@
 // The HTTP front: routes with 405 for known paths, problem+json for every
-// error, request ids, bearer auth on /v1, metrics and one log line a request.
+// error, request ids, bearer auth on /v1, CORS and OPTIONS, the web UI at /,
+// metrics and one log line a request.
 #pragma once
 
 #include <atomic>
@@ -22,12 +23,21 @@ class HttpServer {
  private:
   void install_routes();
   void install_hooks();
+  struct RouteInfo {
+    std::regex pattern;
+    std::string label;  // as the metrics name it
+    std::string allow;  // its methods, for Allow
+  };
+  const RouteInfo* route_of(const std::string& path) const;
   const std::string& route_label(const std::string& path) const;
+  bool origin_allowed(const std::string& origin) const;
+  void add_cors_headers(const httplib::Request& req, httplib::Response& res) const;
+  void answer_options(const httplib::Request& req, httplib::Response& res) const;
 
   Services& s_;
   httplib::Server server_;
   std::atomic<bool> serving_done_{false};
-  std::vector<std::pair<std::regex, std::string>> labels_;
+  std::vector<RouteInfo> routes_;
 };
 
 }  // namespace mirsplan::server

@@ -100,4 +100,22 @@ std::optional<long> integer_parameter(const httplib::Request& req, httplib::Resp
   return value;
 }
 
+bool etag_matches(const httplib::Request& req, const std::string& etag) {
+  const auto opaque = [](std::string tag) {
+    if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
+    return tag;
+  };
+  const std::string header = req.get_header_value("If-None-Match");
+  std::size_t from = 0;
+  while (from < header.size()) {
+    const std::size_t comma = std::min(header.find(',', from), header.size());
+    std::string tag = header.substr(from, comma - from);
+    tag.erase(0, tag.find_first_not_of(" \t"));
+    tag.erase(tag.find_last_not_of(" \t") + 1);
+    if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
+    from = comma + 1;
+  }
+  return false;
+}
+
 }  // namespace mirsplan::server

@@ -25,6 +25,8 @@
 
 namespace mirsplan::server {
 
+class WebAssets;
+
 struct Services {
   const ServerConfig& config;
   Store& store;
@@ -32,6 +34,7 @@ struct Services {
   PlanService& plans;
   Metrics& metrics;
   const Authenticator& auth;
+  const WebAssets* web;  // the UI served at /; nullptr for none
 };
 
 // The request being handled on this thread (set before routing).
@@ -63,6 +66,10 @@ std::string media_type(const httplib::Request& req);
 bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
                           std::size_t max_bytes);
 
+// Whether the request's If-None-Match names `etag` (or is "*"); weak
+// comparison (RFC 9110 13.1.2), so a W/ prefix on either side is ignored.
+bool etag_matches(const httplib::Request& req, const std::string& etag);
+
 // A query parameter as an integer in [min, max], or the fallback; nullopt
 // (and a 400 written) when it is malformed.
 std::optional<long> integer_parameter(const httplib::Request& req, httplib::Response& res,
@@ -79,5 +86,7 @@ std::vector<Route> scene_routes(Services& s);
 std::vector<Route> scene_import_routes(Services& s);
 std::vector<Route> plan_routes(Services& s);
 std::vector<Route> operation_routes(Services& s);
+// GET of anything else: a file of the web UI, or a 404 problem.
+void serve_web_asset(const WebAssets& web, const httplib::Request& req, httplib::Response& res);
 
 }  // namespace mirsplan::server

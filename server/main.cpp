@@ -2,6 +2,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "server/auth.h"
@@ -13,6 +14,7 @@
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
+#include "server/web_assets.h"
 
 using namespace mirsplan::server;
 
@@ -38,6 +40,17 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
 
   configure_logging(config->log_format);
+  // The UI first: a bad --web-root stops the server before the store is touched.
+  std::optional<WebAssets> web;
+  try {
+    const auto root = config->no_web             ? std::nullopt
+                      : config->web_root.empty() ? default_web_root()
+                                                 : std::optional<std::string>(config->web_root);
+    if (root) web = WebAssets::load(*root);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan-server: --web-root: %s\n", e.what());
+    return 2;
+  }
   std::unique_ptr<Store> store;
   Authenticator auth;
   try {
@@ -52,7 +65,7 @@ int main(int argc, char** argv) {
   PlanService plans(*store, scenes, queue, {config->workers, config->max_plan_seconds});
   plans.recover_interrupted();
   Metrics metrics;
-  Services services{*config, *store, scenes, plans, metrics, auth};
+  Services services{*config, *store, scenes, plans, metrics, auth, web ? &*web : nullptr};
   HttpServer http(services);
   const int port = http.bind();
   if (port < 0) {
@@ -76,7 +89,8 @@ int main(int argc, char** argv) {
   });
   log_info("listening on http://" + config->host + ":" + std::to_string(port) + " with " +
            std::to_string(config->workers) + " workers, data in " + config->data_dir +
-           (auth.enabled() ? ", auth on" : ", auth off"));
+           (auth.enabled() ? ", auth on" : ", auth off") +
+           (web ? ", web UI from " + web->root() : ", no web UI"));
   std::cout << "mirsplan-server listening on http://" << config->host << ":" << port << std::endl;
   http.serve();
   stopper.join();

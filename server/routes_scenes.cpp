@@ -1,4 +1,4 @@
-// /v1/scenes: upload (hulls built here, once), list, read, delete, evaluate.
+// /v1/scenes: upload (hulls built here, once), list, read, geometry, delete, evaluate.
 #include <chrono>
 #include <limits>
 
@@ -94,6 +94,33 @@ void get_scene(Services& s, const httplib::Request& req, httplib::Response& res)
   send_json(res, 200, body);
 }
 
+// The hulls as meshes for a viewer. Scenes never change, so the ETag is the
+// id (and the variant and format version), known before any work: a
+// revalidating browser gets its 304 at once.
+void get_geometry(Services& s, const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  const std::string points = req.has_param("points") ? req.get_param_value("points") : "false";
+  if (points != "true" && points != "false")
+    return send_problem(res, 400, "bad-request", "Bad query parameter",
+                        "points must be 'true' or 'false'");
+  const auto scene = s.scenes.get(id);
+  if (!scene) return scene_not_found(res, id);
+  const std::string etag = "\"" + id + (points == "true" ? "-points" : "") + "-v1\"";
+  res.set_header("ETag", etag);
+  res.set_header("Cache-Control", "private, no-cache");
+  if (etag_matches(req, etag)) {
+    res.status = 304;
+    return;
+  }
+  std::optional<SceneSpec> spec;
+  if (points == "true") {
+    const auto stored = s.store.get_scene(id);
+    if (!stored) return scene_not_found(res, id);
+    spec = api::parse_scene_text(stored->document);
+  }
+  send_json(res, 200, api::scene_geometry_text(id, *scene, spec ? &*spec : nullptr));
+}
+
 void delete_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
   const std::string id = req.matches[1];
   if (!s.store.delete_scene(id)) return scene_not_found(res, id);
@@ -131,6 +158,9 @@ std::vector<Route> scene_routes(Services& s) {
        "/v1/scenes/{id}",
        {{"GET", [&s](R req, W res) { get_scene(s, req, res); }},
         {"DELETE", [&s](R req, W res) { delete_scene(s, req, res); }}}},
+      {std::string(kScene) + "/geometry",
+       "/v1/scenes/{id}/geometry",
+       {{"GET", [&s](R req, W res) { get_geometry(s, req, res); }}}},
       {std::string(kScene) + "/evaluate",
        "/v1/scenes/{id}/evaluate",
        {{"POST", [&s](R req, W res) { evaluate_on_scene(s, req, res); }}}},

@@ -63,6 +63,10 @@ if(TARGET mirsplan-server)
   set_tests_properties(http_integration PROPERTIES
     TIMEOUT 900
     ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>;MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
+  if(MIRSPLAN_BUILD_WEB)
+    # test_web checks that the server serves the UI built beside it.
+    set_property(TEST http_integration APPEND PROPERTY ENVIRONMENT "MIRSPLAN_WEB_DIST=${MIRSPLAN_WEB_DIST}")
+  endif()
 endif()
 
 # The penetration-depth benchmark (Google Benchmark): a benchmark, not a test,

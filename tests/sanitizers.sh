@@ -12,7 +12,7 @@ jobs="$(nproc)"
 # lines in the reports.
 configure() {  # <dir> <sanitizers>
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIRSPLAN_WERROR=ON \
-        -DMIRSPLAN_SANITIZE="$2" >/dev/null
+        -DMIRSPLAN_SANITIZE="$2" -DMIRSPLAN_BUILD_WEB=OFF >/dev/null
 }
 
 # Runs one test binary, split into one shard a core so both cores work; the

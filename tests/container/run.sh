@@ -305,6 +305,21 @@ try: print(u.urlopen(sys.argv[1], timeout=5).status)
 except e.HTTPError as x: print(x.code)' "http://127.0.0.1:$PORT2/readyz")
 [ "$ready" = 200 ] || die "GET /readyz answered $ready (expected 200)"
 log "   /readyz 200"
+# The web UI comes with the image: / is its page, and the script it names loads.
+"$PY" - "http://127.0.0.1:$PORT2" <<'EOF' || die "the image does not serve the web UI at /"
+import re, sys, urllib.request as u
+base = sys.argv[1]
+page = u.urlopen(base + "/", timeout=5)
+html = page.read().decode()
+assert page.headers["Content-Type"].startswith("text/html"), page.headers["Content-Type"]
+script = re.search(r'<script[^>]+src="\.?(/?assets/[^"]+\.js)"', html)
+assert script, "no assets/*.js script in the page"
+path = "/" + script.group(1).lstrip("/")
+js = u.urlopen(base + path, timeout=5)
+assert js.headers["Content-Type"].startswith("text/javascript"), js.headers["Content-Type"]
+assert "immutable" in js.headers["Cache-Control"], js.headers["Cache-Control"]
+print("    / is the web UI; %s loads (%d bytes)" % (path, len(js.read())))
+EOF
 stop_server_checked
 files=$(buildah run --isolation chroot --network host "$ctr" -- ls -A /data | tr '\n' ' ')
 [ -n "$files" ] || die "the server wrote nothing to /data (MIRSPLAN_DATA_DIR)"

@@ -354,6 +354,7 @@ class ServiceTest(ServerTestCase):
             "/v1/scenes": {"get", "post"},
             "/v1/scenes:import": {"post"},
             "/v1/scenes/{id}": {"get", "delete"},
+            "/v1/scenes/{id}/geometry": {"get"},
             "/v1/scenes/{id}/evaluate": {"post"},
             "/v1/plans": {"get", "post"},
             "/v1/plans/{id}": {"get", "delete"},
@@ -370,7 +371,7 @@ class ServiceTest(ServerTestCase):
         self.assertEqual(CONTRACT.doc["openapi"], "3.1.0")
         for name in ("SceneDocument", "SceneSummary", "PlanRequest", "PlanCreateRequest", "Plan", "PlanList",
                      "SceneList", "EvaluateRequest", "EvaluateAnswer", "Result", "Problem", "Progress",
-                     "ImportManifest", "SceneImportAnswer"):
+                     "ImportManifest", "SceneImportAnswer", "SceneGeometry"):
             self.assertIn(name, CONTRACT.doc["components"]["schemas"])
 
     def test_request_id_is_echoed_or_generated(self):
@@ -1172,7 +1173,7 @@ class ServiceTest(ServerTestCase):
         self.assert_healthy()
 
     def test_unknown_path_is_404_problem(self):
-        for method, path in (("GET", "/v1/nothing"), ("GET", "/v2/scenes"), ("POST", "/v1/scene"), ("GET", "/"),
+        for method, path in (("GET", "/v1/nothing"), ("GET", "/v2/scenes"), ("POST", "/v1/scene"), ("GET", "/no-such-page.html"),
                              ("GET", "/v1/scenes/%s/points" % self.abdomen_id), ("GET", "/v1/plans/x/y/z")):
             with self.subTest(path=path):
                 resp = self.http.request(method, path, body=b"{}" if method == "POST" else None)
@@ -1438,7 +1439,7 @@ class ConfigTest(ServerTestCase):
     START = False
 
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
-             "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds")
+             "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)

@@ -1,5 +1,5 @@
 // The server's pieces on their own: flags and environment, the SQLite store,
-// the job queue, the worker pool and bearer tokens.
+// the job queue, the worker pool, bearer tokens and the web UI's files.
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +16,7 @@
 #include "server/config.h"
 #include "server/job_queue.h"
 #include "server/store.h"
+#include "server/web_assets.h"
 
 namespace mirsplan::server {
 namespace {
@@ -62,6 +63,84 @@ TEST(ServerConfig, BadFlagsAreNamed) {
   EXPECT_FALSE(parse({"--workers"}, &message));
   EXPECT_NE(message.find("needs a value"), std::string::npos) << message;
   EXPECT_NE(help_text().find("MIRSPLAN_QUEUE_LIMIT"), std::string::npos);
+}
+
+TEST(ServerConfig, WebAndCorsFlags) {
+  const auto defaults = parse({});
+  ASSERT_TRUE(defaults);
+  EXPECT_EQ(defaults->web_root, "");
+  EXPECT_FALSE(defaults->no_web);
+  EXPECT_TRUE(defaults->cors_origins.empty());
+  const auto flags =
+      parse({"--web-root", "/srv/ui", "--no-web", "--cors-origin", "http://a.example:5173",
+             "--cors-origin=https://b.example,http://[::1]:8000"});
+  ASSERT_TRUE(flags);
+  EXPECT_EQ(flags->web_root, "/srv/ui");
+  EXPECT_TRUE(flags->no_web);
+  EXPECT_EQ(flags->cors_origins,
+            (std::vector<std::string>{"http://a.example:5173", "https://b.example",
+                                      "http://[::1]:8000"}));
+  std::string message;
+  EXPECT_FALSE(parse({"--no-web=maybe"}, &message));
+  EXPECT_NE(message.find("--no-web"), std::string::npos) << message;
+  for (const char* bad : {"a.example", "http://a.example/", "http://a.example:5173/x", "*,", ""}) {
+    EXPECT_FALSE(parse({"--cors-origin", bad}, &message)) << bad;
+    EXPECT_NE(message.find("--cors-origin"), std::string::npos) << message;
+  }
+  // The variable takes a list; a flag replaces it, and repeated flags add up.
+  ::setenv("MIRSPLAN_CORS_ORIGINS", "http://a.example,*", 1);
+  ::setenv("MIRSPLAN_NO_WEB", "true", 1);
+  const auto from_env = parse({});
+  const auto replaced =
+      parse({"--cors-origin", "http://c.example", "--cors-origin", "http://d.example"});
+  ::unsetenv("MIRSPLAN_CORS_ORIGINS");
+  ::unsetenv("MIRSPLAN_NO_WEB");
+  ASSERT_TRUE(from_env && replaced);
+  EXPECT_EQ(from_env->cors_origins, (std::vector<std::string>{"http://a.example", "*"}));
+  EXPECT_TRUE(from_env->no_web);
+  EXPECT_EQ(replaced->cors_origins,
+            (std::vector<std::string>{"http://c.example", "http://d.example"}));
+}
+
+TEST(WebAssets, EveryFileByItsPathWithTypeTagAndCachePolicy) {
+  const fs::path root = fs::temp_directory_path() / ("mirsplan-web-" + std::to_string(::getpid()));
+  fs::create_directories(root / "assets");
+  std::ofstream(root / "index.html") << "<!doctype html>";
+  std::ofstream(root / "assets" / "index-abc123.js") << "export {};";
+  std::ofstream(root / "assets" / "index-def456.js") << "export {};";
+  const WebAssets web = WebAssets::load(root.string());
+  EXPECT_EQ(web.size(), 3u);
+  const WebAsset* index = web.find("/");
+  ASSERT_TRUE(index);
+  EXPECT_EQ(index, web.find("/index.html"));
+  EXPECT_EQ(index->body, "<!doctype html>");
+  EXPECT_EQ(index->content_type, "text/html; charset=utf-8");
+  EXPECT_EQ(index->cache_control, "no-cache");
+  const WebAsset* script = web.find("/assets/index-abc123.js");
+  ASSERT_TRUE(script);
+  EXPECT_EQ(script->content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(script->cache_control, "public, max-age=31536000, immutable");
+  // The tag depends on the content only: two files with one body share it.
+  EXPECT_EQ(script->etag, web.find("/assets/index-def456.js")->etag);
+  EXPECT_NE(script->etag, index->etag);
+  EXPECT_EQ(script->etag.size(), 18u);
+  for (const char* missing :
+       {"/assets/", "/index.htm", "assets/index-abc123.js", "/../index.html", ""})
+    EXPECT_EQ(web.find(missing), nullptr) << missing;
+  fs::remove(root / "index.html");
+  EXPECT_THROW(WebAssets::load(root.string()), std::runtime_error);
+  EXPECT_THROW(WebAssets::load((root / "nothing").string()), std::runtime_error);
+  fs::remove_all(root);
+}
+
+TEST(WebAssets, ContentTypesByExtension) {
+  EXPECT_EQ(content_type_for("/a/b.css"), "text/css; charset=utf-8");
+  EXPECT_EQ(content_type_for("/logo.svg"), "image/svg+xml");
+  EXPECT_EQ(content_type_for("/shot.png"), "image/png");
+  EXPECT_EQ(content_type_for("/x.wasm"), "application/wasm");
+  EXPECT_EQ(content_type_for("/index.js.map"), "application/json");
+  EXPECT_EQ(content_type_for("/LICENSE"), "application/octet-stream");
+  EXPECT_EQ(content_type_for("/archive.tar.gz"), "application/octet-stream");
 }
 
 TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {

@@ -16,6 +16,13 @@ namespace mirsplan::api {
 json scene_summary_to_json(const std::string& id, const std::string& created_at,
                            const Scene& scene);
 
+// GET /v1/scenes/{id}/geometry: the bounds, and every object's stiffness,
+// max_penetration (null when none) and parts, each part its hull as flat
+// "vertices" [x0,y0,z0, ...] and outward "triangles" [i0,j0,k0, ...]; with
+// `spec` (the scene as given, the same objects and parts) each part's surface
+// "points" too. Compact, keys sorted.
+std::string scene_geometry_text(const std::string& id, const Scene& scene, const SceneSpec* spec);
+
 struct PlanProgress {
   long evaluations = 0;
   std::optional<double> best_cost;
