@@ -1,10 +1,10 @@
-import { readFileSync } from "node:fs";
-import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
 import { boxOf, buildRequest, defaultForm, emptyForm, FIELDS, pointOf, requestToForm, setPoint } from "./request";
 
-const examplePath = fileURLToPath(new URL("../../../examples/synthetic-abdomen.request.json", import.meta.url));
-const example = JSON.parse(readFileSync(examplePath, "utf8")) as Record<string, unknown>;
+import shipped from "../../../examples/synthetic-abdomen.request.json";
+
+// The shipped example (clients/examples), a deep copy so tests cannot change it.
+const example = JSON.parse(JSON.stringify(shipped)) as Record<string, unknown>;
 
 describe("request <-> form", () => {
   it("round-trips the shipped example request", () => {

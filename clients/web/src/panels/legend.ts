@@ -1,0 +1,44 @@
+// The organ legend over the view: name, stiffness and max_penetration per
+// organ, with a visibility checkbox each.
+
+import { rgbCss } from "../lib/colors";
+import { clear, fmt, h, newId } from "../lib/dom";
+import type { GeometryObject } from "../lib/types";
+import type { Viewer } from "../view/viewer";
+
+export class Legend {
+  readonly el: HTMLElement;
+  private list: HTMLUListElement;
+
+  constructor(private viewer: Viewer) {
+    this.list = h("ul");
+    this.el = h("div", { class: "legend", dataset: { testid: "legend" }, role: "group", "aria-label": "Organs" }, this.list);
+    this.el.hidden = true;
+  }
+
+  set(objects: GeometryObject[]): void {
+    clear(this.list);
+    this.el.hidden = objects.length === 0;
+    for (const o of objects) {
+      const id = newId("organ");
+      const box = h("input", { type: "checkbox", id, checked: true, dataset: { testid: "legend-toggle" } });
+      box.addEventListener("change", () => this.viewer.setOrganVisible(o.name, box.checked));
+      const color = this.viewer.organColor(o.name);
+      const limit = o.max_penetration === null || o.max_penetration === undefined ? "no limit" : `max ${fmt(o.max_penetration, 1)} mm`;
+      this.list.append(
+        h(
+          "li",
+          { dataset: { testid: "legend-item", object: o.name } },
+          h(
+            "label",
+            { for: id },
+            box,
+            h("span", { class: "swatch", style: { background: color ? rgbCss(color) : "#888" }, "aria-hidden": "true" }),
+            h("span", { class: "name" }, o.name),
+            h("span", { class: "props" }, `k ${fmt(o.stiffness, 2)} · ${limit}`),
+          ),
+        ),
+      );
+    }
+  }
+}
