@@ -137,7 +137,7 @@ export class App {
     this.result = new ResultPanel(
       {
         replan: (p) => void this.replan(p),
-        probeAt: (u) => (this.viewerEl.dataset.probeU = String(u)),
+        probeAt: (u) => (this.viewerEl.dataset.probeU = u),
       },
       this.viewer,
     );

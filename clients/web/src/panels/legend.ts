@@ -2,7 +2,7 @@
 // organ, with a visibility checkbox each.
 
 import { rgbCss } from "../lib/colors";
-import { clear, fmt, h, newId } from "../lib/dom";
+import { clear, h, newId } from "../lib/dom";
 import type { GeometryObject } from "../lib/types";
 import type { Viewer } from "../view/viewer";
 
@@ -24,7 +24,7 @@ export class Legend {
       const box = h("input", { type: "checkbox", id, checked: true, dataset: { testid: "legend-toggle" } });
       box.addEventListener("change", () => this.viewer.setOrganVisible(o.name, box.checked));
       const color = this.viewer.organColor(o.name);
-      const limit = o.max_penetration === null || o.max_penetration === undefined ? "no limit" : `max ${fmt(o.max_penetration, 1)} mm`;
+      const limit = o.max_penetration === null || o.max_penetration === undefined ? "no limit" : `max ${o.max_penetration} mm`;
       this.list.append(
         h(
           "li",
@@ -35,7 +35,7 @@ export class Legend {
             box,
             h("span", { class: "swatch", style: { background: color ? rgbCss(color) : "#888" }, "aria-hidden": "true" }),
             h("span", { class: "name" }, o.name),
-            h("span", { class: "props" }, `k ${fmt(o.stiffness, 2)} · ${limit}`),
+            h("span", { class: "props" }, `stiffness ${o.stiffness} · ${limit}`),
           ),
         ),
       );

@@ -12,8 +12,8 @@ import { costList, organTable, type OrganInfo } from "./summary";
 
 export interface ResultHost {
   replan(p: PlanWithRaw): void;
-  /** The probe moved to pose i (index into the trace). */
-  probeAt(u: number, tip: Vec3): void;
+  /** The probe was drawn at the pose with this u (as the slider writes it) and tip. */
+  probeAt(u: string, tip: Vec3): void;
 }
 
 export class ResultPanel {
@@ -69,8 +69,7 @@ export class ResultPanel {
     this.body.append(h("h3", {}, "Organs"), organTable(p, r, organs, (n) => this.viewer.organColor(n)));
 
     // The probe at u.
-    const n = r.trace.length;
-    this.slider = h("input", { id: "u-slider", type: "range", min: "0", max: "1", step: n > 1 ? String(1 / (n - 1)) : "any", value: "0", dataset: { testid: "u-slider" } });
+    this.slider = h("input", { id: "u-slider", type: "range", min: "0", max: "1", step: "any", value: "0", dataset: { testid: "u-slider" } });
     this.slider.addEventListener("input", () => {
       this.stopPlay();
       this.setU(Number(this.slider.value));
@@ -109,15 +108,17 @@ export class ResultPanel {
     const su = typeof s.u === "number" ? s.u : i / Math.max(1, c.r.trace.length - 1);
     this.slider.value = String(su);
     this.viewer.setProbe({ entry: c.entry, tip: s.tip, ...c.probe });
-    const rawU = c.p.raw(s, "u") ?? String(su);
-    this.readout.dataset.u = rawU;
+    // The slider, the readout and the view's data-probe-u all hold the pose's
+    // u as the slider writes it (the browser keeps 15 significant digits).
+    const shownU = this.slider.value;
+    this.readout.dataset.u = shownU;
     this.readout.dataset.tip = s.tip.join(",");
     const organs = Object.entries(s.pd_by_object)
       .map(([k, v]) => `${k} ${fmt(v, 2)} mm`)
       .join(", ");
     this.readout.textContent = `u ${fmt(su, 3)} · tip (${s.tip.map((x) => fmt(x, 1)).join(", ")}) · PD ${fmt(s.pd, 3)}${organs ? ` · ${organs}` : " · no contact"}`;
     this.pdPlot?.setMarker(su);
-    this.host.probeAt(su, s.tip);
+    this.host.probeAt(shownU, s.tip);
   }
 
   private startPlay(): void {

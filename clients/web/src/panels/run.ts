@@ -98,8 +98,8 @@ export class RunPanel {
   private finished(plan: Plan): void {
     const r = plan.result;
     const evals = r?.evaluations ?? plan.progress.evaluations;
-    // A finished plan's bar is full; the text says how much of the budget it used.
-    this.progress.value = this.progress.max;
+    // value = the evaluations spent, max = the budget (a search may stop early).
+    this.progress.value = Math.min(this.progress.max, evals);
     this.progress.dataset.evaluations = String(evals);
     const why = plan.status === "failed" ? ` · ${plan.error?.reason ?? "failed"}: ${plan.error?.message ?? ""}` : r?.timed_out ? " · time limit reached" : "";
     this.setStatus(plan.status, `${evals.toLocaleString("en")} evaluations of ${this.budget.toLocaleString("en")}${r ? ` · ${fmt(r.elapsed_ms / 1000, 2)} s` : ""}${why}`);
