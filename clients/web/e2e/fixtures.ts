@@ -34,7 +34,7 @@ export interface Plan {
   progress: { evaluations: number; best_cost: number | null };
   result: PlanResult | null;
 }
-export interface SceneObject { name: string; stiffness: number; max_penetration?: number }
+export interface SceneObject { name: string; stiffness: number; max_penetration: number | null }
 export interface Scene { id: string; name: string; objects: SceneObject[] }
 export interface FieldError { pointer: string; message: string }
 

@@ -29,7 +29,8 @@ test("the result panel's costs and per-organ table equal GET /v1/plans/{id}", as
     const depth = result.max_penetration_by_object[object.name];
     expect(depth, `the API's depth in ${object.name}`).toEqual(expect.any(Number));
     await expectNumberValue(row.getByTestId("organ-depth"), depth, `${object.name} depth`);
-    if (object.max_penetration === undefined) {
+    if (object.max_penetration == null) {
+      // No threshold: the organ never makes the plan infeasible.
       await expect(row.getByTestId("organ-ok")).toHaveAttribute("data-value", "true");
     } else {
       await expectNumberValue(row.getByTestId("organ-limit"), object.max_penetration, `${object.name} limit`);

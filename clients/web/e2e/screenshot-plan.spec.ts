@@ -9,8 +9,8 @@ test("a finished plan with the probe at u = 0.6", async ({ page, api }, testInfo
   await openPlan(page, plan);
   const slider = page.getByTestId("u-slider");
   await slider.fill("0.6");
-  const u = await slider.inputValue();
-  await expect(page.getByTestId("viewer")).toHaveAttribute("data-probe-u", u);
+  const u = Number(await slider.inputValue());
+  await expect.poll(async () => Math.abs(Number(await page.getByTestId("viewer").getAttribute("data-probe-u")) - u)).toBeLessThan(1e-9);
   await expect(page.getByTestId("pd-plot")).toBeVisible();
   await expect(page.getByTestId("convergence-plot")).toBeVisible();
   await readmeScreenshot(page, "web-plan.png", testInfo);

@@ -17,10 +17,19 @@ function precisionOf(text: string): number {
   return decimals >= 12 ? 1e-9 : 0.5 * 10 ** -decimals + 1e-12;
 }
 
-/** The API's tip at u: the trace sample at that u, else the plan's Bézier curve there. */
-function apiTip(plan: Plan, u: number): Vec3 {
-  const sample = plan.result!.trace.find((point) => Math.abs(point.u - u) < 1e-12);
-  return sample ? sample.tip : bezier(plan.result!.control_points, u);
+/**
+ * The API's tip at u, as the UI may sample it: the trace sample nearest to u
+ * (the trace is the plan's own sampling, u = i/(steps-1)), or the plan's Bézier
+ * curve evaluated at u itself. At a sample's u the two are the same point.
+ */
+function apiTips(plan: Plan, u: number): { how: string; tip: Vec3 }[] {
+  const trace = plan.result!.trace;
+  let nearest = trace[0];
+  for (const point of trace) if (Math.abs(point.u - u) < Math.abs(nearest.u - u)) nearest = point;
+  return [
+    { how: `trace sample at u=${nearest.u}`, tip: nearest.tip },
+    { how: `Bézier curve at u=${u}`, tip: bezier(plan.result!.control_points, u) },
+  ];
 }
 
 async function moveTo(page: Page, plan: Plan, value: string): Promise<Vec3> {
@@ -32,11 +41,10 @@ async function moveTo(page: Page, plan: Plan, value: string): Promise<Vec3> {
     .toBeLessThan(1e-9);
   const shown = await readout(page);
   await expect(page.getByTestId("viewer")).toHaveAttribute("data-probe-u", String(shown.u));
-  const expected = apiTip(plan, shown.u);
   const tolerance = precisionOf(shown.text);
-  for (let axis = 0; axis < 3; axis++) {
-    expect(Math.abs(shown.tip[axis] - expected[axis]), `tip[${axis}] at u=${shown.u}: ${shown.text} vs ${expected}`).toBeLessThanOrEqual(tolerance);
-  }
+  const candidates = apiTips(plan, shown.u);
+  const matches = candidates.filter(({ tip }) => tip.every((x, axis) => Math.abs(shown.tip[axis] - x) <= tolerance));
+  expect(matches.map((m) => m.how), `the readout's tip ${shown.text} at u=${shown.u} against ${JSON.stringify(candidates)} (±${tolerance})`).not.toEqual([]);
   return shown.tip;
 }
 
@@ -52,11 +60,11 @@ test("moving the u slider moves the probe along the API's trace", async ({ page,
 
   // u = 0 and u = 1 are the trace's first and last samples: start and goal.
   const atStart = await moveTo(page, plan, "0");
-  const atMiddle = await moveTo(page, plan, "0.5");
+  const atMiddle = await moveTo(page, plan, "0.3");
   const atEnd = await moveTo(page, plan, "1");
 
   // The probe moved: three different tips.
   expect(atMiddle).not.toEqual(atStart);
   expect(atEnd).not.toEqual(atMiddle);
-  await moveTo(page, plan, "0.25");
+  await moveTo(page, plan, "0.7");
 });

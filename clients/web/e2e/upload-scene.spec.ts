@@ -37,7 +37,8 @@ test("the example scene uploaded through the file input is stored, listed and dr
     const item = items.and(page.locator(`[data-object="${object.name}"]`));
     await expect(item).toContainText(object.name);
     await expect(item).toContainText(String(object.stiffness));
-    if (object.max_penetration !== undefined) await expect(item).toContainText(String(object.max_penetration));
+    // An organ without a threshold (max_penetration null) has none to show.
+    if (object.max_penetration != null) await expect(item).toContainText(String(object.max_penetration));
     await expect(item.getByTestId("legend-toggle")).toBeChecked();
   }
 });
