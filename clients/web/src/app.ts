@@ -279,6 +279,7 @@ export class App {
     if (which === null) this.result.destroy();
     this.resultsEl.replaceChildren(...(which === "result" ? [this.result.el] : which === "compare" ? [this.compare.el] : []));
     this.resultsEl.classList.toggle("empty", which === null);
+    this.resultsEl.classList.toggle("wide", which === "compare");
   }
 
   // ---------------------------------------------------------------- scenes

@@ -21,6 +21,7 @@ export class HistoryPanel {
   private checked: string[] = [];
   private nextToken: string | null = null;
   private currentId: string | null = null;
+  private seq = 0;
 
   constructor(private host: HistoryHost) {
     this.list = h("ul", { class: "list", dataset: { testid: "plan-list" }, "aria-label": "Plans of this scene" });
@@ -58,19 +59,21 @@ export class HistoryPanel {
   }
 
   async refresh(): Promise<void> {
-    clear(this.list);
     this.nextToken = null;
     await this.load(false);
   }
 
   private async load(more: boolean): Promise<void> {
     if (!this.sceneId) {
+      clear(this.list);
       this.list.append(h("li", { class: "empty-note" }, "Open a scene to see its plans."));
       this.more.hidden = true;
       return;
     }
+    const seq = ++this.seq;
     try {
       const page = await api.listPlans(this.sceneId, this.filter.value as PlanStatus | "", more ? this.nextToken ?? undefined : undefined);
+      if (seq !== this.seq) return; // a later refresh answers instead
       if (!more) clear(this.list);
       this.nextToken = page.next_page_token;
       this.more.hidden = !this.nextToken;

@@ -9,16 +9,24 @@ import type { Viewer } from "../view/viewer";
 export class Legend {
   readonly el: HTMLElement;
   private list: HTMLUListElement;
+  private toggle: HTMLButtonElement;
 
   constructor(private viewer: Viewer) {
-    this.list = h("ul");
-    this.el = h("div", { class: "legend", dataset: { testid: "legend" }, role: "group", "aria-label": "Organs" }, this.list);
+    this.list = h("ul", { id: "legend-list" });
+    this.toggle = h("button", { type: "button", class: "legend-head", "aria-expanded": "true", "aria-controls": "legend-list" }, "Organs");
+    this.toggle.addEventListener("click", () => {
+      const open = this.toggle.getAttribute("aria-expanded") !== "true";
+      this.toggle.setAttribute("aria-expanded", String(open));
+      this.list.hidden = !open;
+    });
+    this.el = h("div", { class: "legend", dataset: { testid: "legend" }, role: "group", "aria-label": "Organs" }, this.toggle, this.list);
     this.el.hidden = true;
   }
 
   set(objects: GeometryObject[]): void {
     clear(this.list);
     this.el.hidden = objects.length === 0;
+    this.toggle.textContent = `Organs (${objects.length})`;
     for (const o of objects) {
       const id = newId("organ");
       const box = h("input", { type: "checkbox", id, checked: true, dataset: { testid: "legend-toggle" } });

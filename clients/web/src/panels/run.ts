@@ -22,6 +22,8 @@ export class RunPanel {
   private status: HTMLElement;
   private detail: HTMLElement;
   private plot: ConvergencePlot;
+  private plotEl: HTMLElement;
+  private plotNote: HTMLElement;
   private following: { id: string; abort: AbortController } | null = null;
   private live = new LiveConvergence();
   private budget = 5000;
@@ -36,6 +38,8 @@ export class RunPanel {
     this.detail = h("span", { class: "muted" });
     const plotEl = h("div", { class: "plot", dataset: { testid: "convergence-plot" }, role: "img", "aria-label": "Best cost against evaluations" });
     this.plot = new ConvergencePlot(plotEl);
+    this.plotEl = plotEl;
+    this.plotNote = h("p", { class: "empty-note" }, "The best cost against evaluations appears here while a plan runs.");
     this.el = h(
       "section",
       { class: "block", "aria-labelledby": "run-h" },
@@ -44,6 +48,7 @@ export class RunPanel {
       h("label", { for: "plan-progress", class: "muted" }, "Evaluations against the budget"),
       this.progress,
       h("div", {}, this.detail),
+      this.plotNote,
       plotEl,
     );
   }
@@ -66,7 +71,8 @@ export class RunPanel {
     this.progress.value = 0;
     this.progress.max = 1;
     this.setStatus("", "");
-    this.plot.set([], [], 1);
+    this.budget = 1;
+    this.drawPlot([], []);
   }
 
   get followedId(): string | null {
@@ -105,8 +111,15 @@ export class RunPanel {
     this.setStatus(plan.status, `${evals.toLocaleString("en")} evaluations of ${this.budget.toLocaleString("en")}${r ? ` · ${fmt(r.elapsed_ms / 1000, 2)} s` : ""}${why}`);
     if (r) {
       const [x, y] = convergenceSeries(r.convergence);
-      this.plot.set(x, y, this.budget);
-    } else this.plot.set([], [], this.budget);
+      this.drawPlot(x, y);
+    } else this.drawPlot([], []);
+  }
+
+  private drawPlot(x: number[], y: number[]): void {
+    const empty = x.length === 0;
+    this.plotEl.hidden = empty;
+    this.plotNote.hidden = !empty;
+    this.plot.set(x, y, this.budget);
   }
 
   private onProgress(p: ProgressEvent): void {
@@ -115,7 +128,7 @@ export class RunPanel {
     this.setStatus(p.status, `${p.evaluations.toLocaleString("en")} of ${this.budget.toLocaleString("en")} evaluations · best ${fmt(p.best_cost, 3)} · ${fmt(p.elapsed_ms / 1000, 1)} s`);
     if (this.live.add(p.evaluations, p.best_cost)) {
       const [x, y] = this.live.series();
-      this.plot.set(x, y, this.budget);
+      this.drawPlot(x, y);
     }
   }
 

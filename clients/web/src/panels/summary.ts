@@ -45,7 +45,7 @@ export function organTable(p: PlanWithRaw, r: PlanResult, organs: OrganInfo[], c
       h(
         "tr",
         { dataset: { testid: "organ-row", object: name } },
-        h("th", { scope: "row" }, h("span", { class: "row" }, h("span", { class: "swatch", style: { background: color ? rgbCss(color) : "#888" }, "aria-hidden": "true" }), name)),
+        h("th", { scope: "row", title: name }, h("span", { class: "row" }, h("span", { class: "swatch", style: { background: color ? rgbCss(color) : "#888" }, "aria-hidden": "true" }), name)),
         h("td", { class: "num", dataset: { testid: "organ-depth", value: name in depths ? rawOf(p, depths, name) : "0" } }, fmt(depth, 2)),
         h("td", { class: "num", dataset: limit === null || limit === undefined ? { testid: "organ-limit" } : { testid: "organ-limit", value: String(limit) } }, limit === null || limit === undefined ? "none" : fmt(limit, 1)),
         h("td", { dataset: { testid: "organ-ok", value: String(ok) } }, h("span", { class: ok ? "badge ok" : "badge bad" }, ok ? "ok" : "exceeded")),
@@ -55,8 +55,8 @@ export function organTable(p: PlanWithRaw, r: PlanResult, organs: OrganInfo[], c
   return h(
     "table",
     { dataset: { testid: "organ-table" } },
-    h("caption", { class: "sr-only" }, "Deepest penetration per organ against its limit"),
-    h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Organ"), h("th", { scope: "col", class: "num" }, "Depth mm"), h("th", { scope: "col", class: "num" }, "Limit mm"), h("th", { scope: "col" }, "Status"))),
+    h("caption", { class: "table-note" }, "Deepest penetration per organ against its limit (mm)"),
+    h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Organ"), h("th", { scope: "col", class: "num" }, "Depth"), h("th", { scope: "col", class: "num" }, "Limit"), h("th", { scope: "col" }, "Status"))),
     body,
   );
 }

@@ -113,7 +113,8 @@ export class Viewer {
     this.controls.listenToKeyEvents(container);
     this.controls.addEventListener("change", () => this.requestRender());
     new ResizeObserver(() => this.resize()).observe(container);
-    this.canvas.addEventListener("pointerdown", (e) => this.pointerDown(e));
+    // Capture: before OrbitControls' own listener, so a drag on a marker never orbits.
+    this.canvas.addEventListener("pointerdown", (e) => this.pointerDown(e), { capture: true });
     this.canvas.addEventListener("pointermove", (e) => this.pointerMove(e));
     this.canvas.addEventListener("pointerup", (e) => this.pointerUp(e));
     this.resize();
@@ -244,7 +245,8 @@ export class Viewer {
     const b = this.bounds ?? { min: [-100, -100, -100], max: [100, 100, 100] };
     const c = v3(boxCenter(b));
     const size = boxSize(b);
-    const radius = Math.max(1, Math.hypot(size[0], size[1], size[2]) / 2);
+    // The scene's sphere, a little more for the axes at its lower corner.
+    const radius = Math.max(1, (Math.hypot(size[0], size[1], size[2]) / 2) * 1.15);
     const dist = radius / Math.sin(((this.camera.fov / 2) * Math.PI) / 180);
     this.camera.near = Math.max(0.1, dist / 100);
     this.camera.far = dist * 10;
@@ -265,7 +267,7 @@ export class Viewer {
 
   private get markerRadius(): number {
     const s = this.bounds ? boxSize(this.bounds) : [200, 200, 200];
-    return Math.max(1, Math.hypot(s[0], s[1], s[2]) / 150);
+    return Math.max(1, Math.hypot(s[0], s[1], s[2]) / 110);
   }
 
   // ---------------------------------------------------------------- set-up
