@@ -90,6 +90,7 @@ export interface PlanWithRaw {
   /** The source text of the JSON document. */
   text: string;
   raw: RawJson["raw"];
+  source: RawJson["source"];
 }
 
 export const api = {
@@ -112,7 +113,7 @@ export const api = {
     const res = await call("GET", `/v1/plans/${enc(id)}`);
     const text = await res.text();
     const parsed = parseWithRaw(text);
-    return { plan: parsed.value as unknown as Plan, text, raw: parsed.raw };
+    return { plan: parsed.value as unknown as Plan, text, raw: parsed.raw, source: parsed.source };
   },
   /** DELETE: cancels a queued or running plan (202), removes a finished one (204). */
   cancelPlan: (id: string) => json<Plan | undefined>("DELETE", `/v1/plans/${enc(id)}`),

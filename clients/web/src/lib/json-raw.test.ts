@@ -15,6 +15,13 @@ describe("parseWithRaw", () => {
     expect(p.raw(result.xs, 1)).toBe("-0.0");
     expect(p.raw(result, "s")).toBeUndefined();
   });
+  it("gives an object's or array's own source text", () => {
+    const p = parseWithRaw(text);
+    const result = (p.value as { result: { xs: number[] } }).result;
+    expect(p.source(result)).toBe(text.slice(11, -1));
+    expect(p.source(result.xs)).toBe("[1e-05, -0.0, 3]");
+    expect(p.source({})).toBeUndefined();
+  });
   it("refuses malformed text", () => {
     expect(() => parseWithRaw('{"a": }')).toThrow(SyntaxError);
     expect(() => parseWithRaw("[1, 2] x")).toThrow(/trailing/);

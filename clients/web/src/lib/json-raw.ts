@@ -8,10 +8,13 @@ export interface RawJson {
   value: Json;
   /** The source text of the number at `holder[key]`, if `holder` came from this parse. */
   raw(holder: object, key: string | number): string | undefined;
+  /** The source text of an object or array that came from this parse. */
+  source(value: object): string | undefined;
 }
 
 export function parseWithRaw(text: string): RawJson {
   const sources = new WeakMap<object, Map<string, string>>();
+  const spans = new WeakMap<object, [number, number]>();
   let i = 0;
 
   const fail = (what: string): never => {
@@ -49,11 +52,13 @@ export function parseWithRaw(text: string): RawJson {
     ws();
     const c = text[i];
     if (c === "{") {
+      const start = i;
       i++;
       const obj: { [k: string]: Json } = {};
       ws();
       if (text[i] === "}") {
         i++;
+        spans.set(obj, [start, i]);
         return obj;
       }
       for (;;) {
@@ -68,16 +73,19 @@ export function parseWithRaw(text: string): RawJson {
         if (text[i] === ",") i++;
         else if (text[i] === "}") {
           i++;
+          spans.set(obj, [start, i]);
           return obj;
         } else fail("expected ',' or '}'");
       }
     }
     if (c === "[") {
+      const start = i;
       i++;
       const arr: Json[] = [];
       ws();
       if (text[i] === "]") {
         i++;
+        spans.set(arr, [start, i]);
         return arr;
       }
       for (;;) {
@@ -86,6 +94,7 @@ export function parseWithRaw(text: string): RawJson {
         if (text[i] === ",") i++;
         else if (text[i] === "]") {
           i++;
+          spans.set(arr, [start, i]);
           return arr;
         } else fail("expected ',' or ']'");
       }
@@ -105,5 +114,9 @@ export function parseWithRaw(text: string): RawJson {
   return {
     value: result,
     raw: (holder, key) => sources.get(holder)?.get(String(key)),
+    source: (v) => {
+      const span = spans.get(v);
+      return span ? text.slice(span[0], span[1]) : undefined;
+    },
   };
 }

@@ -49,7 +49,9 @@ export class ResultPanel {
     const dl = h("button", { type: "button", dataset: { testid: "download-result" }, disabled: !r }, "Download result JSON");
     dl.addEventListener("click", () => {
       if (!r) return;
-      download(`${plan.id}.result.json`, new Blob([JSON.stringify(r, null, 1) + "\n"], { type: "application/json" }));
+      // The result exactly as the server wrote it.
+      const text = p.source(r) ?? JSON.stringify(r);
+      download(`${plan.id}.result.json`, new Blob([text + "\n"], { type: "application/json" }));
     });
     const replan = h("button", { type: "button", dataset: { testid: "replan-button" }, disabled: !r, title: "Run again from this plan's curve (warm start)" }, "Re-plan from this");
     replan.addEventListener("click", () => this.host.replan(p));
