@@ -11,7 +11,10 @@ test("a finished plan with the probe at u = 0.6", async ({ page, api }, testInfo
   await slider.fill("0.6");
   const u = Number(await slider.inputValue());
   await expect.poll(async () => Math.abs(Number(await page.getByTestId("viewer").getAttribute("data-probe-u")) - u)).toBeLessThan(1e-9);
-  await expect(page.getByTestId("pd-plot")).toBeVisible();
-  await expect(page.getByTestId("convergence-plot")).toBeVisible();
+  // Both plots in the picture: each column scrolled to its plot.
+  for (const plot of ["convergence-plot", "pd-plot"]) {
+    await page.getByTestId(plot).scrollIntoViewIfNeeded();
+    await expect(page.getByTestId(plot)).toBeInViewport();
+  }
   await readmeScreenshot(page, "web-plan.png", testInfo);
 });
