@@ -10,6 +10,7 @@ export class Legend {
   readonly el: HTMLElement;
   private list: HTMLUListElement;
   private toggle: HTMLButtonElement;
+  private head: HTMLElement;
 
   constructor(private viewer: Viewer) {
     this.list = h("ul", { id: "legend-list" });
@@ -18,8 +19,10 @@ export class Legend {
       const open = this.toggle.getAttribute("aria-expanded") !== "true";
       this.toggle.setAttribute("aria-expanded", String(open));
       this.list.hidden = !open;
+      this.head.hidden = !open;
     });
-    this.el = h("div", { class: "legend", dataset: { testid: "legend" }, role: "group", "aria-label": "Organs" }, this.toggle, this.list);
+    this.head = h("div", { class: "legend-cols", "aria-hidden": "true" }, h("span", { class: "cb" }), h("span", { class: "swatch-space" }), h("span", {}, "organ"), h("span", {}, "stiffness"), h("span", {}, "max mm"));
+    this.el = h("div", { class: "legend", dataset: { testid: "legend" }, role: "group", "aria-label": "Organs: name, stiffness, max_penetration in mm" }, this.toggle, this.head, this.list);
     this.el.hidden = true;
   }
 
@@ -32,7 +35,7 @@ export class Legend {
       const box = h("input", { type: "checkbox", id, checked: true, dataset: { testid: "legend-toggle" } });
       box.addEventListener("change", () => this.viewer.setOrganVisible(o.name, box.checked));
       const color = this.viewer.organColor(o.name);
-      const limit = o.max_penetration === null || o.max_penetration === undefined ? "no limit" : `max ${o.max_penetration} mm`;
+      const limit = o.max_penetration === null || o.max_penetration === undefined ? "–" : String(o.max_penetration);
       this.list.append(
         h(
           "li",
@@ -43,7 +46,8 @@ export class Legend {
             box,
             h("span", { class: "swatch", style: { background: color ? rgbCss(color) : "#888" }, "aria-hidden": "true" }),
             h("span", { class: "name" }, o.name),
-            h("span", { class: "props" }, `stiffness ${o.stiffness} · ${limit}`),
+            h("span", { class: "k", title: "stiffness" }, String(o.stiffness)),
+            h("span", { class: "lim", title: "max_penetration (mm)" }, limit),
           ),
         ),
       );

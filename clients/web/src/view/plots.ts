@@ -29,6 +29,7 @@ abstract class Plot {
 
 export class ConvergencePlot extends Plot {
   private budget = 0;
+  private positive = false;
 
   constructor(el: HTMLElement) {
     super(el, 150);
@@ -37,18 +38,24 @@ export class ConvergencePlot extends Plot {
   /** Redraws with these points; the x axis spans 0..budget (or the data). */
   set(evaluations: number[], costs: number[], budget: number): void {
     const data: uPlot.AlignedData = [evaluations, costs];
-    if (this.plot && budget === this.budget) {
+    const positive = costs.length > 0 && costs.every((c) => c > 0);
+    if (this.plot && budget === this.budget && positive === this.positive) {
       this.plot.setData(data);
       return;
     }
     this.budget = budget;
+    this.positive = positive;
     this.destroy();
     const opts: uPlot.Options = {
       width: widthOf(this.el),
       height: this.height,
       legend: { show: false },
       cursor: { drag: { x: false, y: false } },
-      scales: { x: { time: false, range: (_u, min, max) => [0, Math.max(budget, max || 1, min)] } },
+      scales: {
+        x: { time: false, range: (_u, min, max) => [0, Math.max(budget, max || 1, min)] },
+        // A log scale once every cost is above 0: the first cost is often far above the rest.
+        y: positive ? { distr: 3 } : {},
+      },
       axes: [
         { ...AXIS, label: "evaluations", labelSize: 18, size: 34 },
         { ...AXIS, label: "best cost", labelSize: 18, size: 54 },

@@ -89,6 +89,8 @@ export class Viewer {
   private drag: { name: MarkerName; plane: Plane } | null = null;
   private downAt: Vector2 | null = null;
   private boxLines: LineSegments | null = null;
+  /** The camera was moved by the user since the last reset (else a resize refits the scene). */
+  private userMoved = false;
 
   /** Called when a marker was set by a pick or moved by a drag (live while dragging). */
   onMarker: (name: MarkerName, p: Vec3, final: boolean) => void = () => {};
@@ -112,6 +114,7 @@ export class Viewer {
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.listenToKeyEvents(container);
     this.controls.addEventListener("change", () => this.requestRender());
+    this.controls.addEventListener("start", () => (this.userMoved = true));
     new ResizeObserver(() => this.resize()).observe(container);
     // Capture: before OrbitControls' own listener, so a drag on a marker never orbits.
     this.canvas.addEventListener("pointerdown", (e) => this.pointerDown(e), { capture: true });
@@ -141,6 +144,7 @@ export class Viewer {
     this.renderer.setSize(w, h, true);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    if (!this.userMoved && this.bounds) this.reset();
     this.requestRender();
   }
 
@@ -247,18 +251,23 @@ export class Viewer {
     const size = boxSize(b);
     // The scene's sphere, a little more for the axes at its lower corner.
     const radius = Math.max(1, (Math.hypot(size[0], size[1], size[2]) / 2) * 1.15);
-    const dist = radius / Math.sin(((this.camera.fov / 2) * Math.PI) / 180);
+    // Fit the sphere in the narrower of the vertical and horizontal fields of view.
+    const vhalf = ((this.camera.fov / 2) * Math.PI) / 180;
+    const hhalf = Math.atan(Math.tan(vhalf) * this.camera.aspect);
+    const dist = radius / Math.sin(Math.min(vhalf, hhalf));
     this.camera.near = Math.max(0.1, dist / 100);
     this.camera.far = dist * 10;
     this.camera.position.copy(c).add(new Vector3(0.25, -1, 0.35).normalize().multiplyScalar(dist));
     this.camera.updateProjectionMatrix();
     this.controls.target.copy(c);
     this.controls.update();
+    this.userMoved = false;
     this.requestRender();
   }
 
   /** Moves the camera towards (factor < 1) or away from (> 1) the target. */
   zoom(factor: number): void {
+    this.userMoved = true;
     const t = this.controls.target;
     this.camera.position.sub(t).multiplyScalar(factor).add(t);
     this.controls.update();
