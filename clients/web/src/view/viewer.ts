@@ -98,7 +98,7 @@ export class Viewer {
   onPickEnd: (name: MarkerName, hit: boolean) => void = () => {};
 
   constructor(private container: HTMLElement) {
-    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, alpha: false });
+    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: false, alpha: false });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.renderer.setClearColor(new Color(0x10151b), 1);
     this.canvas = this.renderer.domElement;
@@ -403,7 +403,7 @@ export class Viewer {
     const r = this.markerRadius;
     for (const c of curves) {
       const tips = c.result.trace.map((s) => s.tip);
-      const t = tubeArrays(tips, r * 0.35, 8);
+      const t = tubeArrays(tips, r * 0.45, 10);
       const g = new BufferGeometry();
       g.setAttribute("position", new BufferAttribute(t.positions, 3));
       g.setAttribute("normal", new BufferAttribute(t.normals, 3));
