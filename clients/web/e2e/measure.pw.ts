@@ -26,6 +26,9 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
   const scene = await api.uploadScene(hubmapScene);
   const drawnMs: number[] = [];
   const fps: number[] = [];
+  const geometryMs: number[] = [];
+  const scriptMs: number[] = [];
+  const movesPerSecond: number[] = [];
   let renderer = "";
   for (let run = 0; run < runs; run++) {
     const context = await browser.newContext();
@@ -41,6 +44,12 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
     const viewer = page.getByTestId("viewer");
     await expect(viewer).toHaveAttribute("data-drawn", scene.id, { timeout: 120_000 });
     drawnMs.push(await page.evaluate(() => (window as unknown as { __drawnAt: number }).__drawnAt));
+    // Where the time went: the page's script and the scene's geometry (request start to last byte).
+    const resources = await page.evaluate(() =>
+      (performance.getEntriesByType("resource") as PerformanceResourceTiming[]).map((r) => ({ name: r.name, ms: r.responseEnd - r.startTime })),
+    );
+    geometryMs.push(Math.max(...resources.filter((r) => r.name.includes("/geometry")).map((r) => r.ms)));
+    scriptMs.push(Math.max(...resources.filter((r) => /\/assets\/.*\.js$/.test(r.name)).map((r) => r.ms)));
     if (!renderer) {
       renderer = await page.evaluate(() => {
         const gl = document.createElement("canvas").getContext("webgl2");
@@ -63,7 +72,8 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
     await page.mouse.down();
     const t0 = await page.evaluate(() => { (window as unknown as { __frames: number }).__frames = 0; return performance.now(); });
     const started = Date.now();
-    for (let i = 0; Date.now() - started < orbitMs; i++) {
+    let moves = 0;
+    for (; Date.now() - started < orbitMs; moves++) {
       // Back and forth across the canvas, with a little vertical motion.
       const phase = (Date.now() - started) / 1000;
       await page.mouse.move(cx + box.width * 0.3 * Math.sin(phase * 2), cy + box.height * 0.15 * Math.sin(phase * 3));
@@ -75,11 +85,15 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
     });
     await page.mouse.up();
     fps.push((frames * 1000) / (t1 - t0));
+    movesPerSecond.push((moves * 1000) / (t1 - t0));
     await context.close();
   }
   const line = (name: string, values: number[], unit: string, digits: number) =>
     `${name}: median ${median(values).toFixed(digits)} ${unit} (runs: ${values.map((v) => v.toFixed(digits)).join(", ")})`;
   console.log(`scene: ${hubmapScene} (${scene.objects.length} organs), WebGL: ${renderer}`);
   console.log(line("opening #/scenes/{id} to the scene drawn", drawnMs, "ms", 0));
+  console.log(line("  of which the script bundle's download", scriptMs, "ms", 0));
+  console.log(line("  of which GET /v1/scenes/{id}/geometry", geometryMs, "ms", 0));
   console.log(line("frame rate while orbiting (requestAnimationFrame callbacks)", fps, "frames/s", 1));
+  console.log(line("  mouse moves dispatched during the drag", movesPerSecond, "per s", 1));
 });
