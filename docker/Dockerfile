@@ -19,12 +19,23 @@ COPY docker/install-deps.sh docker/install-deps.sh
 RUN MIRSPLAN_NO_TEST_DEPS=1 bash docker/install-deps.sh \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 
+# The web UI's npm packages on their own layer too (a source change does not
+# fetch them again). Behind a TLS-intercepting proxy, hand its CA bundle in as
+# the build secret npm_ca (tests/container/run.sh does):
+#   podman build --secret id=npm_ca,src=/etc/ssl/certs/ca-certificates.crt ...
+COPY clients/web/package.json clients/web/package-lock.json clients/web/
+RUN --mount=type=secret,id=npm_ca \
+    if [ -f /run/secrets/npm_ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/npm_ca; fi \
+ && cd clients/web && npm ci --no-audit --no-fund --loglevel=error
+
 COPY . .
 # The programs go to /usr/local/bin and the web UI to /usr/local/share/mirsplan/web
 # through the project's own install rules (component Runtime), the same rules
 # `cmake --install` uses everywhere. The UI is built here with npm (packages from
 # the committed lockfile); the runtime stage needs no Node.
-RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMIRSPLAN_BUILD_TESTS=OFF \
+RUN --mount=type=secret,id=npm_ca \
+    if [ -f /run/secrets/npm_ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/npm_ca; fi \
+ && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMIRSPLAN_BUILD_TESTS=OFF \
  && cmake --build build -j"$(nproc)" --target mirsplan-server mirsplan mirsplan_web \
  && cmake --install build --prefix /usr/local --component Runtime --strip \
  && bash docker/runtime-packages.sh /usr/local/bin/mirsplan-server /usr/local/bin/mirsplan \

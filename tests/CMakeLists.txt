@@ -66,6 +66,19 @@ if(TARGET mirsplan-server)
   if(MIRSPLAN_BUILD_WEB)
     # test_web checks that the server serves the UI built beside it.
     set_property(TEST http_integration APPEND PROPERTY ENVIRONMENT "MIRSPLAN_WEB_DIST=${MIRSPLAN_WEB_DIST}")
+    # The web UI: its pure code under vitest, then the browser tests
+    # (Playwright driving Debian's chromium) against the real server serving
+    # the built UI. Both use the packages the build's `npm ci` installed.
+    add_test(NAME web_unit COMMAND ${MIRSPLAN_NPM} test --silent
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/clients/web)
+    add_test(NAME web_browser
+             COMMAND bash ${PROJECT_SOURCE_DIR}/clients/web/e2e/run.sh $<TARGET_FILE:mirsplan-server>
+                     ${MIRSPLAN_WEB_DIST})
+    set_tests_properties(web_unit PROPERTIES TIMEOUT 300)
+    # The browser tests start plans of their own: alone, so that they do not
+    # share the 2 cores with the other plan-heavy tests.
+    set_tests_properties(web_browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+                         ENVIRONMENT "MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
   endif()
 endif()
 

@@ -177,9 +177,14 @@ step "podman build -f docker/Dockerfile -t $IMAGE"
 old_id=$(podman image inspect --format '{{.Id}}' "$IMAGE" 2>/dev/null || true)
 log "   full build log: $workdir/build.log (printed on failure)"
 stamp() { while IFS= read -r line; do printf '%s %s\n' "$(date +%H:%M:%S)" "$line"; done; }
-cache=()
-[ "${MIRSPLAN_NO_CACHE:-0}" != 1 ] || cache=(--no-cache)
-if ! podman build --format docker --isolation chroot --network host --pull=never "${cache[@]}" \
+build_flags=()
+[ "${MIRSPLAN_NO_CACHE:-0}" != 1 ] || build_flags=(--no-cache)
+# npm in the build stage fetches the web UI's packages over HTTPS: give it the
+# CA bundle this machine's own npm trusts (a TLS-intercepting egress proxy's CA
+# is in it here), as the build secret the Dockerfile reads.
+ca_bundle=${NODE_EXTRA_CA_CERTS:-/etc/ssl/certs/ca-certificates.crt}
+[ ! -f "$ca_bundle" ] || build_flags+=(--secret "id=npm_ca,src=$ca_bundle")
+if ! podman build --format docker --isolation chroot --network host --pull=never "${build_flags[@]}" \
        -f docker/Dockerfile -t "$IMAGE" . 2>&1 | stamp > "$workdir/build.log"; then
   tail -n 60 "$workdir/build.log" | sed 's/^/    /'
   die "podman build failed"
