@@ -44,6 +44,7 @@ export class App {
   private forms = new Map<string, FormState>(); // the set-up per scene, while the page lives
   private openPlanId: string | null = null;
   private routeSeq = 0;
+  private pdTop = 1; // the top of the PD colour scale of the curve shown
 
   constructor(root: Document) {
     this.errorEl = root.getElementById("app-error")!;
@@ -95,7 +96,10 @@ export class App {
     this.pointsBtn = h("button", { type: "button", dataset: { testid: "toggle-points" }, "aria-pressed": "false" }, "Show raw points");
     this.pointsBtn.addEventListener("click", () => void this.togglePoints());
     const png = h("button", { type: "button", dataset: { testid: "save-png" } }, "Save PNG");
-    png.addEventListener("click", () => download(`mirsplan-${this.openPlanId ?? this.scene?.id ?? "view"}.png`, this.viewer.toPng()));
+    png.addEventListener("click", () => {
+      const caption = `mirsplan, LPS mm · ${this.sceneLabel()}${this.openPlanId ? ` · plan ${this.openPlanId}` : ""}`;
+      download(`mirsplan-${this.openPlanId ?? this.scene?.id ?? "view"}.png`, this.viewer.toPng(caption, this.pdScale.hidden ? null : this.pdTop));
+    });
     viewSection.append(
       h("div", { class: "view-tools", role: "toolbar", "aria-label": "View" }, reset, zin, zout, this.pointsBtn, png, h("span", { class: "hint" }, "Drag: orbit · right-drag: pan · wheel: zoom · drag a marker")),
       this.viewerEl,
@@ -427,6 +431,7 @@ export class App {
     if (r) {
       const maxPd = Math.max(0, ...r.trace.map((s) => s.pd));
       const top = niceMax(maxPd);
+      this.pdTop = top;
       this.viewer.setCurves([{ id: p.plan.id, result: r, color: "pd", pdMax: top }]);
       this.pdScale.replaceChildren(
         h("div", {}, "Curve colour: pose PD (stiffness-weighted depth)"),

@@ -37,6 +37,7 @@ import { boxCenter, boxSize, decodeParts, decodePoints, toBufferGeometry } from 
 import { tubeArrays } from "../lib/tube";
 import type { Box, PlanResult, SceneGeometry, Vec3 } from "../lib/types";
 import { makeAxes } from "./axes";
+import { composePng } from "./snapshot";
 
 export type MarkerName = "entry_point" | "start" | "goal";
 
@@ -148,10 +149,11 @@ export class Viewer {
     this.requestRender();
   }
 
-  /** The view as a PNG data URL (rendered first, so it is current). */
-  toPng(): string {
+  /** The view as a PNG data URL with its legend and scale (rendered first, so it is current). */
+  toPng(caption: string, pdMax: number | null): string {
     this.renderer.render(this.scene, this.camera);
-    return this.canvas.toDataURL("image/png");
+    const organs = [...this.organs].map(([name, o]) => ({ name, color: o.color, visible: o.visible }));
+    return composePng(this.canvas, { caption, organs, pdMax });
   }
 
   // ---------------------------------------------------------------- the scene
