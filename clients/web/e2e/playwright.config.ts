@@ -19,6 +19,8 @@ export const chromiumLaunch = {
     "--use-angle=swiftshader",
     "--enable-unsafe-swiftshader",
     "--ignore-gpu-blocklist",
+    // A container's /dev/shm is 64 MB by default: shared memory in /tmp instead.
+    "--disable-dev-shm-usage",
   ],
 };
 
