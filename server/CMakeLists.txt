@@ -21,6 +21,7 @@ file(CONFIGURE OUTPUT ${OPENAPI_CPP} CONTENT
 add_library(mirsplan_server STATIC
   auth.cpp
   clock.cpp
+  compression.cpp
   config.cpp
   http_server.cpp
   http_support.cpp
@@ -42,7 +43,7 @@ add_library(mirsplan_server STATIC
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
 # httplib, the api and the thread pool are in its headers; logging and storage are not.
 target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
-                      PkgConfig::HTTPLIB Threads::Threads PRIVATE spdlog::spdlog SQLite::SQLite3)
+                      PkgConfig::HTTPLIB Threads::Threads PRIVATE spdlog::spdlog SQLite::SQLite3 ZLIB::ZLIB)
 
 # Where a server run from the build tree finds the UI (clients/web builds it
 # there); an installed server looks in share/mirsplan/web first.

@@ -4,6 +4,7 @@
 #include <regex>
 #include <thread>
 
+#include "server/compression.h"
 #include "server/ids.h"
 #include "server/log.h"
 #include "server/web_assets.h"
@@ -169,6 +170,11 @@ void HttpServer::install_hooks() {
     context.request_id = std::regex_match(given, kRequestId) ? given : random_id("rq_");
     context.route = route_label(req.path);
     res.set_header("X-Request-Id", context.request_id);
+    // Compression is the server's own (compression.h): httplib must not see
+    // Accept-Encoding, or it brotli-compresses at its slowest setting. The
+    // request object is httplib's own non-const one, handed to us as const.
+    context.accepts_gzip = accepts_gzip(req.get_header_value("Accept-Encoding"));
+    const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
     add_cors_headers(req, res);
     if (req.method == "OPTIONS") {
       answer_options(req, res);

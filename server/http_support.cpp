@@ -6,6 +6,8 @@
 
 #include <mirsplan/api/resources.h>
 
+#include "server/compression.h"
+
 namespace mirsplan::server {
 
 RequestContext& current_request() {
@@ -13,9 +15,25 @@ RequestContext& current_request() {
   return context;
 }
 
+void replace_header(httplib::Response& res, const std::string& name, const std::string& value) {
+  res.headers.erase(name);
+  res.set_header(name, value);
+}
+
+void set_body(httplib::Response& res, const std::string& body, const std::string& content_type) {
+  if (body.size() < kCompressMinBytes) return res.set_content(body, content_type);
+  const std::string vary = res.get_header_value("Vary");
+  replace_header(res, "Vary", vary.empty() ? "Accept-Encoding" : vary + ", Accept-Encoding");
+  if (!current_request().accepts_gzip) return res.set_content(body, content_type);
+  res.set_content(gzip(body, 1), content_type);
+  res.set_header("Content-Encoding", "gzip");
+  const std::string etag = res.get_header_value("ETag");
+  if (!etag.empty() && etag.rfind("W/", 0) != 0) replace_header(res, "ETag", "W/" + etag);
+}
+
 void send_json(httplib::Response& res, int status, const std::string& body) {
   res.status = status;
-  res.set_content(body, "application/json");
+  set_body(res, body, "application/json");
 }
 
 void send_json(httplib::Response& res, int status, const api::json& body) {

@@ -42,9 +42,15 @@ struct RequestContext {
   std::string request_id;
   std::string route = "unmatched";
   std::chrono::steady_clock::time_point start;
+  bool accepts_gzip = false;  // from Accept-Encoding, which httplib does not see (compression.h)
 };
 RequestContext& current_request();
 
+// Sets a header once, replacing any value it had.
+void replace_header(httplib::Response& res, const std::string& name, const std::string& value);
+// Sets the body, gzipped (fast) when the client accepts gzip and it is worth
+// it (compression.h); a compressed answer's ETag, if set, is made weak.
+void set_body(httplib::Response& res, const std::string& body, const std::string& content_type);
 void send_json(httplib::Response& res, int status, const std::string& body);
 void send_json(httplib::Response& res, int status, const api::json& body);
 void send_problem(httplib::Response& res, int status, const std::string& kind,

@@ -33,12 +33,12 @@ std::vector<Route> operation_routes(Services& s) {
        "/metrics",
        {{"GET",
          [&s](R, W res) {
-           res.set_content(s.metrics.render(s.plans, s.store),
-                           "text/plain; version=0.0.4; charset=utf-8");
+           set_body(res, s.metrics.render(s.plans, s.store),
+                    "text/plain; version=0.0.4; charset=utf-8");
          }}}},
       {"/openapi.yaml",
        "/openapi.yaml",
-       {{"GET", [](R, W res) { res.set_content(openapi_text(), "application/yaml"); }}}},
+       {{"GET", [](R, W res) { set_body(res, openapi_text(), "application/yaml"); }}}},
   };
 }
 

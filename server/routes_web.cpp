@@ -10,7 +10,11 @@ void serve_web_asset(const WebAssets& web, const httplib::Request& req, httplib:
   const WebAsset* asset = web.find(req.path);
   if (!asset)
     return send_problem(res, 404, "not-found", "Not found", "no route for GET " + req.path);
-  res.set_header("ETag", asset->etag);
+  const bool packed = !asset->gzipped.empty() && current_request().accepts_gzip;
+  // The gzipped bytes are another representation: their tag is weak (as nginx does).
+  const std::string etag = packed ? "W/" + asset->etag : asset->etag;
+  res.set_header("ETag", etag);
+  if (!asset->gzipped.empty()) res.set_header("Vary", "Accept-Encoding");
   res.set_header("Cache-Control", asset->cache_control);
   res.set_header("X-Content-Type-Options", "nosniff");
   if (asset->content_type.rfind("text/html", 0) == 0) {
@@ -20,12 +24,13 @@ void serve_web_asset(const WebAssets& web, const httplib::Request& req, httplib:
                    "'unsafe-inline'; object-src 'none'; base-uri 'none'; frame-ancestors 'none'");
     res.set_header("Referrer-Policy", "no-referrer");
   }
-  if (etag_matches(req, asset->etag)) {
+  if (etag_matches(req, etag)) {
     res.status = 304;
     return;
   }
   res.status = 200;
-  res.set_content(asset->body, asset->content_type);
+  res.set_content(packed ? asset->gzipped : asset->body, asset->content_type);
+  if (packed) res.set_header("Content-Encoding", "gzip");
 }
 
 }  // namespace mirsplan::server

@@ -9,6 +9,8 @@
 
 #include <unistd.h>
 
+#include "server/compression.h"
+
 namespace mirsplan::server {
 namespace fs = std::filesystem;
 namespace {
@@ -58,6 +60,11 @@ std::string content_type_for(const std::string& path) {
   return it == types.end() ? "application/octet-stream" : it->second;
 }
 
+bool compressible(const std::string& content_type) {
+  return content_type.rfind("text/", 0) == 0 || content_type.rfind("application/json", 0) == 0 ||
+         content_type.rfind("application/manifest+json", 0) == 0 || content_type == "image/svg+xml";
+}
+
 WebAssets WebAssets::load(const std::string& root) {
   if (!has_index(root)) throw std::runtime_error("no index.html in the web root " + root);
   WebAssets web;
@@ -69,6 +76,10 @@ WebAssets WebAssets::load(const std::string& root) {
     asset.body = read_file(entry.path());
     asset.content_type = content_type_for(path);
     asset.etag = etag_of(asset.body);
+    if (compressible(asset.content_type) && asset.body.size() >= kCompressMinBytes) {
+      std::string packed = gzip(asset.body, 9);
+      if (packed.size() < asset.body.size()) asset.gzipped = std::move(packed);
+    }
     // Vite puts every file whose name carries its content hash under assets/.
     asset.cache_control =
         path.rfind("/assets/", 0) == 0 ? "public, max-age=31536000, immutable" : "no-cache";

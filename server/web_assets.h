@@ -12,6 +12,7 @@ namespace mirsplan::server {
 
 struct WebAsset {
   std::string body;
+  std::string gzipped;  // the body gzipped once at load (level 9); empty when not worth it
   std::string content_type;
   std::string etag;           // strong: a hash of the body, quoted
   std::string cache_control;  // assets/ (hashed names): a year, immutable; the rest: no-cache
@@ -40,5 +41,7 @@ std::optional<std::string> default_web_root();
 
 // "text/javascript; charset=utf-8" for "app.js"; application/octet-stream when unknown.
 std::string content_type_for(const std::string& path);
+// Text, JSON, JavaScript and SVG: worth gzipping (images and fonts are compressed already).
+bool compressible(const std::string& content_type);
 
 }  // namespace mirsplan::server

@@ -52,7 +52,7 @@ mirsplan_layer_tests(cli test_cli.cpp)
 add_dependencies(cli_tests mirsplan)
 
 mirsplan_layer_tests(server test_plan_service.cpp test_server_parts.cpp)
-target_link_libraries(server_tests PRIVATE mirsplan_server)
+target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 
 # The HTTP service end to end: the real mirsplan-server on a free loopback
 # port, driven by Debian's python3 (stdlib + jsonschema + yaml) and checked

@@ -4,6 +4,7 @@ exact known hulls and the uploaded points), the UI's files at / (content types,
 cache policy, ETags, --web-root, --no-web) and CORS with OPTIONS.
 """
 
+import gzip
 import os
 import subprocess
 import sys
@@ -123,6 +124,29 @@ class GeometryTest(ServerTestCase):
                     worst = max(dot(normal, sub(p, vertices[a])) for p in points[::5])
                     self.assertLessEqual(worst, 1e-6 * dot(normal, normal) ** 0.5 * 100, (obj["name"], j))
 
+    def test_gzip_of_json_answers(self):
+        _, scene_id = self.scene_with_known_hulls()
+        path = "/v1/scenes/%s/geometry?points=true" % scene_id
+        plain = self.http.request("GET", path)
+        packed = self.http.request("GET", path, headers={"Accept-Encoding": "gzip, br"})
+        self.assertEqual(packed.header("Content-Encoding"), "gzip")
+        self.assertEqual(gzip.decompress(packed.body), plain.body)
+        self.assertEqual(packed.header("ETag"), "W/" + plain.header("ETag"))
+        self.assertEqual(packed.header("Vary"), "Accept-Encoding")
+        revalidated = self.http.request("GET", path, headers={"Accept-Encoding": "gzip",
+                                                              "If-None-Match": packed.header("ETag")})
+        self.assertEqual(revalidated.status, 304)
+        for accept in ("br", "deflate"):
+            self.assertIsNone(self.http.request("GET", path, headers={"Accept-Encoding": accept})
+                              .header("Content-Encoding"))
+        # The openapi document too; a small answer is not compressed.
+        doc = self.http.request("GET", "/openapi.yaml", headers={"Accept-Encoding": "gzip"})
+        self.assertEqual(doc.header("Content-Encoding"), "gzip")
+        self.assertIn(b"/v1/scenes/{id}/geometry", gzip.decompress(doc.body))
+        health = self.http.request("GET", "/healthz", headers={"Accept-Encoding": "gzip"})
+        self.assertIsNone(health.header("Content-Encoding"))
+        self.assertEqual(health.json(), {"status": "ok"})
+
     def test_bad_points_value_and_unknown_scene(self):
         _, scene_id = self.scene_with_known_hulls()
         resp, doc = self.call("GET", GEOMETRY, id=scene_id, query={"points": "yes"}, expect=400)
@@ -146,6 +170,7 @@ class WebRootTest(ServerTestCase):
         "assets/style-9f8e.css": b"body{margin:0}\n",
         "favicon.svg": b"<svg xmlns='http://www.w3.org/2000/svg'/>",
         "docs/index.html": b"<!doctype html><title>docs</title>",
+        "assets/big-77aa.js": b"".join(b"export const v%d = %d;\n" % (i, i * i) for i in range(400)),
     }
 
     @classmethod
@@ -196,6 +221,31 @@ class WebRootTest(ServerTestCase):
         head = self.http.request("HEAD", "/assets/app-1a2b.js")
         self.assertEqual((head.status, head.body), (200, b""))
         self.assertEqual(head.header("Content-Length"), str(len(self.FILES["assets/app-1a2b.js"])))
+
+    def test_gzip_when_accepted_with_a_weak_tag(self):
+        name = "assets/big-77aa.js"
+        plain = self.get("/" + name)
+        self.assertIsNone(plain.header("Content-Encoding"))
+        self.assertEqual(plain.header("Vary"), "Accept-Encoding")
+        for accept in ("gzip", "gzip, deflate, br", "br;q=1, gzip;q=0.5", "*"):
+            with self.subTest(accept=accept):
+                packed = self.get("/" + name, **{"Accept-Encoding": accept})
+                self.assertEqual(packed.header("Content-Encoding"), "gzip")
+                self.assertEqual(gzip.decompress(packed.body), self.FILES[name])
+                self.assertLess(len(packed.body), len(self.FILES[name]) / 3)
+                self.assertEqual(packed.header("ETag"), "W/" + plain.header("ETag"))
+                self.assertEqual(packed.header("Content-Type"), "text/javascript; charset=utf-8")
+                again = self.get("/" + name, **{"Accept-Encoding": accept, "If-None-Match": packed.header("ETag")})
+                self.assertEqual(again.status, 304)
+        # Never brotli (httplib's own, far too slow), and q=0 refuses gzip.
+        for accept in ("br", "gzip;q=0, br", "identity", "*;q=0"):
+            with self.subTest(accept=accept):
+                resp = self.get("/" + name, **{"Accept-Encoding": accept})
+                self.assertIsNone(resp.header("Content-Encoding"))
+                self.assertEqual(resp.body, self.FILES[name])
+        # A small file is sent as it is.
+        small = self.get("/assets/app-1a2b.js", **{"Accept-Encoding": "gzip"})
+        self.assertIsNone(small.header("Content-Encoding"))
 
     def test_unknown_files_and_paths_outside_are_404_problems(self):
         for path in ("/nothing.js", "/assets/", "/../outside.txt", "/%2e%2e/outside.txt", "/assets/../../outside.txt",

@@ -9,10 +9,12 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <mirsplan/thread_pool.h>
 
 #include "server/auth.h"
+#include "server/compression.h"
 #include "server/config.h"
 #include "server/job_queue.h"
 #include "server/store.h"
@@ -141,6 +143,27 @@ TEST(WebAssets, ContentTypesByExtension) {
   EXPECT_EQ(content_type_for("/index.js.map"), "application/json");
   EXPECT_EQ(content_type_for("/LICENSE"), "application/octet-stream");
   EXPECT_EQ(content_type_for("/archive.tar.gz"), "application/octet-stream");
+}
+
+TEST(Compression, AcceptEncodingAndGzipStream) {
+  for (const char* yes : {"gzip", "GZIP", "deflate, gzip;q=0.5", "br, *", "x-gzip", " gzip ; q=1 "})
+    EXPECT_TRUE(accepts_gzip(yes)) << yes;
+  for (const char* no : {"", "br", "identity", "gzip;q=0", "*;q=0", "*, gzip;q=0", "deflate"})
+    EXPECT_FALSE(accepts_gzip(no)) << no;
+  const std::string text(5000, 'a');
+  const std::string packed = gzip(text, 1);
+  ASSERT_GE(packed.size(), 18u);
+  EXPECT_EQ(static_cast<unsigned char>(packed[0]), 0x1f);  // RFC 1952 magic
+  EXPECT_EQ(static_cast<unsigned char>(packed[1]), 0x8b);
+  EXPECT_LT(packed.size(), 100u);
+  // The trailer: CRC-32 and the length mod 2^32, little-endian.
+  const auto le32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(packed[at + k]);
+    return v;
+  };
+  EXPECT_EQ(le32(packed.size() - 4), 5000u);
+  EXPECT_EQ(le32(packed.size() - 8), crc32(0L, reinterpret_cast<const Bytef*>(text.data()), 5000));
 }
 
 TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {
