@@ -78,7 +78,9 @@ export class App {
     this.legend = new Legend(this.viewer);
     this.pdScale = h("div", { class: "pd-scale", hidden: true, "aria-label": "Colour scale of the curve" });
     this.viewStatus = h("div", { class: "view-status", role: "status" });
-    this.viewerEl.append(this.legend.el, this.pdScale, this.viewStatus);
+    this.viewerEl.append(this.viewStatus);
+    // The legend and the PD scale sit below the canvas, so they never cover the scene.
+    const foot = h("div", { class: "view-foot" }, this.legend.el, this.pdScale);
     this.viewerEl.addEventListener("keydown", (e) => {
       if (e.key === "+" || e.key === "=") this.viewer.zoom(0.85);
       else if (e.key === "-" || e.key === "_") this.viewer.zoom(1 / 0.85);
@@ -103,6 +105,7 @@ export class App {
     viewSection.append(
       h("div", { class: "view-tools", role: "toolbar", "aria-label": "View" }, reset, zin, zout, this.pointsBtn, png, h("span", { class: "hint" }, "Drag: orbit · right-drag: pan · wheel: zoom · drag a marker")),
       this.viewerEl,
+      foot,
     );
     this.viewer.onMarker = (name, p, final) => this.markerMoved(name, p, final);
     this.viewer.onPickEnd = (name, hit) => {
@@ -434,9 +437,13 @@ export class App {
       this.pdTop = top;
       this.viewer.setCurves([{ id: p.plan.id, result: r, color: "pd", pdMax: top }]);
       this.pdScale.replaceChildren(
-        h("div", {}, "Curve colour: pose PD (stiffness-weighted depth)"),
-        h("div", { class: "bar", style: { background: gradientCss() } }),
-        h("div", { class: "ticks" }, ...[0, 0.25, 0.5, 0.75, 1].map((t) => h("span", {}, String(Number((top * t).toPrecision(2)))))),
+        h("div", { class: "pd-label" }, "Curve colour: pose PD (stiffness × depth)"),
+        h(
+          "div",
+          { class: "pd-bar" },
+          h("div", { class: "bar", style: { background: gradientCss() } }),
+          h("div", { class: "ticks" }, ...[0, 0.25, 0.5, 0.75, 1].map((t) => h("span", {}, String(Number((top * t).toPrecision(2)))))),
+        ),
       );
       this.pdScale.hidden = false;
     } else {
