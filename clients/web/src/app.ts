@@ -35,6 +35,8 @@ export class App {
   private legend: Legend;
   private pdScale: HTMLElement;
   private viewStatus: HTMLElement;
+  private viewEmpty: HTMLElement;
+  private viewButtons: HTMLButtonElement[] = [];
   private pointsBtn: HTMLButtonElement;
   private errorEl: HTMLElement;
   private crumbs: HTMLElement;
@@ -78,7 +80,8 @@ export class App {
     this.legend = new Legend(this.viewer);
     this.pdScale = h("div", { class: "pd-scale", hidden: true, "aria-label": "Colour scale of the curve" });
     this.viewStatus = h("div", { class: "view-status", role: "status" });
-    this.viewerEl.append(this.viewStatus);
+    this.viewEmpty = h("div", { class: "view-empty" });
+    this.viewerEl.append(this.viewStatus, this.viewEmpty);
     // The legend and the PD scale sit below the canvas, so they never cover the scene.
     const foot = h("div", { class: "view-foot" }, this.legend.el, this.pdScale);
     this.viewerEl.addEventListener("keydown", (e) => {
@@ -107,6 +110,8 @@ export class App {
       this.viewerEl,
       foot,
     );
+    this.viewButtons = [reset, zin, zout, this.pointsBtn, png];
+    this.setViewEmpty("No scene open. Choose one in the list, or upload a scene document or a mesh manifest.");
     this.viewer.onMarker = (name, p, final) => this.markerMoved(name, p, final);
     this.viewer.onPickEnd = (name, hit) => {
       this.setup.setPicking(null);
@@ -206,6 +211,7 @@ export class App {
         this.viewer.clearScene();
         this.legend.set([]);
         this.showScene(false);
+        this.setViewEmpty("No scene open. Choose one in the list, or upload a scene document or a mesh manifest.");
         this.showResults(null);
         this.run.reset();
         this.scenes.setCurrent(null);
@@ -251,6 +257,12 @@ export class App {
         this.openPlanId = null;
         await this.loadScene(a.plan.scene_id, reload, true);
         if (stale()) return;
+        // The set-up (and so the view's markers and box) shows plan A's request, as a plan's page does.
+        const form = requestToForm(a.plan.request).form;
+        this.forms.set(a.plan.scene_id, form);
+        this.setup.setState(form);
+        this.formChanged(form, "");
+        this.history.setCurrent(null);
         this.run.reset();
         this.viewer.setProbe(null);
         delete this.viewerEl.dataset.probeU;
@@ -278,6 +290,13 @@ export class App {
     return s ? s.name || s.id : this.scene?.id ?? "";
   }
 
+  /** The view's note when there is nothing to draw (null: a scene is drawn; the view's buttons work). */
+  private setViewEmpty(text: string | null): void {
+    this.viewEmpty.textContent = text ?? "";
+    this.viewEmpty.hidden = text === null;
+    for (const b of this.viewButtons) b.disabled = text !== null;
+  }
+
   private showScene(on: boolean): void {
     for (const b of this.sceneBlocks) b.hidden = !on;
   }
@@ -293,21 +312,34 @@ export class App {
 
   /** Loads a scene's summary and hulls into the view (once per scene). A deleted scene leaves the view empty. */
   private async loadScene(id: string, reload: boolean, tolerateMissing = false): Promise<void> {
-    this.showScene(true);
     this.scenes.setCurrent(id);
-    if (this.scene?.id === id && !reload) return;
+    if (this.scene?.id === id && !reload) {
+      this.showScene(true);
+      return;
+    }
     this.viewer.clearScene();
     this.legend.set([]);
     this.pointsBtn.setAttribute("aria-pressed", "false");
     this.pointsBtn.textContent = "Show raw points";
     let summary: SceneSummary | null = null;
     let geometry: SceneGeometry | null = null;
+    this.setViewEmpty("Loading the scene…");
     try {
       [summary, geometry] = await Promise.all([api.getScene(id), api.geometry(id, false)]);
     } catch (e) {
-      if (!(tolerateMissing && e instanceof ApiError && e.status === 404)) throw e;
+      if (!(tolerateMissing && e instanceof ApiError && e.status === 404)) {
+        // Nothing to set up: no form for a scene that is not there.
+        this.scene = null;
+        this.scenes.setCurrent(null);
+        this.history.setScene(null);
+        this.showScene(false);
+        this.setViewEmpty(e instanceof ApiError && e.status === 404 ? "This scene does not exist (it may have been deleted). Choose one in the list." : "The scene could not be opened.");
+        throw e;
+      }
       this.info("The plan's scene was deleted: its organs cannot be drawn.");
     }
+    this.showScene(true);
+    this.setViewEmpty(geometry ? null : "The plan's scene was deleted: its organs cannot be drawn.");
     this.scene = { id, data: { summary, geometry, withPoints: null } };
     this.history.setScene(id);
     if (geometry) {

@@ -104,9 +104,9 @@ export class HistoryPanel {
     const when = new Date(p.created_at).toLocaleTimeString("en-GB");
     const open = h(
       "button",
-      { type: "button", class: "open", title: p.id },
-      h("span", { class: `status-${p.status}` }, p.status),
-      ` ${when} · ${req.optimizer?.method ?? ""}${warm} · best ${fmt(p.progress.best_cost, 2)}`,
+      { type: "button", class: "open two-line", title: p.id },
+      h("span", { class: "item-name" }, h("span", { class: `status-${p.status}` }, p.status), ` · ${req.optimizer?.method ?? "default optimiser"}${warm}`),
+      h("span", { class: "item-meta muted" }, `${when} · best cost ${fmt(p.progress.best_cost, 3)}`),
     );
     const li = h("li", { dataset: { testid: "plan-item", planId: p.id }, class: p.id === this.currentId ? "current" : "" }, box, h("label", { for: cid, class: "sr-only" }, `Compare plan ${p.id}`), open);
     li.addEventListener("click", (e) => {

@@ -118,11 +118,17 @@ export class ScenesPanel {
         }
         await this.refresh();
       });
+      // Two lines, nothing cut: scenes often share a long prefix (hubmap-vh-male-abdomen, ...-imported).
+      const created = new Date(s.created_at);
       const open = h(
         "button",
-        { type: "button", class: "open", title: s.id },
-        `${s.name || "(unnamed)"} `,
-        h("span", { class: "muted" }, `· ${s.objects.length} organs, ${s.parts} parts`),
+        { type: "button", class: "open two-line", title: s.id },
+        h("span", { class: "item-name" }, s.name || "(unnamed)"),
+        h(
+          "span",
+          { class: "item-meta muted" },
+          `${s.objects.length} organs · ${s.parts} parts · ${Number.isNaN(created.getTime()) ? "" : created.toLocaleString("en-GB", { day: "numeric", month: "short", hour: "2-digit", minute: "2-digit" })}`,
+        ),
       );
       const li = h("li", { dataset: { testid: "scene-item", sceneId: s.id }, class: s.id === this.currentId ? "current" : "" }, open, del);
       li.addEventListener("click", (e) => {
