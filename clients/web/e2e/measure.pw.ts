@@ -28,6 +28,8 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
   const fps: number[] = [];
   const geometryMs: number[] = [];
   const scriptMs: number[] = [];
+  const geometryStartMs: number[] = [];
+  const afterGeometryMs: number[] = [];
   const movesPerSecond: number[] = [];
   let renderer = "";
   for (let run = 0; run < runs; run++) {
@@ -46,10 +48,15 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
     drawnMs.push(await page.evaluate(() => (window as unknown as { __drawnAt: number }).__drawnAt));
     // Where the time went: the page's script and the scene's geometry (request start to last byte).
     const resources = await page.evaluate(() =>
-      (performance.getEntriesByType("resource") as PerformanceResourceTiming[]).map((r) => ({ name: r.name, ms: r.responseEnd - r.startTime })),
+      (performance.getEntriesByType("resource") as PerformanceResourceTiming[]).map((r) => ({ name: r.name, start: r.startTime, end: r.responseEnd })),
     );
-    geometryMs.push(Math.max(...resources.filter((r) => r.name.includes("/geometry")).map((r) => r.ms)));
-    scriptMs.push(Math.max(...resources.filter((r) => /\/assets\/.*\.js$/.test(r.name)).map((r) => r.ms)));
+    const geometry = resources.filter((r) => r.name.includes("/geometry"));
+    geometryMs.push(Math.max(...geometry.map((r) => r.end - r.start)));
+    scriptMs.push(Math.max(...resources.filter((r) => /\/assets\/.*\.js$/.test(r.name)).map((r) => r.end - r.start)));
+    // Before the geometry is asked for: the page, its script's download, parse and run, the app's start.
+    geometryStartMs.push(Math.min(...geometry.map((r) => r.start)));
+    // After its last byte: decoding the hulls, building the meshes, the first frame on SwiftShader.
+    afterGeometryMs.push(drawnMs[drawnMs.length - 1] - Math.max(...geometry.map((r) => r.end)));
     if (!renderer) {
       renderer = await page.evaluate(() => {
         const gl = document.createElement("canvas").getContext("webgl2");
@@ -94,6 +101,8 @@ test("HuBMAP: time to the scene drawn, frame rate while orbiting", async ({ brow
   console.log(line("opening #/scenes/{id} to the scene drawn", drawnMs, "ms", 0));
   console.log(line("  of which the script bundle's download", scriptMs, "ms", 0));
   console.log(line("  of which GET /v1/scenes/{id}/geometry", geometryMs, "ms", 0));
+  console.log(line("  the geometry asked for at (after the page and its script have loaded and run)", geometryStartMs, "ms", 0));
+  console.log(line("  from the geometry's last byte to the scene drawn (hulls decoded, meshes built, first frame)", afterGeometryMs, "ms", 0));
   console.log(line("frame rate while orbiting (requestAnimationFrame callbacks)", fps, "frames/s", 1));
   console.log(line("  mouse moves dispatched during the drag", movesPerSecond, "per s", 1));
 });
