@@ -23,6 +23,7 @@ add_library(mirsplan_server STATIC
   clock.cpp
   compression.cpp
   config.cpp
+  header_text.cpp
   http_server.cpp
   http_support.cpp
   ids.cpp

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "server/header_text.h"
+
 namespace mirsplan::server {
 namespace {
 
@@ -17,13 +19,6 @@ bool equal_in_constant_time(const std::string& a, const std::string& b) {
     diff |= static_cast<unsigned char>(x ^ y);
   }
   return diff == 0;
-}
-
-std::string trimmed(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return {};
-  const auto end = s.find_last_not_of(" \t\r\n");
-  return s.substr(begin, end - begin + 1);
 }
 
 }  // namespace

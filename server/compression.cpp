@@ -1,31 +1,18 @@
 #include "server/compression.h"
 
-#include <cctype>
 #include <cstdlib>
 #include <stdexcept>
 
 #include <zlib.h>
 
+#include "server/header_text.h"
+
 namespace mirsplan::server {
-namespace {
-
-std::string lower_trimmed(std::string_view s) {
-  std::string out;
-  for (char c : s)
-    if (!std::isspace(static_cast<unsigned char>(c)))
-      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-}  // namespace
 
 bool accepts_gzip(std::string_view header) {
   bool gzip_listed = false, gzip_ok = false, any_ok = false;
-  std::size_t from = 0;
-  while (from <= header.size()) {
-    const std::size_t comma = std::min(header.find(',', from), header.size());
-    const std::string item = lower_trimmed(header.substr(from, comma - from));
-    from = comma + 1;
+  for (const std::string& piece : comma_list(header)) {
+    const std::string item = squeezed_lower(piece);
     const std::size_t semi = item.find(';');
     const std::string coding = item.substr(0, semi);
     double q = 1.0;

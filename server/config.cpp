@@ -7,6 +7,8 @@
 
 #include <mirsplan/thread_pool.h>
 
+#include "server/header_text.h"
+
 namespace mirsplan::server {
 namespace {
 
@@ -33,13 +35,9 @@ bool valid_origin(const std::string& s) {
 
 // A comma-separated list of origins, appended (the flag may be repeated).
 bool add_origins(ServerConfig& c, const std::string& list) {
-  std::size_t from = 0;
-  while (from <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', from), list.size());
-    const std::string origin = list.substr(from, comma - from);
+  for (const std::string& origin : comma_list(list)) {
     if (!valid_origin(origin)) return false;
     c.cors_origins.push_back(origin);
-    from = comma + 1;
   }
   return true;
 }

@@ -95,7 +95,7 @@ void HttpServer::add_cors_headers(const httplib::Request& req, httplib::Response
   const std::string origin = req.get_header_value("Origin");
   const auto& origins = s_.config.cors_origins;
   const bool any = std::find(origins.begin(), origins.end(), "*") != origins.end();
-  if (!any) res.set_header("Vary", "Origin");
+  if (!any) add_vary(res, "Origin");
   if (origin.empty() || !origin_allowed(origin)) return;
   res.set_header("Access-Control-Allow-Origin", any ? "*" : origin);
   res.set_header("Access-Control-Expose-Headers",

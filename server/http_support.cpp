@@ -1,12 +1,11 @@
 #include "server/http_support.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdlib>
 
 #include <mirsplan/api/resources.h>
 
 #include "server/compression.h"
+#include "server/header_text.h"
 
 namespace mirsplan::server {
 
@@ -20,10 +19,14 @@ void replace_header(httplib::Response& res, const std::string& name, const std::
   res.set_header(name, value);
 }
 
+void add_vary(httplib::Response& res, const std::string& field) {
+  const std::string vary = res.get_header_value("Vary");
+  replace_header(res, "Vary", vary.empty() ? field : vary + ", " + field);
+}
+
 void set_body(httplib::Response& res, const std::string& body, const std::string& content_type) {
   if (body.size() < kCompressMinBytes) return res.set_content(body, content_type);
-  const std::string vary = res.get_header_value("Vary");
-  replace_header(res, "Vary", vary.empty() ? "Accept-Encoding" : vary + ", Accept-Encoding");
+  add_vary(res, "Accept-Encoding");
   if (!current_request().accepts_gzip) return res.set_content(body, content_type);
   res.set_content(gzip(body, 1), content_type);
   res.set_header("Content-Encoding", "gzip");
@@ -56,14 +59,8 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
 }
 
 std::string media_type(const httplib::Request& req) {
-  std::string type = req.get_header_value("Content-Type");
-  type = type.substr(0, type.find(';'));
-  type.erase(
-      std::remove_if(type.begin(), type.end(), [](unsigned char c) { return std::isspace(c); }),
-      type.end());
-  std::transform(type.begin(), type.end(), type.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return type;
+  const std::string type = req.get_header_value("Content-Type");
+  return squeezed_lower(type.substr(0, type.find(';')));
 }
 
 bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
@@ -123,15 +120,9 @@ bool etag_matches(const httplib::Request& req, const std::string& etag) {
     if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
     return tag;
   };
-  const std::string header = req.get_header_value("If-None-Match");
-  std::size_t from = 0;
-  while (from < header.size()) {
-    const std::size_t comma = std::min(header.find(',', from), header.size());
-    std::string tag = header.substr(from, comma - from);
-    tag.erase(0, tag.find_first_not_of(" \t"));
-    tag.erase(tag.find_last_not_of(" \t") + 1);
+  for (const std::string& piece : comma_list(req.get_header_value("If-None-Match"))) {
+    const std::string tag = trimmed(piece);
     if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
-    from = comma + 1;
   }
   return false;
 }

@@ -48,6 +48,8 @@ RequestContext& current_request();
 
 // Sets a header once, replacing any value it had.
 void replace_header(httplib::Response& res, const std::string& name, const std::string& value);
+// Adds a field to Vary, after those it names already (one Vary header).
+void add_vary(httplib::Response& res, const std::string& field);
 // Sets the body, gzipped (fast) when the client accepts gzip and it is worth
 // it (compression.h); a compressed answer's ETag, if set, is made weak.
 void set_body(httplib::Response& res, const std::string& body, const std::string& content_type);

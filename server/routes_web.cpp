@@ -14,7 +14,7 @@ void serve_web_asset(const WebAssets& web, const httplib::Request& req, httplib:
   // The gzipped bytes are another representation: their tag is weak (as nginx does).
   const std::string etag = packed ? "W/" + asset->etag : asset->etag;
   res.set_header("ETag", etag);
-  if (!asset->gzipped.empty()) res.set_header("Vary", "Accept-Encoding");
+  if (!asset->gzipped.empty()) add_vary(res, "Accept-Encoding");
   res.set_header("Cache-Control", asset->cache_control);
   res.set_header("X-Content-Type-Options", "nosniff");
   if (asset->content_type.rfind("text/html", 0) == 0) {

@@ -7,8 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include "server/compression.h"
 
 namespace mirsplan::server {

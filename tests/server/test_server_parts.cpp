@@ -16,6 +16,7 @@
 #include "server/auth.h"
 #include "server/compression.h"
 #include "server/config.h"
+#include "server/header_text.h"
 #include "server/job_queue.h"
 #include "server/store.h"
 #include "server/web_assets.h"
@@ -143,6 +144,15 @@ TEST(WebAssets, ContentTypesByExtension) {
   EXPECT_EQ(content_type_for("/index.js.map"), "application/json");
   EXPECT_EQ(content_type_for("/LICENSE"), "application/octet-stream");
   EXPECT_EQ(content_type_for("/archive.tar.gz"), "application/octet-stream");
+}
+
+TEST(HeaderText, CommaListTrimmedSqueezedLower) {
+  EXPECT_EQ(comma_list("a, b,"), (std::vector<std::string>{"a", " b", ""}));
+  EXPECT_EQ(comma_list(""), (std::vector<std::string>{""}));
+  EXPECT_EQ(comma_list("one"), (std::vector<std::string>{"one"}));
+  EXPECT_EQ(trimmed(" \t\"x\" \r\n"), "\"x\"");
+  EXPECT_EQ(trimmed(" \t "), "");
+  EXPECT_EQ(squeezed_lower(" Gzip ; Q=0 "), "gzip;q=0");
 }
 
 TEST(Compression, AcceptEncodingAndGzipStream) {
