@@ -21,25 +21,19 @@ if [ "${MIRSPLAN_NO_TEST_DEPS:-0}" != 1 ]; then
              clang-format chromium)
 fi
 
-installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for p in "${packages[@]}"; do
-  installed "$p" || missing+=("$p")
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+apt_install() {
+  local as_root=()
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  echo "installing: $*" >&2
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "$@" >/dev/null
+}
+[ ${#missing[@]} -eq 0 ] || apt_install "${missing[@]}"
 # The web UI is built with npm. Some nodejs packages bring it (and conflict
-# with Debian's npm package); Debian bookworm's own nodejs 18 does not, and
-# then its npm package is needed.
-if ! command -v npm >/dev/null && ! installed npm; then
-  if ! installed nodejs || ! dpkg -L nodejs 2>/dev/null | grep -q '/bin/npm$'; then
-    missing+=(npm)
-  fi
-fi
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
-fi
-
-as_root=()
-[ "$(id -u)" -eq 0 ] || as_root=(sudo)
-echo "installing: ${missing[*]}" >&2
-"${as_root[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# with Debian's npm package); Debian bookworm's own nodejs 18 does not. So
+# npm is asked for only after nodejs is in, and only when it did not come along.
+command -v npm >/dev/null || apt_install npm
