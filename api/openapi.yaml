@@ -64,19 +64,42 @@ info:
     required. `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are
     always open.
 
-    **Persistence.** Scenes and plans are kept in a SQLite database in
-    `--data-dir` (`:memory:` keeps nothing). After a restart every scene and
-    every finished plan is returned byte for byte as before; a plan that was
-    queued or running when the process died is `failed` with
-    `error.reason` `interrupted`. On SIGTERM/SIGINT the server stops
-    accepting, gives running jobs `--shutdown-grace-seconds`, then cancels
-    them (they end `cancelled`, keeping their best-so-far result) and exits 0.
+    **Persistence.** Scenes, plans and the plan queue are kept in a SQLite
+    database in `--data-dir` (`:memory:` keeps nothing), or with
+    `--database postgresql://…` in PostgreSQL, shared by any number of
+    replicas: then any replica answers any request (a scene uploaded to one
+    is planned on another; `GET`, `?wait=`, `DELETE` and the event stream of
+    a plan work on every replica, whichever runs it). Every scene and every
+    finished plan is returned byte for byte as stored, after a restart and
+    on every replica. The schema is created and migrated by the server.
+
+    **Re-runs.** A worker claims a queued plan with a lease
+    (`--lease-seconds`, 30) that it renews every half second while the plan
+    runs. A plan whose lease lapses (its replica died, or stalled longer than
+    the lease) is claimed again, by any replica, and run again from the start:
+    plans are deterministic, so the result is the same, all but its
+    `elapsed_ms`. `attempts` counts the starts. Every write of a running plan
+    is fenced by its attempt number, so a replica that lost its lease cannot
+    overwrite the attempt that took over. After `--max-attempts` (3) starts a
+    plan ends `failed` with `error.reason` `interrupted`. With SQLite the
+    same holds across a restart: plans queued or running when the process
+    stopped are run again. A `DELETE` reaches the replica running the plan
+    within a second. While the database cannot be reached, requests that
+    need it answer 503 `store-unavailable` (with `Retry-After`) and change
+    nothing; running plans go on and store their end once it is back.
+
+    On SIGTERM/SIGINT the server stops accepting and claiming, gives running
+    jobs `--shutdown-grace-seconds`, then cancels them (they end `cancelled`,
+    keeping their best-so-far result) and exits 0. Queued plans stay queued,
+    for another replica or the next start.
 
     **Server flags** (each also from the environment as `MIRSPLAN_<UPPER_SNAKE>`,
     flags win): `--host` (127.0.0.1), `--port` (8080; 0 picks a free port),
     `--workers` (the machine's cores), `--queue-limit` (64),
     `--max-plan-seconds` (600), `--max-wait-seconds` (60),
-    `--max-body-bytes` (67108864), `--data-dir` (./data),
+    `--max-body-bytes` (67108864), `--data-dir` (./data), `--database`
+    (a `postgresql://` URL; unset: SQLite in `--data-dir`), `--lease-seconds`
+    (30), `--max-attempts` (3), `--replica-name` (host name and process id),
     `--auth-token-file`, `--log-format` (text|json),
     `--shutdown-grace-seconds` (10), `--web-root` (share/mirsplan/web of the
     install), `--no-web`, `--cors-origin` (repeatable; the variable
@@ -2018,13 +2041,15 @@ components:
         reason:
           type: string
           enum: [interrupted, scene_deleted, internal]
-          description: '`interrupted`: the server died while the plan was queued or running.'
+          description: >-
+            `interrupted`: the plan was started `--max-attempts` times and each
+            time its server stopped (died, or lost its lease) before it ended.
         message:
           type: string
     PlanFields:
       description: The fields every plan representation has (all but `result`).
       type: object
-      required: [id, scene_id, status, request, progress, created_at, started_at, finished_at, error]
+      required: [id, scene_id, status, attempts, request, progress, created_at, started_at, finished_at, error]
       properties:
         id:
           $ref: '#/components/schemas/PlanIdValue'
@@ -2032,6 +2057,13 @@ components:
           $ref: '#/components/schemas/SceneIdValue'
         status:
           $ref: '#/components/schemas/PlanStatus'
+        attempts:
+          type: integer
+          minimum: 0
+          description: >-
+            How many times a worker started the plan: 0 while it waits for its
+            first start, 1 for a plan that ran once; more when its server died
+            (or lost its lease) and another start re-ran it from the beginning.
         request:
           $ref: '#/components/schemas/PlanRequestAsRun'
         progress:
@@ -2252,6 +2284,7 @@ components:
         | validation | 422 | JSON that is not a valid document (errors: every problem) |
         | queue-full | 429 | the job queue is full (with `Retry-After`) |
         | shutting-down | 503 | the server is stopping |
+        | store-unavailable | 503 | the database cannot be reached; nothing was changed (with `Retry-After`) |
         | busy | 503 | too many `?wait=` calls and event streams are open (with `Retry-After`) |
         | internal | 500 | a bug; should never happen |
 
@@ -2271,6 +2304,7 @@ components:
             - urn:mirsplan:problem:validation
             - urn:mirsplan:problem:queue-full
             - urn:mirsplan:problem:shutting-down
+            - urn:mirsplan:problem:store-unavailable
             - urn:mirsplan:problem:busy
             - urn:mirsplan:problem:internal
         title:
@@ -2318,6 +2352,8 @@ components:
         - if: {properties: {type: {const: 'urn:mirsplan:problem:queue-full'}}}
           then: {properties: {status: {const: 429}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:shutting-down'}}}
+          then: {properties: {status: {const: 503}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:store-unavailable'}}}
           then: {properties: {status: {const: 503}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:busy'}}}
           then: {properties: {status: {const: 503}}}

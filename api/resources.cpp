@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include <mirsplan/api/resources.h>
 
 #include "json_writer.h"
@@ -80,6 +82,7 @@ json plan_resource_to_json(const PlanResource& p) {
   return {{"id", p.id},
           {"scene_id", p.scene_id},
           {"status", plan_state_name(p.status)},
+          {"attempts", p.attempts},
           {"request", p.request},
           {"progress", progress_to_json(p.progress)},
           {"created_at", p.created_at},
@@ -88,6 +91,38 @@ json plan_resource_to_json(const PlanResource& p) {
           {"result", p.result ? *p.result : json(nullptr)},
           {"error", p.error ? json{{"reason", p.error->reason}, {"message", p.error->message}}
                             : json(nullptr)}};
+}
+
+PlanResource plan_resource_from_json(const json& doc) {
+  try {
+    PlanResource p;
+    p.id = doc.at("id").get<std::string>();
+    p.scene_id = doc.at("scene_id").get<std::string>();
+    const auto status = parse_plan_state(doc.at("status").get<std::string>());
+    if (!status) throw std::runtime_error("unknown status");
+    p.status = *status;
+    p.attempts = doc.value("attempts", 0);  // records from before attempts were counted
+    p.request = doc.at("request");
+    const json& progress = doc.at("progress");
+    p.progress.evaluations = progress.at("evaluations").get<long>();
+    if (!progress.at("best_cost").is_null())
+      p.progress.best_cost = progress.at("best_cost").get<double>();
+    p.progress.restarts = progress.at("restarts").get<int>();
+    p.progress.elapsed_ms = progress.at("elapsed_ms").get<double>();
+    p.created_at = doc.at("created_at").get<std::string>();
+    const auto text = [&](const char* key) -> std::optional<std::string> {
+      const json& v = doc.at(key);
+      return v.is_null() ? std::nullopt : std::optional<std::string>(v.get<std::string>());
+    };
+    p.started_at = text("started_at");
+    p.finished_at = text("finished_at");
+    if (!doc.at("result").is_null()) p.result = doc.at("result");
+    if (const json& e = doc.at("error"); !e.is_null())
+      p.error = PlanError{e.at("reason").get<std::string>(), e.at("message").get<std::string>()};
+    return p;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("a stored plan record is malformed: ") + e.what());
+  }
 }
 
 json problem_to_json(const std::string& kind, const std::string& title, int status,

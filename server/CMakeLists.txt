@@ -1,8 +1,9 @@
-# mirsplan-server: the HTTP/JSON planning service (cpp-httplib, spdlog, SQLite).
+# mirsplan-server: the HTTP/JSON planning service (cpp-httplib, spdlog, SQLite or PostgreSQL).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(PostgreSQL REQUIRED)  # libpq (Debian's libpq-dev)
 
 # The OpenAPI document is served at /openapi.yaml; embed it so the binary
 # needs no file beside it.
@@ -27,10 +28,14 @@ add_library(mirsplan_server STATIC
   http_server.cpp
   http_support.cpp
   ids.cpp
-  job_queue.cpp
+  change_feed.cpp
   log.cpp
+  latency.cpp
   metrics.cpp
+  pg_connection.cpp
   plan_service.cpp
+  plan_worker.cpp
+  postgres_store.cpp
   routes_operations.cpp
   routes_plans.cpp
   routes_scene_import.cpp
@@ -44,7 +49,7 @@ add_library(mirsplan_server STATIC
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
 # httplib, the api and the thread pool are in its headers; logging and storage are not.
 target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
-                      PkgConfig::HTTPLIB Threads::Threads PRIVATE spdlog::spdlog SQLite::SQLite3 ZLIB::ZLIB)
+                      PkgConfig::HTTPLIB Threads::Threads PostgreSQL::PostgreSQL PRIVATE spdlog::spdlog SQLite::SQLite3 ZLIB::ZLIB)
 
 # Where a server run from the build tree finds the UI (clients/web builds it
 # there); an installed server looks in share/mirsplan/web first.

@@ -97,6 +97,29 @@ const std::vector<Flag>& flags() {
       {"data-dir", "MIRSPLAN_DATA_DIR",
        "folder of the SQLite store (default ./data; :memory: keeps nothing)",
        [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},
+      {"database", "MIRSPLAN_DATABASE",
+       "postgresql://user@host:port/db (libpq's URL): scenes, plans and the queue in PostgreSQL, "
+       "shared by every replica (default: SQLite in --data-dir)",
+       [](ServerConfig& c, const std::string& v) {
+         const bool url = v.rfind("postgresql://", 0) == 0 || v.rfind("postgres://", 0) == 0;
+         return (v.empty() || url) && (c.database = v, true);
+       }},
+      {"lease-seconds", "MIRSPLAN_LEASE_SECONDS",
+       "a running plan's lease: unrenewed this long, another replica re-runs it (default 30)",
+       [](ServerConfig& c, const std::string& v) {
+         return to_double(v, 0.5, 3600, &c.lease_seconds);
+       }},
+      {"max-attempts", "MIRSPLAN_MAX_ATTEMPTS",
+       "times a plan is started before it ends failed: interrupted (default 3)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 100, &n) && (c.max_attempts = static_cast<int>(n), true);
+       }},
+      {"replica-name", "MIRSPLAN_REPLICA_NAME",
+       "this replica's name in leases and logs (default: host name and process id)",
+       [](ServerConfig& c, const std::string& v) {
+         return !v.empty() && v.size() <= 200 && (c.replica_name = v, true);
+       }},
       {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE",
        "file of bearer tokens, one a line; /v1 then needs one",
        [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},

@@ -18,6 +18,10 @@ struct ServerConfig {
   double max_wait_seconds = 60;
   std::size_t max_body_bytes = 64u << 20;
   std::string data_dir = "./data";  // ":memory:" keeps nothing on disk
+  std::string database;             // postgresql://… ; empty: SQLite in data_dir
+  double lease_seconds = 30;
+  int max_attempts = 3;
+  std::string replica_name;  // empty: host name and process id
   std::string auth_token_file;
   std::string log_format = "text";  // text | json
   double shutdown_grace_seconds = 10;

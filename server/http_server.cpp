@@ -7,6 +7,7 @@
 #include "server/compression.h"
 #include "server/ids.h"
 #include "server/log.h"
+#include "server/store.h"
 #include "server/web_assets.h"
 
 namespace mirsplan::server {
@@ -212,6 +213,12 @@ void HttpServer::install_hooks() {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(e);
+    } catch (const StoreUnavailable& ex) {
+      // The database is away (restarting, partitioned): nothing was changed; retry.
+      log_error(std::string("store unavailable: ") + ex.what());
+      res.set_header("Retry-After", "2");
+      return send_problem(res, 503, "store-unavailable", "Store unavailable",
+                          "the database cannot be reached; nothing was changed, retry later");
     } catch (const std::exception& ex) {
       what = ex.what();
     } catch (...) {

@@ -5,10 +5,11 @@
 #include <optional>
 #include <thread>
 
+#include <unistd.h>
+
 #include "server/auth.h"
 #include "server/config.h"
 #include "server/http_server.h"
-#include "server/job_queue.h"
 #include "server/log.h"
 #include "server/metrics.h"
 #include "server/plan_service.h"
@@ -17,6 +18,26 @@
 #include "server/web_assets.h"
 
 using namespace mirsplan::server;
+
+namespace {
+
+std::string replica_name(const ServerConfig& config) {
+  if (!config.replica_name.empty()) return config.replica_name;
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "mirsplan");
+  return std::string(host) + ":" + std::to_string(getpid());
+}
+
+// Where the store is, for the log: never a password.
+std::string store_description(const ServerConfig& config) {
+  if (config.database.empty()) return "data in " + config.data_dir;
+  const auto scheme = config.database.find("://");
+  const auto at = config.database.rfind('@');
+  const auto host = at == std::string::npos ? scheme + 3 : at + 1;
+  return "PostgreSQL at " + config.database.substr(host);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   bool help = false;
@@ -54,16 +75,17 @@ int main(int argc, char** argv) {
   std::unique_ptr<Store> store;
   Authenticator auth;
   try {
-    store = open_sqlite_store(config->data_dir);
+    store = config->database.empty() ? open_sqlite_store(config->data_dir)
+                                     : open_postgres_store(config->database);
     if (!config->auth_token_file.empty()) auth = Authenticator::from_file(config->auth_token_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mirsplan-server: %s\n", e.what());
     return 1;
   }
   SceneRegistry scenes(*store);
-  InProcessQueue queue(config->queue_limit);
-  PlanService plans(*store, scenes, queue, {config->workers, config->max_plan_seconds});
-  plans.recover_interrupted();
+  PlanService plans(*store, scenes,
+                    {config->workers, config->max_plan_seconds, config->queue_limit,
+                     config->lease_seconds, config->max_attempts, replica_name(*config)});
   Metrics metrics;
   Services services{*config, *store, scenes, plans, metrics, auth, web ? &*web : nullptr};
   HttpServer http(services);
@@ -88,7 +110,7 @@ int main(int argc, char** argv) {
     http.stop();
   });
   log_info("listening on http://" + config->host + ":" + std::to_string(port) + " with " +
-           std::to_string(config->workers) + " workers, data in " + config->data_dir +
+           std::to_string(config->workers) + " workers, " + store_description(*config) +
            (auth.enabled() ? ", auth on" : ", auth off") +
            (web ? ", web UI from " + web->root() : ", no web UI"));
   std::cout << "mirsplan-server listening on http://" << config->host << ":" << port << std::endl;

@@ -9,14 +9,26 @@ namespace mirsplan::server {
 
 void Metrics::observe(const std::string& route, const std::string& method, int status,
                       double seconds) {
-  std::lock_guard lock(mutex_);
-  ++requests_[{route, method, status}];
-  Histogram& h = durations_[route];
-  for (std::size_t i = 0; i < kBuckets.size(); ++i)
-    if (seconds <= kBuckets[i]) ++h.buckets[i];
-  ++h.count;
-  h.sum += seconds;
+  {
+    std::lock_guard lock(mutex_);
+    ++requests_[{route, method, status}];
+  }
+  durations_.observe(route, seconds);
 }
+
+namespace {
+
+void counter(std::ostream& out, const char* name, const char* help, std::uint64_t value) {
+  out << "# HELP " << name << " " << help << "\n# TYPE " << name << " counter\n"
+      << name << " " << value << "\n";
+}
+
+void gauge(std::ostream& out, const char* name, const char* help, long value) {
+  out << "# HELP " << name << " " << help << "\n# TYPE " << name << " gauge\n"
+      << name << " " << value << "\n";
+}
+
+}  // namespace
 
 std::string Metrics::render(PlanService& plans, Store& store) const {
   std::ostringstream out;
@@ -29,21 +41,9 @@ std::string Metrics::render(PlanService& plans, Store& store) const {
     for (const auto& [key, n] : requests_)
       out << "mirsplan_http_requests_total{route=\"" << std::get<0>(key) << "\",method=\""
           << std::get<1>(key) << "\",status=\"" << std::get<2>(key) << "\"} " << n << "\n";
-    out << "# HELP mirsplan_http_request_duration_seconds Time to answer a request, by route "
-           "pattern.\n"
-           "# TYPE mirsplan_http_request_duration_seconds histogram\n";
-    for (const auto& [route, h] : durations_) {
-      for (std::size_t i = 0; i < kBuckets.size(); ++i)
-        out << "mirsplan_http_request_duration_seconds_bucket{route=\"" << route << "\",le=\""
-            << kBuckets[i] << "\"} " << h.buckets[i] << "\n";
-      out << "mirsplan_http_request_duration_seconds_bucket{route=\"" << route << "\",le=\"+Inf\"} "
-          << h.count << "\n";
-      out << "mirsplan_http_request_duration_seconds_sum{route=\"" << route << "\"} " << h.sum
-          << "\n";
-      out << "mirsplan_http_request_duration_seconds_count{route=\"" << route << "\"} " << h.count
-          << "\n";
-    }
   }
+  durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
+                    "Time to answer a request, by route pattern.");
   const auto counts = store.plan_counts();
   out << "# HELP mirsplan_plans Plans known to the store, by status.\n# TYPE mirsplan_plans "
          "gauge\n";
@@ -52,17 +52,30 @@ std::string Metrics::render(PlanService& plans, Store& store) const {
     out << "mirsplan_plans{status=\"" << api::plan_state_name(state) << "\"} "
         << (it == counts.end() ? 0 : it->second) << "\n";
   }
-  out << "# HELP mirsplan_queue_depth Plans waiting for a worker.\n# TYPE mirsplan_queue_depth "
-         "gauge\n"
-      << "mirsplan_queue_depth " << plans.queue_depth() << "\n"
-      << "# HELP mirsplan_workers Planning threads.\n# TYPE mirsplan_workers gauge\n"
-      << "mirsplan_workers " << plans.workers() << "\n"
-      << "# HELP mirsplan_workers_busy Planning threads running a plan.\n# TYPE "
-         "mirsplan_workers_busy gauge\n"
-      << "mirsplan_workers_busy " << plans.busy_workers() << "\n"
-      << "# HELP mirsplan_cost_evaluations_total Cost evaluations G done by all plans.\n"
-         "# TYPE mirsplan_cost_evaluations_total counter\n"
-      << "mirsplan_cost_evaluations_total " << plans.cost_evaluations() << "\n";
+  const auto queued = counts.find(api::PlanState::queued);
+  gauge(out, "mirsplan_queue_depth", "Plans waiting for a worker (on any replica).",
+        queued == counts.end() ? 0 : queued->second);
+  gauge(out, "mirsplan_workers", "Planning threads.", plans.workers());
+  gauge(out, "mirsplan_workers_busy", "Planning threads running a plan.", plans.busy_workers());
+  counter(out, "mirsplan_cost_evaluations_total",
+          "Cost evaluations G done by this replica's plans.", plans.cost_evaluations());
+  const PlanService::Counters c = plans.counters();
+  counter(out, "mirsplan_plan_attempts_total",
+          "Plans this replica claimed and started (a re-run counts again).", c.attempts);
+  counter(out, "mirsplan_plan_rescues_total",
+          "Claims of a plan whose lease had lapsed (its replica died or stalled).", c.rescues);
+  counter(out, "mirsplan_plans_interrupted_total",
+          "Plans this replica ended failed: interrupted, out of attempts.", c.interrupted);
+  counter(out, "mirsplan_lease_renewals_total", "Lease renewals (heartbeats) that held.",
+          c.renewals);
+  counter(out, "mirsplan_leases_lost_total",
+          "Running plans whose lease another attempt had taken; their writes were refused.",
+          c.leases_lost);
+  gauge(out, "mirsplan_database_push", "1 while other replicas' changes are pushed (LISTEN).",
+        store.changes_are_pushed() ? 1 : 0);
+  store.latency().render(
+      out, "mirsplan_database_seconds", "operation",
+      std::string("Round trips to the store (") + store.backend() + "), by operation.");
   return out.str();
 }
 

@@ -1,10 +1,12 @@
-// Plan jobs: submission, the worker pool that runs them on the shared core,
-// progress, cancellation, waiting, and their records in the store.
+// Plan jobs: submission to the store's queue, the worker pool that claims
+// and runs them on the shared core, leases and their heartbeat, progress,
+// cancellation and waiting, on this replica or any other.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,66 +20,74 @@
 #include <mirsplan/planner.h>
 #include <mirsplan/thread_pool.h>
 
-#include "server/job_queue.h"
+#include "server/change_feed.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
 
 namespace mirsplan::server {
 
-// A plan that is queued or running (and, briefly, just finished).
+// A plan this replica has claimed and runs.
 struct LivePlan {
   std::mutex mutex;
-  std::condition_variable changed;  // progress or status moved
-  std::condition_variable ended;    // the plan finished (for ?wait=)
-  std::uint64_t version = 0;
   api::PlanResource resource;  // under `mutex`
-  PlanRequest request;         // as run; read-only once queued
   CancellationToken cancel;
-  bool finished() const;  // call under `mutex`
+  // Serialises this plan's store writes (heartbeat and final), so the
+  // heartbeat never writes after the final record.
+  std::mutex write_mutex;
+  bool written_final = false;           // under write_mutex
+  std::atomic<bool> lease_lost{false};  // another attempt took over: write nothing more
 };
 
 struct PlanServiceOptions {
   int workers = 1;
   double max_plan_seconds = 600;
+  std::size_t queue_limit = 64;  // queued plans, across replicas
+  double lease_seconds = 30;
+  int max_attempts = 3;
+  std::string owner = "local";  // this replica's name in the leases it holds
 };
 
 class PlanService {
  public:
-  PlanService(Store& store, SceneRegistry& scenes, JobQueue& queue, PlanServiceOptions options);
+  PlanService(Store& store, SceneRegistry& scenes, PlanServiceOptions options);
   ~PlanService();
 
-  // Marks plans the store still has as queued or running (the process died
-  // under them) as failed: interrupted. Call once, before start().
-  void recover_interrupted();
+  // Connects the store's listener, frees leases a dead process left (SQLite)
+  // and starts the dispatcher, the heartbeat and the workers.
   void start();
 
   enum class Submitted { ok, queue_full, shutting_down };
-  // The record is stored before it is queued, so a crash cannot lose it.
-  Submitted submit(const std::shared_ptr<LivePlan>& plan);
+  // Stores the queued plan; any replica's worker may run it.
+  Submitted submit(const api::PlanResource& plan);
 
-  std::shared_ptr<LivePlan> live(const std::string& id);
-  // The Plan JSON text: built from the live record, or the stored one.
+  // The Plan JSON text: from this replica's live record, or the store's.
   std::optional<std::string> resource_text(const std::string& id);
+  // Only from the live record: nullopt unless this replica runs the plan.
+  std::optional<std::string> live_text(const std::string& id);
 
   enum class Cancelled { not_found, cancelling, finished };
   struct CancelOutcome {
     Cancelled kind;
     std::string resource;  // the Plan JSON text when cancelling
   };
-  // `finished` only once the plan has left the live records, so that its
-  // stored record can be removed without a worker writing it back.
+  // A queued plan ends cancelled at once; a running one, on whichever
+  // replica, within a heartbeat. `finished`: it had ended before.
   CancelOutcome cancel(const std::string& id);
   void cancel_scene(const std::string& scene_id);
 
-  // Waits until the plan ends or `deadline`; true if it ended.
-  bool wait(const std::shared_ptr<LivePlan>& plan, std::chrono::steady_clock::time_point deadline);
+  // Waits until the plan ends (or is gone) or `deadline`; true if it did.
+  bool wait(const std::string& id, ChangeFeed::Clock::time_point deadline);
+  // For an event stream: a watch on the plan, and how long to sleep on it at
+  // most before reading the store again.
+  std::unique_ptr<ChangeFeed::Watch> watch(const std::string& id);
+  ChangeFeed::Clock::duration poll_interval() const;
 
-  // Stop taking plans; let running ones go on for `grace`, then cancel them.
+  // Stop claiming plans; let running ones go on for `grace`, then cancel
+  // them. Queued plans stay queued for another replica or the next start.
   void shutdown(std::chrono::duration<double> grace);
   bool accepting() const { return !stopping_; }
   bool workers_up() const { return running_workers_ > 0 || stopping_; }
 
-  std::size_t queue_depth() const { return queue_.size(); }
   int workers() const { return options_.workers; }
   // The workers' pool, for other parallel work (an uploaded scene's hulls):
   // idle workers help, ahead of queued plans; when all are planning, the
@@ -86,33 +96,46 @@ class PlanService {
   int busy_workers() const { return busy_; }
   std::uint64_t cost_evaluations() const { return evaluations_; }
 
+  struct Counters {
+    std::uint64_t attempts, rescues, interrupted, renewals, leases_lost;
+  };
+  Counters counters() const;
+
  private:
+  std::shared_ptr<LivePlan> live(const std::string& id);
+  std::optional<StoredPlan> claim_next();
   void dispatch_loop();
-  void work(const std::string& id);
-  void join_workers();
-  void run(const std::shared_ptr<LivePlan>& plan);
-  void persist(LivePlan& plan);  // under plan.mutex
+  void heartbeat_loop();
+  void renew(LivePlan& plan);
+  void work(const std::shared_ptr<LivePlan>& plan);
+  void run(LivePlan& plan);
   void finish(const std::shared_ptr<LivePlan>& plan);
+  void join_workers();
 
   Store& store_;
   SceneRegistry& scenes_;
-  JobQueue& queue_;
   PlanServiceOptions options_;
+  ChangeFeed feed_;
   std::mutex live_mutex_;
   std::map<std::string, std::shared_ptr<LivePlan>> live_;
   // The workers: one pool runs the plans and the tasks each plan splits off.
-  // The dispatcher takes a job off the queue only when fewer than `workers`
-  // plans are in flight, so a queued plan stays cancellable in the queue.
+  // The dispatcher claims a plan only when fewer than `workers` are in
+  // flight, so queued plans stay claimable by other replicas.
   std::unique_ptr<ThreadPool> pool_;
-  std::thread dispatcher_;
+  std::thread dispatcher_, heartbeat_;
   std::mutex slots_mutex_;
   std::condition_variable slot_free_;
   int in_flight_ = 0;  // under slots_mutex_
+  std::mutex heartbeat_mutex_;
+  std::condition_variable heartbeat_wake_;
+  bool heartbeat_stop_ = false;  // under heartbeat_mutex_
   std::mutex join_mutex_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> running_workers_{0};
   std::atomic<int> busy_{0};
   std::atomic<std::uint64_t> evaluations_{0};
+  std::atomic<std::uint64_t> attempts_{0}, rescues_{0}, interrupted_{0}, renewals_{0},
+      leases_lost_{0};
 };
 
 }  // namespace mirsplan::server

@@ -80,18 +80,17 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
     return send_validation_problem(
         res,
         api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "no scene with this id"}}));
-  auto plan = std::make_shared<LivePlan>();
+  api::PlanResource plan;
   try {
-    plan->request = api::parse_plan_request(*doc, *scene, {"scene_id"});
+    plan.request = api::plan_request_to_json(api::parse_plan_request(*doc, *scene, {"scene_id"}));
   } catch (const api::ValidationError& e) {
     return send_validation_problem(res, e);
   }
   const std::string id = random_id("pl_");
-  plan->resource.id = id;
-  plan->resource.scene_id = scene_id;
-  plan->resource.status = api::PlanState::queued;
-  plan->resource.request = api::plan_request_to_json(plan->request);
-  plan->resource.created_at = now_rfc3339();
+  plan.id = id;
+  plan.scene_id = scene_id;
+  plan.status = api::PlanState::queued;
+  plan.created_at = now_rfc3339();
   switch (s.plans.submit(plan)) {
     case PlanService::Submitted::queue_full:
       res.set_header("Retry-After", "5");
@@ -108,9 +107,9 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   const LongRequestSlot slot;
   const bool ended =
       *wait > 0 && slot.held() &&
-      s.plans.wait(plan, std::chrono::steady_clock::now() +
-                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(*wait)));
+      s.plans.wait(id, std::chrono::steady_clock::now() +
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               std::chrono::duration<double>(*wait)));
   // The plan may be gone already if another client removed it meanwhile.
   const auto text = s.plans.resource_text(id);
   if (!text) return plan_not_found(res, id);
@@ -138,8 +137,8 @@ void list_plans(Services& s, const httplib::Request& req, httplib::Response& res
   const auto plans = s.store.list_plans(filter, *before, static_cast<int>(*limit));
   api::json items = api::json::array();
   for (const StoredPlan& p : plans) {
-    // A live plan's progress is newer than its stored record.
-    const auto text = s.plans.resource_text(p.id);
+    // A plan running here has newer progress than its stored record.
+    const auto text = s.plans.live_text(p.id);
     api::json item = api::json::parse(text ? *text : p.resource);
     item.erase("result");
     items.push_back(std::move(item));
@@ -167,7 +166,7 @@ void delete_plan(Services& s, const httplib::Request& req, httplib::Response& re
     case PlanService::Cancelled::cancelling:
       return send_json(res, 202, outcome.resource);
     case PlanService::Cancelled::finished:
-      if (!s.store.delete_plan(id)) return plan_not_found(res, id);  // another DELETE won
+      if (!s.store.delete_finished_plan(id)) return plan_not_found(res, id);  // another DELETE won
       res.status = 204;
       return;
   }
@@ -178,18 +177,22 @@ std::string sse_event(const std::string& name, const api::json& data) {
 }
 
 // The stream: progress at most every 100 ms while something changes, then
-// one `end` event. Writes happen outside the plan's lock, so a slow client
-// never holds up the worker.
+// one `end` event. It reads the plan as GET does (this replica's live record,
+// or the store's, which the replica running it updates every heartbeat), and
+// sleeps on the plan's change feed in between; writes happen outside any lock,
+// so a slow client never holds up a worker.
 void plan_events(Services& s, const httplib::Request& req, httplib::Response& res) {
   const std::string id = req.matches[1];
-  const auto plan = s.plans.live(id);
-  if (!plan) {
-    const auto stored = s.store.get_plan(id);
-    if (!stored) return plan_not_found(res, id);
+  const auto first = s.plans.resource_text(id);
+  if (!first) return plan_not_found(res, id);
+  const auto end_event = [id](const api::json& plan) -> std::optional<std::string> {
+    const auto status = api::parse_plan_state(plan.at("status").get<std::string>());
+    if (!status || !api::is_final(*status)) return std::nullopt;
+    return sse_event("end", {{"id", id}, {"status", api::plan_state_name(*status)}});
+  };
+  if (const auto end = end_event(api::json::parse(*first))) {
     res.set_header("Cache-Control", "no-store");
-    res.set_content(
-        sse_event("end", {{"id", id}, {"status", api::plan_state_name(stored->status)}}),
-        "text/event-stream");
+    res.set_content(*end, "text/event-stream");
     return;
   }
   auto slot = std::make_shared<LongRequestSlot>();
@@ -202,45 +205,51 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
   res.set_header("Cache-Control", "no-store");
   struct State {
     std::shared_ptr<LongRequestSlot> slot;  // released with the stream
-    std::uint64_t version = 0;
+    std::unique_ptr<ChangeFeed::Watch> watch;
+    std::string last_progress;
     bool started = false;
     std::chrono::steady_clock::time_point last_sent;
   };
   auto state = std::make_shared<State>();
   state->slot = slot;
+  state->watch = s.plans.watch(id);
   PlanService& plans = s.plans;
   res.set_chunked_content_provider(
-      "text/event-stream", [plan, state, &plans](std::size_t, httplib::DataSink& sink) {
+      "text/event-stream", [id, state, end_event, &plans](std::size_t, httplib::DataSink& sink) {
         using clock = std::chrono::steady_clock;
         if (state->started) {
           // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
           std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
-          std::unique_lock lock(plan->mutex);
-          const auto deadline = clock::now() + std::chrono::seconds(1);
-          plan->changed.wait_until(
-              lock, deadline, [&] { return plan->version != state->version || plan->finished(); });
-        }
-        std::string text;
-        {
-          std::lock_guard lock(plan->mutex);
-          if (plan->finished()) {
-            text = sse_event("end", {{"id", plan->resource.id},
-                                     {"status", api::plan_state_name(plan->resource.status)}});
-          } else if (!state->started || plan->version != state->version) {
-            api::json data = api::progress_to_json(plan->resource.progress);
-            data["status"] = api::plan_state_name(plan->resource.status);
-            text = sse_event("progress", data);
-            state->version = plan->version;
-          }
+          state->watch->wait(clock::now() + std::min<clock::duration>(std::chrono::seconds(1),
+                                                                      plans.poll_interval()));
         }
         state->started = true;
-        const bool end = text.rfind("event: end", 0) == 0;
-        if (text.empty()) {
-          if (!plans.accepting())
-            text = ": the server is stopping\n\n";
-          else
-            text = ": keep-alive\n\n";
+        std::optional<std::string> current;
+        try {
+          current = plans.resource_text(id);
+          if (!current) return false;  // removed (it had ended, and another client saw that)
+        } catch (const StoreUnavailable&) {
+          // The database is away: keep the stream; the plan goes on.
         }
+        std::string text;
+        bool end = false;
+        if (current) {
+          const api::json plan = api::json::parse(*current);
+          if (auto e = end_event(plan)) {
+            text = std::move(*e);
+            end = true;
+          } else {
+            api::json data = plan.at("progress");
+            data["status"] = plan.at("status");
+            std::string progress = data.dump();
+            if (progress != state->last_progress) {
+              text = sse_event("progress", data);
+              state->last_progress = std::move(progress);
+            }
+          }
+        }
+        if (text.empty())
+          text = plans.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
         if (!sink.write(text.data(), text.size())) return false;
         state->last_sent = clock::now();
         if (end) sink.done();

@@ -1,4 +1,6 @@
+#include <chrono>
 #include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
@@ -24,6 +26,10 @@ class Statement {
     sqlite3_bind_int64(stmt_, i, v);
     return *this;
   }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(stmt_, i, v);
+    return *this;
+  }
   bool step() {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
@@ -47,6 +53,38 @@ api::PlanState stored_state(const std::string& name) {
   throw std::runtime_error("sqlite: a plan row has an unknown status '" + name + "'");
 }
 
+constexpr const char* kPlanColumns =
+    "id, seq, scene_id, status, resource, attempt, cancel_requested";
+
+StoredPlan plan_row(const Statement& q) {
+  return {q.text(0),        q.integer(1),
+          q.text(2),        stored_state(q.text(3)),
+          q.text(4),        static_cast<int>(q.integer(5)),
+          q.integer(6) != 0};
+}
+
+double unix_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// Versioned schema, in PRAGMA user_version: each step runs once, in order.
+// Version 1 is the schema before leases (its CREATEs are idempotent, so a
+// file made before versioning, at user_version 0, passes through it).
+constexpr const char* kMigrations[] = {
+    "CREATE TABLE IF NOT EXISTS scenes (seq INTEGER PRIMARY KEY AUTOINCREMENT,"
+    " id TEXT UNIQUE NOT NULL, summary TEXT NOT NULL, document TEXT NOT NULL);"
+    "CREATE TABLE IF NOT EXISTS plans (seq INTEGER PRIMARY KEY AUTOINCREMENT,"
+    " id TEXT UNIQUE NOT NULL, scene_id TEXT NOT NULL, status TEXT NOT NULL,"
+    " resource TEXT NOT NULL);"
+    "CREATE INDEX IF NOT EXISTS plans_by_scene ON plans (scene_id, seq);"
+    "CREATE INDEX IF NOT EXISTS plans_by_status ON plans (status, seq);",
+    // 2: the queue's lease and fence (see store.h).
+    "ALTER TABLE plans ADD COLUMN attempt INTEGER NOT NULL DEFAULT 0;"
+    "ALTER TABLE plans ADD COLUMN lease_owner TEXT;"
+    "ALTER TABLE plans ADD COLUMN lease_until REAL;"
+    "ALTER TABLE plans ADD COLUMN cancel_requested INTEGER NOT NULL DEFAULT 0;",
+};
+
 class SqliteStore final : public Store {
  public:
   explicit SqliteStore(const std::string& data_dir) {
@@ -64,21 +102,13 @@ class SqliteStore final : public Store {
     sqlite3_busy_timeout(db_, 5000);
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=NORMAL");  // with WAL: durable across a crash of the process
-    exec(
-        "CREATE TABLE IF NOT EXISTS scenes (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE "
-        "NOT NULL,"
-        " summary TEXT NOT NULL, document TEXT NOT NULL)");
-    exec(
-        "CREATE TABLE IF NOT EXISTS plans (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE "
-        "NOT NULL,"
-        " scene_id TEXT NOT NULL, status TEXT NOT NULL, resource TEXT NOT NULL)");
-    exec("CREATE INDEX IF NOT EXISTS plans_by_scene ON plans (scene_id, seq)");
-    exec("CREATE INDEX IF NOT EXISTS plans_by_status ON plans (status, seq)");
+    migrate();
   }
   ~SqliteStore() override { sqlite3_close(db_); }
 
   void put_scene(StoredScene& s) override {
     std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "put_scene");
     Statement(db_, "INSERT INTO scenes (id, summary, document) VALUES (?, ?, ?)")
         .bind(1, s.id)
         .bind(2, s.summary)
@@ -89,6 +119,7 @@ class SqliteStore final : public Store {
 
   std::optional<StoredScene> get_scene(const std::string& id) override {
     std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "get_scene");
     Statement q(db_, "SELECT id, seq, summary, document FROM scenes WHERE id = ?");
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
@@ -97,6 +128,7 @@ class SqliteStore final : public Store {
 
   std::vector<StoredScene> list_scenes(std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "list_scenes");
     Statement q(
         db_,
         "SELECT id, seq, summary FROM scenes WHERE (? = 0 OR seq < ?) ORDER BY seq DESC LIMIT ?");
@@ -108,76 +140,178 @@ class SqliteStore final : public Store {
 
   bool delete_scene(const std::string& id) override {
     std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "delete_scene");
     Statement(db_, "DELETE FROM scenes WHERE id = ?").bind(1, id).step();
     return sqlite3_changes(db_) > 0;
   }
 
-  void put_plan(StoredPlan& p) override {
+  void insert_plan(StoredPlan& p) override {
     std::lock_guard lock(mutex_);
-    Statement(
-        db_,
-        "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?) "
-        "ON CONFLICT(id) DO UPDATE SET status = excluded.status, resource = excluded.resource")
+    LatencyTimer timer(latency_, "insert_plan");
+    Statement(db_, "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?)")
         .bind(1, p.id)
         .bind(2, p.scene_id)
         .bind(3, api::plan_state_name(p.status))
         .bind(4, p.resource)
         .step();
-    Statement q(db_, "SELECT seq FROM plans WHERE id = ?");
-    q.bind(1, p.id);
-    if (q.step()) p.seq = q.integer(0);
+    p.seq = sqlite3_last_insert_rowid(db_);
   }
 
   std::optional<StoredPlan> get_plan(const std::string& id) override {
     std::lock_guard lock(mutex_);
-    Statement q(db_, "SELECT id, seq, scene_id, status, resource FROM plans WHERE id = ?");
+    LatencyTimer timer(latency_, "get_plan");
+    Statement q(db_, (std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = ?").c_str());
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
-    return StoredPlan{q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)};
+    return plan_row(q);
   }
 
   std::vector<StoredPlan> list_plans(const PlanFilter& f, std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
-    Statement q(
-        db_,
-        "SELECT id, seq, scene_id, status, resource FROM plans WHERE (? = 0 OR seq < ?)"
-        " AND (? = '' OR scene_id = ?) AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?");
+    LatencyTimer timer(latency_, "list_plans");
+    Statement q(db_, (std::string("SELECT ") + kPlanColumns +
+                      " FROM plans WHERE (? = 0 OR seq < ?) AND (? = '' OR scene_id = ?)"
+                      " AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?")
+                         .c_str());
     const std::string scene = f.scene_id.value_or("");
     const std::string status = f.status ? api::plan_state_name(*f.status) : "";
     q.bind(1, before).bind(2, before).bind(3, scene).bind(4, scene).bind(5, status).bind(6, status);
     q.bind(7, static_cast<std::int64_t>(limit));
     std::vector<StoredPlan> out;
-    while (q.step())
-      out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
+    while (q.step()) out.push_back(plan_row(q));
     return out;
   }
 
-  bool delete_plan(const std::string& id) override {
+  bool delete_finished_plan(const std::string& id) override {
     std::lock_guard lock(mutex_);
-    Statement(db_, "DELETE FROM plans WHERE id = ?").bind(1, id).step();
+    LatencyTimer timer(latency_, "delete_plan");
+    Statement(db_,
+              "DELETE FROM plans WHERE id = ? AND status IN ('succeeded', 'failed', 'cancelled')")
+        .bind(1, id)
+        .step();
     return sqlite3_changes(db_) > 0;
   }
 
   std::vector<StoredPlan> unfinished_plans() override {
     std::lock_guard lock(mutex_);
-    Statement q(db_,
-                "SELECT id, seq, scene_id, status, resource FROM plans WHERE status IN ('queued', "
-                "'running')");
+    LatencyTimer timer(latency_, "unfinished_plans");
+    Statement q(db_, (std::string("SELECT ") + kPlanColumns +
+                      " FROM plans WHERE status IN ('queued', 'running') ORDER BY seq")
+                         .c_str());
     std::vector<StoredPlan> out;
-    while (q.step())
-      out.push_back({q.text(0), q.integer(1), q.text(2), stored_state(q.text(3)), q.text(4)});
+    while (q.step()) out.push_back(plan_row(q));
     return out;
   }
 
   std::map<api::PlanState, long> plan_counts() override {
     std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "plan_counts");
     Statement q(db_, "SELECT status, COUNT(*) FROM plans GROUP BY status");
     std::map<api::PlanState, long> out;
     while (q.step()) out[stored_state(q.text(0))] = static_cast<long>(q.integer(1));
     return out;
   }
 
+  long queued_count() override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "queued_count");
+    Statement q(db_, "SELECT COUNT(*) FROM plans WHERE status = 'queued'");
+    q.step();
+    return static_cast<long>(q.integer(0));
+  }
+
+  std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,
+                                  const ClaimEdit& edit) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "claim");
+    const double now = unix_seconds();
+    Transaction tx(*this);
+    Statement q(db_, (std::string("SELECT ") + kPlanColumns +
+                      " FROM plans WHERE status = 'queued' OR (status = 'running' AND"
+                      " lease_until < ?) ORDER BY seq LIMIT 1")
+                         .c_str());
+    q.bind(1, now);
+    if (!q.step()) return std::nullopt;
+    StoredPlan plan = plan_row(q);
+    edit(plan);
+    const bool running = plan.status == api::PlanState::running;
+    Statement u(db_,
+                "UPDATE plans SET status = ?, resource = ?, attempt = ?, lease_owner = ?,"
+                " lease_until = ?, cancel_requested = 0 WHERE id = ?");
+    u.bind(1, api::plan_state_name(plan.status)).bind(2, plan.resource);
+    u.bind(3, static_cast<std::int64_t>(plan.attempt));
+    if (running) u.bind(4, owner).bind(5, now + lease_seconds);
+    u.bind(6, plan.id).step();
+    tx.commit();
+    plan.cancel_requested = false;
+    return plan;
+  }
+
+  std::optional<bool> update_plan(const StoredPlan& p, api::PlanState expected,
+                                  double lease_seconds) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "update_plan");
+    const bool running = p.status == api::PlanState::running;
+    Statement u(db_,
+                "UPDATE plans SET status = ?, resource = ?, lease_until = ?,"
+                " lease_owner = CASE WHEN ? THEN lease_owner END"
+                " WHERE id = ? AND status = ? AND attempt = ? RETURNING cancel_requested");
+    u.bind(1, api::plan_state_name(p.status)).bind(2, p.resource);
+    if (running) u.bind(3, unix_seconds() + lease_seconds);
+    u.bind(4, static_cast<std::int64_t>(running)).bind(5, p.id);
+    u.bind(6, api::plan_state_name(expected)).bind(7, static_cast<std::int64_t>(p.attempt));
+    if (!u.step()) return std::nullopt;
+    return u.integer(0) != 0;
+  }
+
+  bool request_cancel(const std::string& id) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "request_cancel");
+    Statement(db_, "UPDATE plans SET cancel_requested = 1 WHERE id = ? AND status = 'running'")
+        .bind(1, id)
+        .step();
+    return sqlite3_changes(db_) > 0;
+  }
+
+  void release_all_leases() override {
+    std::lock_guard lock(mutex_);
+    exec("UPDATE plans SET lease_until = 0 WHERE status = 'running'");
+  }
+
+  void set_change_listener(ChangeListener) override {}       // no other writer
+  bool changes_are_pushed() const override { return true; }  // every change is this process's
+  const char* backend() const override { return "sqlite"; }
+
  private:
+  // BEGIN IMMEDIATE … COMMIT, rolled back if the scope ends first.
+  class Transaction {
+   public:
+    explicit Transaction(SqliteStore& store) : store_(store) { store_.exec("BEGIN IMMEDIATE"); }
+    ~Transaction() {
+      if (!done_) sqlite3_exec(store_.db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    }
+    void commit() {
+      store_.exec("COMMIT");
+      done_ = true;
+    }
+
+   private:
+    SqliteStore& store_;
+    bool done_ = false;
+  };
+
+  void migrate() {
+    Statement q(db_, "PRAGMA user_version");
+    q.step();
+    const auto version = static_cast<std::size_t>(q.integer(0));
+    for (std::size_t v = version; v < std::size(kMigrations); ++v) {
+      Transaction tx(*this);
+      exec(kMigrations[v]);
+      exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
+      tx.commit();
+    }
+  }
+
   void exec(const char* sql) {
     char* error = nullptr;
     if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {

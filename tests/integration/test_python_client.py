@@ -21,6 +21,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "clients
 
 from anatomy_fixtures import binary_stl, box_triangles, octahedron_obj  # noqa: E402
 from mirsplan_http import EXAMPLE_REQUEST, EXAMPLE_SCENE, Http, ServerProcess, server_binary, strict_json  # noqa: E402
+from pg_cluster import database_for  # noqa: E402
 
 import mirsplan_client  # noqa: E402
 from mirsplan_client import (  # noqa: E402
@@ -76,6 +77,8 @@ class ServerCase(unittest.TestCase):
         flags = ["--port", "0", "--data-dir", os.path.join(cls.tmp, "data"), "--workers", "2",
                  "--shutdown-grace-seconds", "2"]
         os.mkdir(os.path.join(cls.tmp, "data"))
+        if os.environ.get("MIRSPLAN_TEST_DATABASE"):  # the suite on PostgreSQL (pg_cluster.py)
+            flags += ["--database", database_for(os.environ["MIRSPLAN_TEST_DATABASE"], cls.tmp)]
         cls.server = ServerProcess(server_binary(), flags + list(cls.SERVER_ARGS), os.path.join(cls.tmp, "server.log"))
         cls.server.start()
 

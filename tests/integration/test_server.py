@@ -46,9 +46,12 @@ from mirsplan_http import (  # noqa: E402
     server_binary,
     strict_json,
 )
+from pg_cluster import database_for  # noqa: E402
 
 BASE_URL = os.environ.get("MIRSPLAN_BASE_URL", "").rstrip("/")
 BASE_TOKEN = os.environ.get("MIRSPLAN_TOKEN") or None
+# Set by pg_cluster.py: the suite's servers then store in PostgreSQL.
+TEST_DATABASE = os.environ.get("MIRSPLAN_TEST_DATABASE")
 CONTRACT = Contract()
 FINISHED = ("succeeded", "failed", "cancelled")
 PROBLEM = "urn:mirsplan:problem:"
@@ -186,6 +189,11 @@ class ServerTestCase(unittest.TestCase):
         if data_dir is None:
             data_dir = tempfile.mkdtemp(prefix="data-", dir=cls.tmp)
         flags = ["--port", "0", "--data-dir", data_dir, "--shutdown-grace-seconds", "2"]
+        if TEST_DATABASE and "--database" not in args:
+            # The same suite on PostgreSQL: a database per data dir, so a restart
+            # with the same dir finds its records; :memory: gets a new one each time.
+            key = data_dir if data_dir != ":memory:" else object()
+            flags += ["--database", database_for(TEST_DATABASE, key)]
         if "--workers" not in args and workers is not None:
             flags += ["--workers", workers]
         log = os.path.join(cls.tmp, "server-%d.log" % len(cls.servers))
@@ -1576,43 +1584,67 @@ class RestartTest(ServerTestCase):
         self.call("GET", "/readyz", expect=200)
         self.assertEqual(server.stop(), 0)
 
-    def test_sigkill_mid_job_then_restart_reports_interrupted(self):
-        data = tempfile.mkdtemp(prefix="data-", dir=self.tmp)
-        server = self.start_server("--workers", "1", data_dir=data)
+    def kill_with_a_running_and_a_queued_plan(self, data):
+        """A server (one worker) SIGKILLed while one plan runs and one waits;
+        returns the scene, a finished plan, both unfinished plans and a snapshot."""
+        # A short lease: on PostgreSQL the dead process's lease must lapse
+        # before another start (SQLite's single process frees it at start).
+        server = self.start_server("--workers", "1", "--lease-seconds", "3", data_dir=data)
         self.http = http = Http(server.base_url)
         scene = self.upload(read_bytes(abdomen_scene_path()))
         _, done = self.submit(scene["id"], small_request(), wait=30, expect=200, cleanup=False)
         _, running = self.submit(scene["id"], long_request(), cleanup=False)
         self.wait_running(running["id"])
-        _, queued = self.submit(scene["id"], long_request(), cleanup=False)
+        _, queued = self.submit(scene["id"], small_request(), cleanup=False)
         self.assertEqual(queued["status"], "queued")
+        self.assertEqual(queued["attempts"], 0)
         paths = ["/v1/scenes/" + scene["id"], "/v1/scenes/%s?include=points" % scene["id"], "/v1/plans/" + done["id"]]
         before = self.snapshot(http, paths)
         time.sleep(0.3)
         server.proc.send_signal(signal.SIGKILL)
         server.proc.wait(10)
         server.kill()
+        return scene, done, running, queued, paths, before
 
-        server = self.start_server("--workers", "1", data_dir=data)
+    def test_sigkill_mid_job_then_restart_runs_both_plans_again(self):
+        data = tempfile.mkdtemp(prefix="data-", dir=self.tmp)
+        scene, done, running, queued, paths, before = self.kill_with_a_running_and_a_queued_plan(data)
+        server = self.start_server("--workers", "1", "--lease-seconds", "3", data_dir=data)
         self.http = http = Http(server.base_url)
         after = self.snapshot(http, paths)
         for path in paths:
             self.assertTrue(before[path] == after[path], "GET %s differs after SIGKILL and restart" % path)
-        for pid in (running["id"], queued["id"]):
-            plan = self.get_plan(pid)
-            self.assertEqual(plan["status"], "failed", plan)
-            self.assertEqual(plan["error"]["reason"], "interrupted")
-            self.assertIsNone(plan["result"])
-            self.assertIsNotNone(plan["finished_at"])
-        _, page = self.call("GET", "/v1/plans", query={"status": "failed"}, expect=200)
-        self.assertEqual({p["id"] for p in page["items"]}, {running["id"], queued["id"]})
+        # The running plan is started again (attempt 2) ahead of the queued one (its first).
+        plan = self.wait_plan(running["id"], ("running",), timeout=30, pred=lambda p: p["attempts"] == 2)
+        self.assertIsNone(plan["error"])
+        self.call("DELETE", "/v1/plans/{id}", id=running["id"], expect=202)
+        self.wait_plan(running["id"], ("cancelled",), timeout=20)
+        again = self.wait_plan(queued["id"], ("succeeded",), timeout=60)
+        self.assertEqual(again["attempts"], 1)
+        self.assertEqual(again["result"]["cost"], done["result"]["cost"], "the same request, the same cost")
         _, page = self.call("GET", "/v1/plans", query={"status": "running"}, expect=200)
         self.assertEqual(page["items"], [])
         self.call("GET", "/readyz", expect=200)
-        # The failed plans are finished: DELETE removes them.
-        self.call("DELETE", "/v1/plans/{id}", id=queued["id"], expect=204)
-        _, again = self.submit(scene["id"], small_request(), wait=30, expect=200)
-        self.assertEqual(again["status"], "succeeded")
+        self.assertEqual(server.stop(), 0)
+
+    def test_sigkill_then_restart_past_max_attempts_reports_interrupted(self):
+        data = tempfile.mkdtemp(prefix="data-", dir=self.tmp)
+        scene, done, running, queued, paths, _ = self.kill_with_a_running_and_a_queued_plan(data)
+        server = self.start_server("--workers", "1", "--max-attempts", "1", "--lease-seconds", "3",
+                                   data_dir=data)
+        self.http = Http(server.base_url)
+        plan = self.wait_plan(running["id"], ("failed",), timeout=20)
+        self.assertEqual(plan["error"]["reason"], "interrupted")
+        self.assertEqual(plan["attempts"], 1)
+        self.assertIsNone(plan["result"])
+        self.assertIsNotNone(plan["finished_at"])
+        # The queued one had never started: it runs.
+        again = self.wait_plan(queued["id"], ("succeeded",), timeout=60)
+        self.assertEqual(again["attempts"], 1)
+        _, page = self.call("GET", "/v1/plans", query={"status": "failed"}, expect=200)
+        self.assertEqual([p["id"] for p in page["items"]], [running["id"]])
+        # The failed plan is finished: DELETE removes it.
+        self.call("DELETE", "/v1/plans/{id}", id=running["id"], expect=204)
         self.assertEqual(server.stop(), 0)
 
     def test_memory_data_dir_keeps_nothing(self):

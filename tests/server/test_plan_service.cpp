@@ -6,6 +6,8 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -14,7 +16,6 @@
 #include <mirsplan/planner.h>
 #include <mirsplan/synthetic_scene.h>
 
-#include "server/job_queue.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
@@ -25,25 +26,32 @@ namespace {
 // A deadline only so that a broken service fails the test instead of hanging it.
 constexpr auto kPatience = std::chrono::seconds(120);
 
-std::shared_ptr<LivePlan> live_plan(const std::string& id, const PlanRequest& request) {
-  auto plan = std::make_shared<LivePlan>();
-  plan->request = request;
-  plan->resource.id = id;
-  plan->resource.scene_id = "sc_1";
-  plan->resource.status = api::PlanState::queued;
-  plan->resource.request = api::plan_request_to_json(request);
+api::PlanResource queued_plan(const std::string& id, const PlanRequest& request) {
+  api::PlanResource plan;
+  plan.id = id;
+  plan.scene_id = "sc_1";
+  plan.status = api::PlanState::queued;
+  plan.request = api::plan_request_to_json(request);
+  plan.created_at = "2026-12-17T00:00:00Z";
   return plan;
 }
 
-api::PlanState status_of(LivePlan& plan) {
-  std::lock_guard lock(plan.mutex);
-  return plan.resource.status;
+api::json stored(Store& store, const std::string& id) {
+  return api::parse_json_text(store.get_plan(id)->resource);
 }
 
-bool wait_running(LivePlan& plan) {
-  std::unique_lock lock(plan.mutex);
-  return plan.changed.wait_for(lock, kPatience,
-                               [&] { return plan.resource.status == api::PlanState::running; });
+api::PlanState status_of(Store& store, const std::string& id) { return store.get_plan(id)->status; }
+
+// Until the plan runs (its stored status moved), or the patience runs out.
+bool wait_running(Store& store, const std::string& id) {
+  const auto until = std::chrono::steady_clock::now() + kPatience;
+  while (std::chrono::steady_clock::now() < until) {
+    const api::PlanState status = status_of(store, id);
+    if (status == api::PlanState::running) return true;
+    if (api::is_final(status)) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 class PlanServiceTest : public ::testing::Test {
@@ -59,57 +67,99 @@ class PlanServiceTest : public ::testing::Test {
   PlanRequest request_;
   std::unique_ptr<Store> store_ = open_sqlite_store(":memory:");
   SceneRegistry scenes_{*store_};
-  InProcessQueue queue_{8};
 };
 
 TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
-  PlanService service(*store_, scenes_, queue_, {2, 600});
+  PlanService service(*store_, scenes_, {2, 600, 8, 30, 3, "test"});
   service.start();
   // Two plans with no end of their own fill both workers; a third waits in the queue.
   PlanRequest endless = request_;
-  endless.optimizer.max_evaluations = 1'000'000'000;
-  endless.optimizer.restarts = 1'000'000'000;  // multistart never runs out of idle rounds
-  const auto a = live_plan("pl_a", endless), b = live_plan("pl_b", endless),
-             q = live_plan("pl_q", endless);
-  ASSERT_EQ(service.submit(a), PlanService::Submitted::ok);
-  ASSERT_EQ(service.submit(b), PlanService::Submitted::ok);
-  ASSERT_TRUE(wait_running(*a));
-  ASSERT_TRUE(wait_running(*b));
-  ASSERT_EQ(service.submit(q), PlanService::Submitted::ok);
-  EXPECT_EQ(service.queue_depth(), 1u);
+  // The most the request document allows: minutes of work, ended by the cancels.
+  endless.optimizer.max_evaluations = 10'000'000;
+  endless.optimizer.restarts = 1000;
+  ASSERT_EQ(service.submit(queued_plan("pl_a", endless)), PlanService::Submitted::ok);
+  ASSERT_EQ(service.submit(queued_plan("pl_b", endless)), PlanService::Submitted::ok);
+  ASSERT_TRUE(wait_running(*store_, "pl_a"));
+  ASSERT_TRUE(wait_running(*store_, "pl_b"));
+  ASSERT_EQ(service.submit(queued_plan("pl_q", endless)), PlanService::Submitted::ok);
+  EXPECT_EQ(store_->queued_count(), 1);
+  EXPECT_EQ(stored(*store_, "pl_a")["attempts"], 1);
+  EXPECT_EQ(stored(*store_, "pl_q")["attempts"], 0);
 
   // Cancelled in the queue: it ends at once, without ever running.
   EXPECT_EQ(service.cancel("pl_q").kind, PlanService::Cancelled::cancelling);
-  EXPECT_EQ(status_of(*q), api::PlanState::cancelled);
-  EXPECT_FALSE(q->resource.started_at);
-  EXPECT_FALSE(service.live("pl_q"));
+  EXPECT_EQ(status_of(*store_, "pl_q"), api::PlanState::cancelled);
+  EXPECT_TRUE(stored(*store_, "pl_q")["started_at"].is_null());
   // Running ones end within a cost evaluation, keeping their best so far.
-  for (const auto& p : {a, b}) {
-    EXPECT_EQ(service.cancel(p->resource.id).kind, PlanService::Cancelled::cancelling);
-    ASSERT_TRUE(service.wait(p, std::chrono::steady_clock::now() + kPatience));
-    EXPECT_EQ(status_of(*p), api::PlanState::cancelled);
-    ASSERT_TRUE(p->resource.result);
-    EXPECT_LE((*p->resource.result)["cost"].get<double>(),
-              (*p->resource.result)["initial_cost"].get<double>());
+  for (const char* id : {"pl_a", "pl_b"}) {
+    EXPECT_EQ(service.cancel(id).kind, PlanService::Cancelled::cancelling);
+    ASSERT_TRUE(service.wait(id, std::chrono::steady_clock::now() + kPatience));
+    EXPECT_EQ(status_of(*store_, id), api::PlanState::cancelled);
+    const api::json result = stored(*store_, id)["result"];
+    ASSERT_TRUE(result.is_object()) << id;
+    EXPECT_LE(result["cost"].get<double>(), result["initial_cost"].get<double>());
   }
   EXPECT_EQ(service.cancel("pl_a").kind, PlanService::Cancelled::finished);
+  EXPECT_EQ(service.cancel("pl_zz").kind, PlanService::Cancelled::not_found);
 
   // A plan on the service's two workers gives the serial core's result.
-  const auto c = live_plan("pl_c", request_);
-  ASSERT_EQ(service.submit(c), PlanService::Submitted::ok);
-  ASSERT_TRUE(service.wait(c, std::chrono::steady_clock::now() + kPatience));
-  EXPECT_EQ(status_of(*c), api::PlanState::succeeded);
+  ASSERT_EQ(service.submit(queued_plan("pl_c", request_)), PlanService::Submitted::ok);
+  ASSERT_TRUE(service.wait("pl_c", std::chrono::steady_clock::now() + kPatience));
+  EXPECT_EQ(status_of(*store_, "pl_c"), api::PlanState::succeeded);
   const PlanResult serial = plan(*scenes_.get("sc_1"), request_);
-  ASSERT_TRUE(c->resource.result);
-  EXPECT_EQ((*c->resource.result)["cost"].get<double>(), serial.cost);
-  EXPECT_EQ(c->resource.progress.evaluations, serial.evaluations);
-  // Every record reached the store in its final state.
-  for (const char* id : {"pl_a", "pl_b", "pl_q"})
-    EXPECT_EQ(store_->get_plan(id)->status, api::PlanState::cancelled) << id;
-  EXPECT_EQ(store_->get_plan("pl_c")->status, api::PlanState::succeeded);
+  const api::json c = stored(*store_, "pl_c");
+  EXPECT_EQ(c["result"]["cost"].get<double>(), serial.cost);
+  EXPECT_EQ(c["progress"]["evaluations"].get<long>(), serial.evaluations);
+  EXPECT_EQ(c["attempts"], 1);
 
   service.shutdown(std::chrono::seconds(0));
-  EXPECT_EQ(service.submit(live_plan("pl_d", request_)), PlanService::Submitted::shutting_down);
+  EXPECT_EQ(service.submit(queued_plan("pl_d", request_)), PlanService::Submitted::shutting_down);
+  const auto counters = service.counters();
+  EXPECT_EQ(counters.attempts, 3u);
+  EXPECT_EQ(counters.rescues, 0u);
+  EXPECT_EQ(counters.leases_lost, 0u);
+}
+
+// Plans a dead process left behind: each is run again up to max_attempts,
+// then ends failed: interrupted.
+TEST_F(PlanServiceTest, ReRunsWhatADeadProcessLeftUpToMaxAttempts) {
+  const auto claim_as_dead = [&] {
+    return store_->claim("dead", 3600, [](StoredPlan& plan) {
+      plan.status = api::PlanState::running;
+      ++plan.attempt;
+      api::json r = api::parse_json_text(plan.resource);
+      r["status"] = "running", r["attempts"] = plan.attempt;
+      r["started_at"] = "2026-12-17T00:00:01Z";
+      plan.resource = r.dump();
+    });
+  };
+  const auto insert = [&](const std::string& id) {
+    StoredPlan p{id, 0, "sc_1", api::PlanState::queued,
+                 api::plan_resource_to_json(queued_plan(id, request_)).dump()};
+    store_->insert_plan(p);
+  };
+  // pl_spent started twice, pl_once once; a claim takes the oldest claimable plan.
+  insert("pl_spent");
+  ASSERT_EQ(claim_as_dead()->id, "pl_spent");
+  store_->release_all_leases();
+  ASSERT_EQ(claim_as_dead()->attempt, 2);
+  insert("pl_once");
+  ASSERT_EQ(claim_as_dead()->id, "pl_once");
+  store_->release_all_leases();
+  PlanService service(*store_, scenes_, {1, 600, 1, 30, 2, "next"});
+  service.start();
+  for (const char* id : {"pl_once", "pl_spent"})
+    ASSERT_TRUE(service.wait(id, std::chrono::steady_clock::now() + kPatience)) << id;
+  const api::json once = stored(*store_, "pl_once"), spent = stored(*store_, "pl_spent");
+  EXPECT_EQ(once["status"], "succeeded");
+  EXPECT_EQ(once["attempts"], 2);
+  EXPECT_EQ(once["result"]["cost"].get<double>(), plan(*scenes_.get("sc_1"), request_).cost);
+  EXPECT_EQ(spent["status"], "failed");
+  EXPECT_EQ(spent["attempts"], 2);
+  EXPECT_EQ(spent["error"]["reason"], "interrupted");
+  EXPECT_TRUE(spent["result"].is_null());
+  EXPECT_EQ(service.counters().rescues, 1u);
+  EXPECT_EQ(service.counters().interrupted, 1u);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The server's pieces on their own: flags and environment, the SQLite store,
-// the job queue, the worker pool, bearer tokens and the web UI's files.
+// The server's pieces on their own: flags and environment, the worker pool,
+// bearer tokens, compression and the web UI's files (the stores: test_store.cpp).
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -11,14 +11,13 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <mirsplan/api/resources.h>
 #include <mirsplan/thread_pool.h>
 
 #include "server/auth.h"
 #include "server/compression.h"
 #include "server/config.h"
 #include "server/header_text.h"
-#include "server/job_queue.h"
-#include "server/store.h"
 #include "server/web_assets.h"
 
 namespace mirsplan::server {
@@ -174,72 +173,6 @@ TEST(Compression, AcceptEncodingAndGzipStream) {
   };
   EXPECT_EQ(le32(packed.size() - 4), 5000u);
   EXPECT_EQ(le32(packed.size() - 8), crc32(0L, reinterpret_cast<const Bytef*>(text.data()), 5000));
-}
-
-TEST(SqliteStore, KeepsRecordsByteForByteAcrossReopening) {
-  const fs::path dir = fs::temp_directory_path() / ("mirsplan-store-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  std::int64_t first_seq = 0;
-  {
-    auto store = open_sqlite_store(dir.string());
-    StoredScene a{"sc_a", 0, R"({"id":"sc_a","x":1.5})", R"({"objects":[]})"};
-    StoredScene b{"sc_b", 0, R"({"id":"sc_b"})", "{}"};
-    store->put_scene(a);
-    store->put_scene(b);
-    first_seq = a.seq;
-    EXPECT_GT(b.seq, a.seq);
-    StoredPlan p{"pl_1", 0, "sc_a", api::PlanState::queued, R"({"status":"queued"})"};
-    store->put_plan(p);
-    p.status = api::PlanState::succeeded, p.resource = R"({"status":"succeeded","result":{}})";
-    store->put_plan(p);  // replaces, keeps its place
-    StoredPlan q{"pl_2", 0, "sc_b", api::PlanState::running, "{}"};
-    store->put_plan(q);
-  }
-  auto store = open_sqlite_store(dir.string());
-  EXPECT_EQ(store->get_scene("sc_a")->summary, R"({"id":"sc_a","x":1.5})");
-  EXPECT_EQ(store->get_scene("sc_a")->seq, first_seq);
-  const auto newest = store->list_scenes(0, 1);
-  ASSERT_EQ(newest.size(), 1u);
-  EXPECT_EQ(newest[0].id, "sc_b");
-  const auto older = store->list_scenes(newest[0].seq, 10);
-  ASSERT_EQ(older.size(), 1u);
-  EXPECT_EQ(older[0].id, "sc_a");
-  EXPECT_EQ(store->get_plan("pl_1")->resource, R"({"status":"succeeded","result":{}})");
-  EXPECT_EQ(store->list_plans({std::string("sc_a"), std::nullopt}, 0, 10).size(), 1u);
-  EXPECT_EQ(store->list_plans({std::nullopt, api::PlanState::running}, 0, 10)[0].id, "pl_2");
-  EXPECT_EQ(store->unfinished_plans().size(), 1u);
-  EXPECT_EQ(store->plan_counts()[api::PlanState::succeeded], 1);
-  EXPECT_EQ(store->get_plan("pl_2")->status, api::PlanState::running);
-  EXPECT_TRUE(store->delete_scene("sc_a"));
-  EXPECT_FALSE(store->delete_scene("sc_a"));
-  EXPECT_TRUE(store->get_plan("pl_1"));  // a plan outlives its scene
-  fs::remove_all(dir);
-}
-
-TEST(SqliteStore, MemoryStoreWritesNoFile) {
-  const auto before = fs::current_path();
-  auto store = open_sqlite_store(":memory:");
-  StoredScene s{"sc_m", 0, "{}", "{}"};
-  store->put_scene(s);
-  EXPECT_TRUE(store->get_scene("sc_m"));
-  EXPECT_FALSE(fs::exists(before / ":memory:"));
-}
-
-TEST(JobQueue, BoundedFirstInFirstOutAndClosable) {
-  InProcessQueue queue(2);
-  EXPECT_TRUE(queue.try_push("a"));
-  EXPECT_TRUE(queue.try_push("b"));
-  EXPECT_FALSE(queue.try_push("c"));  // full
-  EXPECT_EQ(queue.size(), 2u);
-  EXPECT_EQ(*queue.pop(), "a");
-  EXPECT_TRUE(queue.remove("b"));
-  EXPECT_FALSE(queue.remove("b"));
-  EXPECT_TRUE(queue.try_push("d"));
-  const auto left = queue.close();
-  ASSERT_EQ(left.size(), 1u);
-  EXPECT_EQ(left[0], "d");
-  EXPECT_FALSE(queue.pop());
-  EXPECT_FALSE(queue.try_push("e"));
 }
 
 TEST(Authenticator, AcceptsExactlyTheListedTokens) {

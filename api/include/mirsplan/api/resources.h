@@ -48,7 +48,8 @@ bool is_final(PlanState state);
 struct PlanResource {
   std::string id, scene_id;
   PlanState status = PlanState::queued;
-  json request;  // as run (plan_request_to_json)
+  int attempts = 0;  // times a worker started it (a re-run after a crash counts again)
+  json request;      // as run (plan_request_to_json)
   PlanProgress progress;
   std::string created_at;
   std::optional<std::string> started_at, finished_at;
@@ -56,6 +57,9 @@ struct PlanResource {
   std::optional<PlanError> error;
 };
 json plan_resource_to_json(const PlanResource& plan);
+// The inverse, for a record the server wrote itself (the store's text);
+// throws std::runtime_error when a field is missing or of the wrong type.
+PlanResource plan_resource_from_json(const json& doc);
 
 // application/problem+json: type urn:mirsplan:problem:<kind>.
 json problem_to_json(const std::string& kind, const std::string& title, int status,
