@@ -35,6 +35,10 @@ PgConnection::PgConnection(const std::string& url) : conn_(connect_to(url), PQfi
   if (!conn_) throw StoreUnavailable("postgresql: out of memory");
   if (PQstatus(conn_.get()) != CONNECTION_OK)
     throw StoreUnavailable("postgresql: " + first_line(PQerrorMessage(conn_.get())));
+  // libpq prints notices (NOTICE: … already exists) and a dying server's FATAL
+  // to stderr by default; the store reports what matters in its own errors.
+  PQsetNoticeProcessor(
+      conn_.get(), [](void*, const char*) {}, nullptr);
 }
 
 PgResult PgConnection::exec(const std::string& sql, const std::vector<PgParam>& params) {

@@ -114,10 +114,9 @@ bool PlanService::wait(const std::string& id, ChangeFeed::Clock::time_point dead
   ChangeFeed::Watch watch(feed_, id);
   for (;;) {
     try {
-      if (const auto plan = live(id)) {
-        std::lock_guard lock(plan->mutex);
-        if (api::is_final(plan->resource.status)) return true;
-      } else {
+      // A plan running here has ended once finish() stored its end and let go
+      // of it; then every replica reads the end from the store.
+      if (!live(id)) {
         const auto stored = store_.get_plan(id);
         if (!stored || api::is_final(stored->status)) return true;
       }

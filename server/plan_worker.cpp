@@ -135,8 +135,10 @@ void PlanService::heartbeat_loop() {
 // Writes the plan's progress and renews its lease; learns of a cancel
 // requested on any replica, and of a lease another attempt has taken.
 void PlanService::renew(LivePlan& plan) {
-  std::lock_guard write_lock(plan.write_mutex);
-  if (plan.written_final || plan.lease_lost) return;
+  // Busy: finish() is writing the end (and may be waiting for the store);
+  // the other plans' beats must not wait behind it.
+  std::unique_lock write_lock(plan.write_mutex, std::try_to_lock);
+  if (!write_lock || plan.written_final || plan.lease_lost) return;
   StoredPlan record;
   {
     std::lock_guard lock(plan.mutex);
@@ -264,13 +266,16 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
           ++leases_lost_;
         }
         break;
-      } catch (const std::exception& e) {
+      } catch (const StoreUnavailable& e) {
         if (std::chrono::steady_clock::now() >= give_up) {
           log_error("plan " + record.id + ": cannot store its end (" + e.what() +
                     "); its lease will lapse and it will be run again");
           break;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      } catch (const std::exception& e) {
+        log_error("plan " + record.id + ": cannot store its end: " + e.what());
+        break;
       }
     }
     plan->written_final = true;

@@ -77,6 +77,10 @@ class PostgresStore final : public Store {
     return StoredScene{r.text(0, 0), r.integer(0, 1), r.text(0, 2), r.text(0, 3)};
   }
 
+  bool scene_exists(const std::string& id) override {
+    return exec("scene_exists", "SELECT 1 FROM scenes WHERE id = $1", {id}).rows() > 0;
+  }
+
   std::vector<StoredScene> list_scenes(std::int64_t before, int limit) override {
     const PgResult r = exec("list_scenes",
                             "SELECT id, seq, summary FROM scenes WHERE ($1::bigint = 0 OR seq < $1)"

@@ -11,9 +11,18 @@ void SceneRegistry::add(const std::string& id, std::shared_ptr<const Scene> scen
 
 std::shared_ptr<const Scene> SceneRegistry::get(const std::string& id) {
   {
-    std::lock_guard lock(mutex_);
-    if (const auto it = scenes_.find(id); it != scenes_.end()) return it->second;
-    if (deleted_.count(id)) return nullptr;
+    std::shared_ptr<const Scene> cached;
+    {
+      std::lock_guard lock(mutex_);
+      if (deleted_.count(id)) return nullptr;
+      if (const auto it = scenes_.find(id); it != scenes_.end()) cached = it->second;
+    }
+    if (cached) {
+      // Another replica may have deleted it: the store has the last word.
+      if (store_.scene_exists(id)) return cached;
+      remove(id);
+      return nullptr;
+    }
   }
   const auto stored = store_.get_scene(id);
   if (!stored) return nullptr;

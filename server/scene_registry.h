@@ -1,6 +1,7 @@
 // Built scenes (hulls included) by id. A scene's hulls are built once, when
-// it is uploaded; after a restart, the first request that needs a scene
-// rebuilds it from the stored document.
+// it is uploaded; after a restart, or on another replica, the first request
+// that needs a scene rebuilds it from the stored document. A cached scene is
+// served only while the store still has it (another replica may delete it).
 #pragma once
 
 #include <map>

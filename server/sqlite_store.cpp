@@ -126,6 +126,14 @@ class SqliteStore final : public Store {
     return StoredScene{q.text(0), q.integer(1), q.text(2), q.text(3)};
   }
 
+  bool scene_exists(const std::string& id) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "scene_exists");
+    Statement q(db_, "SELECT 1 FROM scenes WHERE id = ?");
+    q.bind(1, id);
+    return q.step();
+  }
+
   std::vector<StoredScene> list_scenes(std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "list_scenes");

@@ -68,6 +68,7 @@ class Store {
   virtual ~Store() = default;
   virtual void put_scene(StoredScene& scene) = 0;  // sets scene.seq
   virtual std::optional<StoredScene> get_scene(const std::string& id) = 0;
+  virtual bool scene_exists(const std::string& id) = 0;  // without reading the document
   // Newest first, those with seq < before (0: from the newest), at most `limit`.
   virtual std::vector<StoredScene> list_scenes(std::int64_t before, int limit) = 0;
   virtual bool delete_scene(const std::string& id) = 0;

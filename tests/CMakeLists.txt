@@ -82,6 +82,30 @@ if(TARGET mirsplan-server)
   endif()
 endif()
 
+# PostgreSQL: each test starts a throwaway PostgreSQL 15 cluster of its own
+# (tests/integration/pg_cluster.py: initdb and pg_ctl as an unprivileged
+# user, a free loopback port) and removes it at the end.
+set(MIRSPLAN_PG_CLUSTER /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/pg_cluster.py --)
+# The Store contract (tests/server/test_store.cpp) on PostgreSQL.
+add_test(NAME store_postgres
+         COMMAND ${MIRSPLAN_PG_CLUSTER} $<TARGET_FILE:server_tests> --gtest_filter=Postgres/*)
+set_tests_properties(store_postgres PROPERTIES TIMEOUT 300)
+if(TARGET mirsplan-server)
+  # The whole HTTP integration suite again, every server on PostgreSQL.
+  add_test(NAME http_integration_postgres
+           COMMAND ${MIRSPLAN_PG_CLUSTER} /usr/bin/python3 -m unittest discover
+                   -s ${CMAKE_CURRENT_SOURCE_DIR}/integration -v)
+  get_test_property(http_integration ENVIRONMENT MIRSPLAN_HTTP_ENV)
+  set_tests_properties(http_integration_postgres PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "${MIRSPLAN_HTTP_ENV}")
+  # Three replicas, kill -9, SIGSTOP past the lease, PostgreSQL stopped for
+  # 10 s, streams and cancels across replicas (each class its own cluster).
+  add_test(NAME replicas
+           COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/replicas -v)
+  set_tests_properties(replicas PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>;MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
+endif()
+
 # The penetration-depth benchmark (Google Benchmark): a benchmark, not a test,
 # so not registered with CTest. Run build/tests/pd_benchmark.
 find_package(benchmark REQUIRED)

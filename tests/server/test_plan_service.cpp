@@ -42,12 +42,15 @@ api::json stored(Store& store, const std::string& id) {
 
 api::PlanState status_of(Store& store, const std::string& id) { return store.get_plan(id)->status; }
 
-// Until the plan runs (its stored status moved), or the patience runs out.
+// Until the plan is planning (the heartbeat stored progress), or the patience
+// runs out. A plan cancelled between its claim and its first evaluation ends
+// with no result at all, so the test waits for the evaluations.
 bool wait_running(Store& store, const std::string& id) {
   const auto until = std::chrono::steady_clock::now() + kPatience;
   while (std::chrono::steady_clock::now() < until) {
     const api::PlanState status = status_of(store, id);
-    if (status == api::PlanState::running) return true;
+    if (status == api::PlanState::running && stored(store, id)["progress"]["evaluations"] > 0)
+      return true;
     if (api::is_final(status)) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -57,6 +60,9 @@ bool wait_running(Store& store, const std::string& id) {
 class PlanServiceTest : public ::testing::Test {
  protected:
   PlanServiceTest() : abdomen_(make_synthetic_abdomen({})) {
+    // Stored too: a cached scene is served only while the store has it.
+    StoredScene record{"sc_1", 0, "{}", "{}"};
+    store_->put_scene(record);
     scenes_.add("sc_1", std::make_shared<const Scene>(Scene::build(abdomen_.scene)));
     request_ = abdomen_.request;
     request_.steps = 30;

@@ -93,6 +93,8 @@ export interface Plan {
   id: string;
   scene_id: string;
   status: PlanStatus;
+  /** Starts so far; more than 1 when a server died under the plan and it ran again. */
+  attempts: number;
   request: Record<string, unknown>;
   progress: Progress;
   created_at: string;

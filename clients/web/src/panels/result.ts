@@ -44,7 +44,7 @@ export class ResultPanel {
     const plan = p.plan;
     const r = plan.result ?? null;
     this.body.append(
-      h("p", { class: "muted" }, `Plan ${plan.id.slice(0, 11)}… · `, h("span", { class: `status-${plan.status}` }, plan.status), ` · ${new Date(plan.created_at).toLocaleString("en-GB")}`),
+      h("p", { class: "muted" }, `Plan ${plan.id.slice(0, 11)}… · `, h("span", { class: `status-${plan.status}` }, plan.status), ` · ${new Date(plan.created_at).toLocaleString("en-GB")}`, plan.attempts > 1 ? ` · started ${plan.attempts} times (a server stopped under it)` : ""),
     );
     const dl = h("button", { type: "button", dataset: { testid: "download-result" }, disabled: !r }, "Download result JSON");
     dl.addEventListener("click", () => {
