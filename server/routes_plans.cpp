@@ -111,7 +111,14 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                std::chrono::duration<double>(*wait)));
   // The plan may be gone already if another client removed it meanwhile.
-  const auto text = s.plans.resource_text(id);
+  std::optional<std::string> text;
+  try {
+    text = s.plans.resource_text(id);
+  } catch (const StoreUnavailable&) {
+    // It is stored and will run: a 503 would say nothing was changed. The
+    // record as submitted tells the client where to look once the store is back.
+    return send_json(res, 202, api::plan_resource_to_json(plan).dump());
+  }
   if (!text) return plan_not_found(res, id);
   send_json(res, ended ? 200 : 202, *text);
 }
