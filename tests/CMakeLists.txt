@@ -102,7 +102,9 @@ if(TARGET mirsplan-server)
   # 10 s, streams and cancels across replicas (each class its own cluster).
   add_test(NAME replicas
            COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/replicas -v)
-  set_tests_properties(replicas PROPERTIES TIMEOUT 900
+  # Alone: its checks of "within the lease" and "within a second" should not
+  # share the 2 cores with the other plan-heavy tests.
+  set_tests_properties(replicas PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                        ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>;MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
 endif()
 
