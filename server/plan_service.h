@@ -36,6 +36,7 @@ struct LivePlan {
   std::mutex write_mutex;
   bool written_final = false;           // under write_mutex
   std::atomic<bool> lease_lost{false};  // another attempt took over: write nothing more
+  bool abandoned = false;  // given up to a store outage before it started (worker thread only)
 };
 
 struct PlanServiceOptions {
@@ -108,6 +109,7 @@ class PlanService {
   void heartbeat_loop();
   void renew(LivePlan& plan);
   void work(const std::shared_ptr<LivePlan>& plan);
+  std::shared_ptr<const Scene> scene_for(LivePlan& plan, const std::string& scene_id);
   void run(LivePlan& plan);
   void finish(const std::shared_ptr<LivePlan>& plan);
   void join_workers();

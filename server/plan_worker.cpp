@@ -178,6 +178,13 @@ void PlanService::work(const std::shared_ptr<LivePlan>& plan) {
   } release{*this};
   try {
     run(*plan);
+  } catch (const StoreUnavailable& e) {
+    // Not the plan's fault: write nothing, let the lease lapse, and another
+    // claim (here or on another replica) runs it once the store is back.
+    log_error("plan " + plan->resource.id + ": the store is away before it could start (" +
+              e.what() + "); it will run again when its lease lapses");
+    plan->abandoned = true;
+    plan->lease_lost = true;  // and the heartbeat stops renewing it
   } catch (const std::exception& e) {
     log_error("plan " + plan->resource.id + ": " + e.what());
     std::lock_guard lock(plan->mutex);
@@ -187,6 +194,22 @@ void PlanService::work(const std::shared_ptr<LivePlan>& plan) {
     plan->resource.error = api::PlanError{"internal", e.what()};
   }
   finish(plan);
+}
+
+// The plan's scene, waiting out a store that is away for up to half the lease
+// (a claimed plan must not fail for an outage); past that StoreUnavailable
+// goes up and work() lets the lease lapse, so the plan runs again later.
+std::shared_ptr<const Scene> PlanService::scene_for(LivePlan& plan, const std::string& scene_id) {
+  const auto give_up = std::chrono::steady_clock::now() +
+                       std::chrono::milliseconds(static_cast<long>(options_.lease_seconds * 500));
+  for (;;) {
+    try {
+      return scenes_.get(scene_id);
+    } catch (const StoreUnavailable&) {
+      if (std::chrono::steady_clock::now() >= give_up || plan.cancel.cancelled()) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+  }
 }
 
 void PlanService::run(LivePlan& plan) {
@@ -204,7 +227,7 @@ void PlanService::run(LivePlan& plan) {
     plan.resource.finished_at = now_rfc3339();
     plan.resource.error = std::move(error);
   };
-  const std::shared_ptr<const Scene> scene = scenes_.get(scene_id);
+  const std::shared_ptr<const Scene> scene = scene_for(plan, scene_id);
   if (!scene)
     return end(PlanState::failed,
                api::PlanError{"scene_deleted", "the scene was deleted before the plan started"});
@@ -282,7 +305,7 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
   }
   if (written)
     log_job(record.id, api::plan_state_name(record.status), detail);
-  else if (plan->lease_lost)
+  else if (plan->lease_lost && !plan->abandoned)
     log_error("plan " + record.id + ": attempt " + std::to_string(record.attempt) +
               " ended after a later attempt took its lease; the fence refused its result");
   {

@@ -170,13 +170,13 @@ class PostgresStore final : public Store {
       edit(plan);
       const bool running = plan.status == api::PlanState::running;
       conn->exec(
-          "UPDATE plans SET status = $1, resource = $2, attempt = $3, lease_owner = $4,"
-          " lease_until = now() + $5::float8 * interval '1 second', cancel_requested = FALSE"
-          " WHERE id = $6",
+          "WITH u AS (UPDATE plans SET status = $1, resource = $2, attempt = $3,"
+          " lease_owner = $4, lease_until = now() + $5::float8 * interval '1 second',"
+          " cancel_requested = FALSE WHERE id = $6 RETURNING id)"
+          " SELECT pg_notify('mirsplan', 'p ' || id) FROM u",
           {api::plan_state_name(plan.status), plan.resource, std::to_string(plan.attempt),
            running ? PgParam(owner) : std::nullopt,
            running ? PgParam(seconds_text(lease_seconds)) : std::nullopt, plan.id});
-      conn->exec("SELECT pg_notify('mirsplan', 'p ' || $1::text)", {plan.id});
       conn->exec("COMMIT");
       plan.cancel_requested = false;
       return plan;

@@ -618,14 +618,14 @@ def main():
     # ---------------------------------------------------------------- store cost
     print()
     print("Store cost per plan over the batch rounds (server metrics; %s left out: the benchmark's own; "
-          "a round trip is one operation, though a PostgreSQL claim is 5 statements: BEGIN, SELECT ... FOR "
-          "UPDATE SKIP LOCKED, UPDATE, pg_notify, COMMIT):" % "/".join(OWN_OPERATIONS))
+          "a round trip is one operation, though a PostgreSQL claim is 4 statements: BEGIN, SELECT ... FOR "
+          "UPDATE SKIP LOCKED, UPDATE with its pg_notify, COMMIT):" % "/".join(OWN_OPERATIONS))
     for c in configs:
         trips, seconds, breakdown = per_plan_cost(c)
         statements = ""
         if c.pg_cpu:
             claims = c.db.ops.get("claim", {"count": 0})["count"] / c.plans_done
-            statements = " (%.2f statements)" % (trips + 4 * claims)
+            statements = " (%.2f statements)" % (trips + 3 * claims)
         line = "%s: %.2f round trips%s, %s ms in the store per plan; servers' CPU %s ms/plan" % (
             c.name, trips, statements, ms(seconds), ms(c.server_cpu / c.plans_done))
         if c.pg_cpu:

@@ -16,6 +16,7 @@
 #include <mirsplan/planner.h>
 #include <mirsplan/synthetic_scene.h>
 
+#include "server/log.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
@@ -60,6 +61,9 @@ bool wait_running(Store& store, const std::string& id) {
 class PlanServiceTest : public ::testing::Test {
  protected:
   PlanServiceTest() : abdomen_(make_synthetic_abdomen({})) {
+    // As main() does, before any thread: spdlog's registry is made on first use.
+    static const bool logging = (configure_logging("text"), true);
+    (void)logging;
     // Stored too: a cached scene is served only while the store has it.
     StoredScene record{"sc_1", 0, "{}", "{}"};
     store_->put_scene(record);
