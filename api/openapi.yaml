@@ -58,10 +58,14 @@ info:
       (`null` on the last page). Newest first.
 
     **Authentication.** When the server is started with
-    `--auth-token-file FILE` (one token a line), every `/v1` request needs
+    `--auth-token-file FILE`, every `/v1` request needs
     `Authorization: Bearer <token>` with one of the file's tokens, else 401
-    with `WWW-Authenticate: Bearer`. Without the flag no authentication is
-    required. `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are
+    with `WWW-Authenticate: Bearer`. The file has one token a line, optionally
+    followed by its scope: `write` (the default) allows everything, `read`
+    allows GET only (reads and event streams; anything else is 403
+    `forbidden`), for a viewing UI. `#` starts a comment line. Logs never
+    carry a token; they name it by `tk_` and the first 12 hex digits of its
+    SHA-256. Without the flag no authentication is required. `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are
     always open.
 
     **Persistence.** Scenes, plans and the plan queue are kept in a SQLite
@@ -154,6 +158,8 @@ paths:
           $ref: '#/components/responses/MalformedJson'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -279,6 +285,8 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -353,6 +361,8 @@ paths:
               $ref: '#/components/headers/RequestId'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '404':
           $ref: '#/components/responses/NotFound'
         '503':
@@ -445,6 +455,8 @@ paths:
           $ref: '#/components/responses/MalformedJson'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '404':
           $ref: '#/components/responses/NotFound'
         '413':
@@ -524,6 +536,8 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -648,6 +662,8 @@ paths:
               $ref: '#/components/headers/RequestId'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '404':
           $ref: '#/components/responses/NotFound'
         '503':
@@ -902,6 +918,17 @@ components:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
+    Forbidden:
+      description: >-
+        The bearer token is valid but its scope is `read`, which allows GET
+        (and the event streams) only (`forbidden`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/RequestId'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
     Unauthorized:
       description: Authentication is on and the request has no valid bearer token (`unauthorized`).
       headers:
@@ -970,7 +997,9 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     ShuttingDown:
-      description: The server is shutting down (`shutting-down`).
+      description: >-
+        The server is shutting down (`shutting-down`), or its database cannot be
+        reached (`store-unavailable`, with `Retry-After`; nothing was changed).
       headers:
         X-Request-Id:
           $ref: '#/components/headers/RequestId'
@@ -2277,6 +2306,7 @@ components:
         | malformed-json | 400 | the body is not JSON (errors: one at pointer "") |
         | bad-request | 400 | a bad query parameter, or a multipart body that does not parse |
         | unauthorized | 401 | no or a wrong bearer token (with `WWW-Authenticate: Bearer`) |
+        | forbidden | 403 | a `read`-scoped token on a method other than GET |
         | not-found | 404 | unknown path, scene or plan |
         | method-not-allowed | 405 | a known path with a wrong method (with `Allow`) |
         | payload-too-large | 413 | the body is over `--max-body-bytes` |
@@ -2297,6 +2327,7 @@ components:
             - urn:mirsplan:problem:malformed-json
             - urn:mirsplan:problem:bad-request
             - urn:mirsplan:problem:unauthorized
+            - urn:mirsplan:problem:forbidden
             - urn:mirsplan:problem:not-found
             - urn:mirsplan:problem:method-not-allowed
             - urn:mirsplan:problem:payload-too-large
@@ -2339,6 +2370,8 @@ components:
           then: {properties: {status: {const: 400}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:unauthorized'}}}
           then: {properties: {status: {const: 401}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:forbidden'}}}
+          then: {properties: {status: {const: 403}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:not-found'}}}
           then: {properties: {status: {const: 404}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:method-not-allowed'}}}

@@ -4,6 +4,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(PostgreSQL REQUIRED)  # libpq (Debian's libpq-dev)
+find_package(OpenSSL REQUIRED)     # libcrypto: SHA-256 of tokens for the logs (libssl-dev)
 
 # The OpenAPI document is served at /openapi.yaml; embed it so the binary
 # needs no file beside it.
@@ -49,7 +50,7 @@ add_library(mirsplan_server STATIC
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})
 # httplib, the api and the thread pool are in its headers; logging and storage are not.
 target_link_libraries(mirsplan_server PUBLIC mirsplan::api mirsplan::core mirsplan::thread_pool
-                      PkgConfig::HTTPLIB Threads::Threads PostgreSQL::PostgreSQL PRIVATE spdlog::spdlog SQLite::SQLite3 ZLIB::ZLIB)
+                      PkgConfig::HTTPLIB Threads::Threads PostgreSQL::PostgreSQL PRIVATE spdlog::spdlog SQLite::SQLite3 ZLIB::ZLIB OpenSSL::Crypto)
 
 # Where a server run from the build tree finds the UI (clients/web builds it
 # there); an installed server looks in share/mirsplan/web first.

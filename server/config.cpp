@@ -121,7 +121,8 @@ const std::vector<Flag>& flags() {
          return !v.empty() && v.size() <= 200 && (c.replica_name = v, true);
        }},
       {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE",
-       "file of bearer tokens, one a line; /v1 then needs one",
+       "file of bearer tokens, one a line as TOKEN [read|write] (read: GET only); /v1 then needs "
+       "one",
        [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},
       {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json",
        [](ServerConfig& c, const std::string& v) {

@@ -182,11 +182,20 @@ void HttpServer::install_hooks() {
       return Handled::Handled;
     }
     const bool api = req.path.rfind("/v1/", 0) == 0 || req.path == "/v1";
-    if (api && s_.auth.enabled() && !s_.auth.allows(req.get_header_value("Authorization"))) {
-      res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");
-      send_problem(res, 401, "unauthorized", "Unauthorized",
-                   "this route needs Authorization: Bearer <token>");
-      return Handled::Handled;
+    if (api && s_.auth.enabled()) {
+      const auto caller = s_.auth.authenticate(req.get_header_value("Authorization"));
+      if (!caller) {
+        res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");
+        send_problem(res, 401, "unauthorized", "Unauthorized",
+                     "this route needs Authorization: Bearer <token>");
+        return Handled::Handled;
+      }
+      context.token_id = caller->token_id;
+      if (!Authenticator::permits(caller->scope, req.method)) {
+        send_problem(res, 403, "forbidden", "Forbidden",
+                     "this token's scope is read: it may GET, not " + req.method);
+        return Handled::Handled;
+      }
     }
     if (api && req.method != "GET" && !s_.plans.accepting()) {
       send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
@@ -232,7 +241,7 @@ void HttpServer::install_hooks() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
     s_.metrics.observe(context.route, req.method, res.status, seconds);
     log_request(context.request_id, req.method, req.path, res.status, res.body.size(),
-                seconds * 1000.0);
+                seconds * 1000.0, context.token_id);
     context = RequestContext{};
   });
 }

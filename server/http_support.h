@@ -43,6 +43,7 @@ struct RequestContext {
   std::string route = "unmatched";
   std::chrono::steady_clock::time_point start;
   bool accepts_gzip = false;  // from Accept-Encoding, which httplib does not see (compression.h)
+  std::string token_id;       // the caller's token, as logs name it (auth.h)
 };
 RequestContext& current_request();
 

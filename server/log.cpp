@@ -33,7 +33,7 @@ void configure_logging(const std::string& format) {
 }
 
 void log_request(const std::string& request_id, const std::string& method, const std::string& path,
-                 int status, std::size_t bytes, double ms) {
+                 int status, std::size_t bytes, double ms, const std::string& token_id) {
   char text[64];
   std::snprintf(text, sizeof text, "%.1f ms", ms);
   emit(spdlog::level::info,
@@ -43,9 +43,10 @@ void log_request(const std::string& request_id, const std::string& method, const
         {"path", path},
         {"status", status},
         {"bytes", bytes},
-        {"ms", ms}},
+        {"ms", ms},
+        {"token", token_id.empty() ? nlohmann::json(nullptr) : nlohmann::json(token_id)}},
        "request " + request_id + " " + method + " " + path + " " + std::to_string(status) + " " +
-           std::to_string(bytes) + " B " + text);
+           std::to_string(bytes) + " B " + text + (token_id.empty() ? "" : " " + token_id));
 }
 
 void log_job(const std::string& plan_id, const std::string& status, const std::string& detail) {

@@ -16,6 +16,7 @@ its route, method and status; a status the document does not declare fails.
 
 import concurrent.futures
 import copy
+import hashlib
 import json
 import math
 import os
@@ -1369,10 +1370,11 @@ class LimitsTest(ServerTestCase):
 
 
 class AuthTest(ServerTestCase):
-    """--auth-token-file with two tokens."""
+    """--auth-token-file with two write tokens and a read-scoped one."""
 
     OWN_SERVER = True
     TOKENS = ("first-token-0123456789abcdef", "second-token-fedcba9876543210")
+    READ_TOKEN = "viewer-token-00112233445566778899"
 
     @classmethod
     def setUpClass(cls):
@@ -1381,7 +1383,8 @@ class AuthTest(ServerTestCase):
         cls.tmp_tokens = tempfile.mkdtemp(prefix="mirsplan-tokens-")
         path = os.path.join(cls.tmp_tokens, "tokens")
         with open(path, "w") as f:
-            f.write("\n".join(cls.TOKENS) + "\n")
+            f.write("# two operators (write is the default scope) and a viewer\n%s\n%s write\n%s read\n"
+                    % (cls.TOKENS + (cls.READ_TOKEN,)))
         cls.SERVER_ARGS = ("--auth-token-file", path)
         super().setUpClass()
 
@@ -1417,6 +1420,36 @@ class AuthTest(ServerTestCase):
                                     headers=auth, expect=200)
                 self.assert_unauthorized("GET", "/v1/plans/{id}/events", id=plan["id"])
                 self.call("GET", "/v1/plans/{id}", id=plan["id"], headers=auth, expect=200)
+
+    def test_a_read_token_reads_and_streams_but_changes_nothing(self):
+        write = {"Authorization": "Bearer " + self.TOKENS[0]}
+        read = {"Authorization": "Bearer " + self.READ_TOKEN}
+        _, summary = self.call("POST", "/v1/scenes", body=dumps(tiny_scene()), headers=write, expect=201)
+        _, plan = self.call("POST", "/v1/plans", query={"wait": 30}, body=dict(tiny_request(), scene_id=summary["id"]),
+                            headers=write, expect=200)
+        self.call("GET", "/v1/scenes", headers=read, expect=200)
+        self.call("GET", "/v1/scenes/{id}", id=summary["id"], headers=read, expect=200)
+        self.call("GET", "/v1/plans/{id}", id=plan["id"], headers=read, expect=200)
+        self.call("GET", "/v1/plans/{id}/events", id=plan["id"], headers=read, expect=200)
+        before = self.call("GET", "/v1/plans", headers=read, expect=200)[1]
+        for method, route, id, body in (("POST", "/v1/scenes", None, dumps(tiny_scene())),
+                                        ("POST", "/v1/plans", None, dict(tiny_request(), scene_id=summary["id"])),
+                                        ("POST", "/v1/scenes/{id}/evaluate", summary["id"], {"tips": [[0, 0, 0]]}),
+                                        ("DELETE", "/v1/plans/{id}", plan["id"], None),
+                                        ("DELETE", "/v1/scenes/{id}", summary["id"], None)):
+            with self.subTest(method=method, route=route):
+                resp, doc = self.call(method, route, id=id, body=body, headers=read, expect=403)
+                self.assert_problem(resp, doc, 403, "forbidden")
+                self.assertIn("read", doc["detail"])
+        self.assertEqual(self.call("GET", "/v1/plans", headers=read, expect=200)[1], before, "nothing changed")
+        self.call("GET", "/v1/scenes/{id}", id=summary["id"], headers=write, expect=200)
+        # The logs name each token by tk_ and 12 hex digits of its SHA-256, and never carry one.
+        with open(self.server.log_path, "rb") as f:
+            log = f.read().decode("utf-8")
+        for token in self.TOKENS + (self.READ_TOKEN,):
+            self.assertNotIn(token, log)
+        for token in (self.TOKENS[0], self.READ_TOKEN):
+            self.assertIn("tk_" + hashlib.sha256(token.encode()).hexdigest()[:12], log)
 
     def test_operations_stay_open(self):
         self.call("GET", "/healthz", expect=200)
