@@ -104,7 +104,8 @@ info:
     `--max-body-bytes` (67108864), `--data-dir` (./data), `--database`
     (a `postgresql://` URL; unset: SQLite in `--data-dir`), `--lease-seconds`
     (30), `--max-attempts` (3), `--replica-name` (host name and process id),
-    `--auth-token-file`, `--log-format` (text|json),
+    `--auth-token-file`, `--tls-cert` and `--tls-key` (PEM: serve HTTPS),
+    `--log-format` (text|json),
     `--shutdown-grace-seconds` (10), `--web-root` (share/mirsplan/web of the
     install), `--no-web`, `--cors-origin` (repeatable; the variable
     `MIRSPLAN_CORS_ORIGINS` takes a comma-separated list).

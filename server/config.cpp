@@ -124,6 +124,11 @@ const std::vector<Flag>& flags() {
        "file of bearer tokens, one a line as TOKEN [read|write] (read: GET only); /v1 then needs "
        "one",
        [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},
+      {"tls-cert", "MIRSPLAN_TLS_CERT",
+       "PEM certificate (chain) to serve HTTPS with; needs --tls-key",
+       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.tls_cert = v, true); }},
+      {"tls-key", "MIRSPLAN_TLS_KEY", "PEM private key of --tls-cert",
+       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.tls_key = v, true); }},
       {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json",
        [](ServerConfig& c, const std::string& v) {
          return (v == "text" || v == "json") && (c.log_format = v, true);
@@ -208,6 +213,11 @@ std::optional<ServerConfig> parse_config(int argc, char** argv, bool* help, std:
       *message = "invalid value for " + word + ": '" + value + "'";
       return std::nullopt;
     }
+  }
+  if (config.tls_cert.empty() != config.tls_key.empty()) {
+    *message =
+        config.tls_cert.empty() ? "--tls-key needs --tls-cert" : "--tls-cert needs --tls-key";
+    return std::nullopt;
   }
   if (config.workers == 0) config.workers = hardware_threads();
   return config;

@@ -23,6 +23,7 @@ struct ServerConfig {
   int max_attempts = 3;
   std::string replica_name;  // empty: host name and process id
   std::string auth_token_file;
+  std::string tls_cert, tls_key;    // PEM files: serve HTTPS (both or neither)
   std::string log_format = "text";  // text | json
   double shutdown_grace_seconds = 10;
   std::string web_root;  // the built web UI; empty: the install tree's (see web_assets.h)

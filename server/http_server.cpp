@@ -1,7 +1,9 @@
 #include "server/http_server.h"
 
 #include <algorithm>
+#include <fstream>
 #include <regex>
+#include <stdexcept>
 #include <thread>
 
 #include "server/compression.h"
@@ -54,19 +56,35 @@ const char* kind_for(int status) {
 
 }  // namespace
 
-HttpServer::HttpServer(Services& services) : s_(services) {
+std::unique_ptr<httplib::Server> HttpServer::make_listener(const ServerConfig& config) {
+  if (config.tls_cert.empty()) return std::make_unique<httplib::Server>();
+  for (const auto& [flag, path] :
+       {std::pair{"--tls-cert", config.tls_cert}, std::pair{"--tls-key", config.tls_key}}) {
+    if (!std::ifstream(path)) throw std::runtime_error(std::string(flag) + ": cannot read " + path);
+  }
+  // cpp-httplib with OpenSSL: the certificate (chain) and its private key, PEM.
+  auto server =
+      std::make_unique<httplib::SSLServer>(config.tls_cert.c_str(), config.tls_key.c_str());
+  if (!server->is_valid())
+    throw std::runtime_error("--tls-cert/--tls-key: not a PEM certificate and its matching key (" +
+                             config.tls_cert + ", " + config.tls_key + ")");
+  return server;
+}
+
+HttpServer::HttpServer(Services& services, std::unique_ptr<httplib::Server> listener)
+    : s_(services), server_(std::move(listener)) {
   // Waiting calls (?wait=, event streams) hold a thread each: keep plenty.
-  server_.new_task_queue = [] { return new httplib::ThreadPool(64); };
-  server_.set_payload_max_length(s_.config.max_body_bytes);
-  server_.set_read_timeout(30, 0);
-  server_.set_write_timeout(30, 0);
-  server_.set_keep_alive_max_count(
+  server_->new_task_queue = [] { return new httplib::ThreadPool(64); };
+  server_->set_payload_max_length(s_.config.max_body_bytes);
+  server_->set_read_timeout(30, 0);
+  server_->set_write_timeout(30, 0);
+  server_->set_keep_alive_max_count(
       1000);  // clients that keep a connection should not redial every 5 requests
   // httplib writes headers and body separately; with Nagle on, each answer
   // then waits out the client's delayed ACK (~40 ms).
-  server_.set_tcp_nodelay(true);
+  server_->set_tcp_nodelay(true);
   // Idle keep-alive connections hold up the end of a shutdown by this much.
-  server_.set_keep_alive_timeout(2);
+  server_->set_keep_alive_timeout(2);
   install_hooks();
   install_routes();
 }
@@ -145,18 +163,18 @@ void HttpServer::install_routes() {
         };
       }
       const std::string m = method;
-      if (m == "GET") server_.Get(route.pattern, handler);
-      if (m == "POST") server_.Post(route.pattern, handler);
-      if (m == "PUT") server_.Put(route.pattern, handler);
-      if (m == "PATCH") server_.Patch(route.pattern, handler);
-      if (m == "DELETE") server_.Delete(route.pattern, handler);
+      if (m == "GET") server_->Get(route.pattern, handler);
+      if (m == "POST") server_->Post(route.pattern, handler);
+      if (m == "PUT") server_->Put(route.pattern, handler);
+      if (m == "PATCH") server_->Patch(route.pattern, handler);
+      if (m == "DELETE") server_->Delete(route.pattern, handler);
     }
   }
   // Last: a GET that no route above took is a file of the UI (or a 404).
   if (s_.web) {
     const WebAssets& web = *s_.web;
     routes_.push_back({std::regex("/(?!v1(/|$)).*"), "/{web asset}", "GET, HEAD"});
-    server_.Get(".*", [&web](const httplib::Request& req, httplib::Response& res) {
+    server_->Get(".*", [&web](const httplib::Request& req, httplib::Response& res) {
       serve_web_asset(web, req, res);
     });
   }
@@ -164,7 +182,7 @@ void HttpServer::install_routes() {
 
 void HttpServer::install_hooks() {
   using Handled = httplib::Server::HandlerResponse;
-  server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+  server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     RequestContext& context = current_request();
     context.start = std::chrono::steady_clock::now();
     const std::string given = req.get_header_value("X-Request-Id");
@@ -205,8 +223,8 @@ void HttpServer::install_hooks() {
   });
   // Every error answer httplib writes itself (no route, body too large,
   // unparsable request) becomes problem+json too.
-  server_.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
-                                                                    httplib::Response& res) {
+  server_->set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
+                                                                     httplib::Response& res) {
     if (!res.body.empty()) return Handled::Unhandled;
     if (current_request().request_id.empty()) current_request().request_id = random_id("rq_");
     if (!res.has_header("X-Request-Id"))
@@ -217,8 +235,8 @@ void HttpServer::install_hooks() {
     send_problem(res, res.status, kind_for(res.status), title_for(res.status), detail);
     return Handled::Handled;
   }));
-  server_.set_exception_handler([](const httplib::Request&, httplib::Response& res,
-                                   std::exception_ptr e) {
+  server_->set_exception_handler([](const httplib::Request&, httplib::Response& res,
+                                    std::exception_ptr e) {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(e);
@@ -235,7 +253,7 @@ void HttpServer::install_hooks() {
     log_error("handler failed: " + what);
     send_problem(res, 500, "internal", "Internal error", "the request failed inside the server");
   });
-  server_.set_logger([this](const httplib::Request& req, const httplib::Response& res) {
+  server_->set_logger([this](const httplib::Request& req, const httplib::Response& res) {
     RequestContext& context = current_request();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
@@ -247,21 +265,21 @@ void HttpServer::install_hooks() {
 }
 
 int HttpServer::bind() {
-  if (s_.config.port == 0) return server_.bind_to_any_port(s_.config.host);
-  return server_.bind_to_port(s_.config.host, s_.config.port) ? s_.config.port : -1;
+  if (s_.config.port == 0) return server_->bind_to_any_port(s_.config.host);
+  return server_->bind_to_port(s_.config.host, s_.config.port) ? s_.config.port : -1;
 }
 
 void HttpServer::serve() {
-  server_.listen_after_bind();
+  server_->listen_after_bind();
   serving_done_ = true;
 }
 
 void HttpServer::stop() {
   // httplib's stop() is a no-op until the listen loop runs; a SIGTERM that
   // comes right after bind() would otherwise be lost.
-  while (!server_.is_running() && !serving_done_)
+  while (!server_->is_running() && !serving_done_)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  server_.stop();
+  server_->stop();
 }
 
 }  // namespace mirsplan::server

@@ -13,7 +13,11 @@ namespace mirsplan::server {
 
 class HttpServer {
  public:
-  explicit HttpServer(Services& services);
+  // Plain HTTP, or HTTPS with --tls-cert and --tls-key. Throws
+  // std::runtime_error naming the flag when the certificate or key cannot be
+  // loaded (call it before anything is started, so that nothing is touched).
+  static std::unique_ptr<httplib::Server> make_listener(const ServerConfig& config);
+  HttpServer(Services& services, std::unique_ptr<httplib::Server> listener);
   // Binds host:port (port 0: any free one); returns the port, or -1.
   int bind();
   void serve();  // blocks until stop()
@@ -35,7 +39,7 @@ class HttpServer {
   void answer_options(const httplib::Request& req, httplib::Response& res) const;
 
   Services& s_;
-  httplib::Server server_;
+  std::unique_ptr<httplib::Server> server_;
   std::atomic<bool> serving_done_{false};
   std::vector<RouteInfo> routes_;
 };

@@ -72,6 +72,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mirsplan-server: --web-root: %s\n", e.what());
     return 2;
   }
+  std::unique_ptr<httplib::Server> listener;
+  try {
+    listener = HttpServer::make_listener(*config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mirsplan-server: %s\n", e.what());
+    return 2;
+  }
   std::unique_ptr<Store> store;
   Authenticator auth;
   try {
@@ -88,7 +95,7 @@ int main(int argc, char** argv) {
                      config->lease_seconds, config->max_attempts, replica_name(*config)});
   Metrics metrics;
   Services services{*config, *store, scenes, plans, metrics, auth, web ? &*web : nullptr};
-  HttpServer http(services);
+  HttpServer http(services, std::move(listener));
   const int port = http.bind();
   if (port < 0) {
     std::fprintf(stderr, "mirsplan-server: cannot listen on %s:%d\n", config->host.c_str(),
@@ -109,11 +116,13 @@ int main(int argc, char** argv) {
     plans.shutdown(std::chrono::duration<double>(config->shutdown_grace_seconds));
     http.stop();
   });
-  log_info("listening on http://" + config->host + ":" + std::to_string(port) + " with " +
+  const std::string scheme = config->tls_cert.empty() ? "http" : "https";
+  log_info("listening on " + scheme + "://" + config->host + ":" + std::to_string(port) + " with " +
            std::to_string(config->workers) + " workers, " + store_description(*config) +
            (auth.enabled() ? ", auth on" : ", auth off") +
            (web ? ", web UI from " + web->root() : ", no web UI"));
-  std::cout << "mirsplan-server listening on http://" << config->host << ":" << port << std::endl;
+  std::cout << "mirsplan-server listening on " << scheme << "://" << config->host << ":" << port
+            << std::endl;
   http.serve();
   stopper.join();
   log_info("stopped");

@@ -72,7 +72,7 @@ class ServerProcess:
     URL); stderr (the logs) goes to a file beside the data dir.
     """
 
-    LISTENING = re.compile(r"mirsplan-server listening on (http://[^\s]+)")
+    LISTENING = re.compile(r"mirsplan-server listening on (https?://[^\s]+)")
 
     def __init__(self, binary, args, log_path, cwd=None, env=None):
         self.binary = binary

@@ -1473,6 +1473,66 @@ class AuthTest(ServerTestCase):
 # ==================================================================== config
 
 
+class TlsTest(ServerTestCase):
+    """--tls-cert and --tls-key: HTTPS with a certificate the test makes, checked with curl."""
+
+    OWN_SERVER = True
+    START = False
+
+    def make_certificate(self, name):
+        cert, key = (os.path.join(self.tmp, name + ext) for ext in (".crt", ".key"))
+        subprocess.run(["openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", key, "-out", cert,
+                        "-days", "2", "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"],
+                       check=True, capture_output=True, timeout=60)
+        return cert, key
+
+    def curl(self, *args):
+        return subprocess.run(["curl", "-sS", "--max-time", "20"] + list(args), capture_output=True, timeout=60)
+
+    def test_https_with_the_certificate_and_nothing_in_the_clear(self):
+        cert, key = self.make_certificate("server")
+        server = self.start_server("--tls-cert", cert, "--tls-key", key)
+        self.assertTrue(server.base_url.startswith("https://127.0.0.1:"), server.base_url)
+        done = self.curl("--cacert", cert, server.base_url + "/healthz")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(json.loads(done.stdout), {"status": "ok"})
+        # A scene and a plan over HTTPS, byte for byte what the API serves.
+        scene_file = os.path.join(self.tmp, "scene.json")
+        with open(scene_file, "wb") as f:
+            f.write(dumps(tiny_scene()))
+        done = self.curl("--cacert", cert, "-H", "Content-Type: application/json", "--data-binary", "@" + scene_file,
+                         server.base_url + "/v1/scenes")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        summary = json.loads(done.stdout)
+        self.assertTrue(summary["id"].startswith("sc_"))
+        done = self.curl("--cacert", cert, "-w", "%{http_code}", "-o", os.devnull,
+                         server.base_url + "/v1/scenes/" + summary["id"])
+        self.assertEqual(done.stdout, b"200")
+        # An unknown certificate is refused by the client; plain HTTP gets no answer.
+        self.assertEqual(self.curl(server.base_url + "/healthz").returncode, 60)
+        plain = self.curl(server.base_url.replace("https://", "http://") + "/healthz")
+        self.assertNotEqual(plain.returncode, 0)
+        self.assertNotIn(b'"status"', plain.stdout)
+        self.assertEqual(server.stop(), 0)
+
+    def test_bad_certificates_stop_the_server_before_it_touches_the_store(self):
+        cert, key = self.make_certificate("one")
+        _, other_key = self.make_certificate("two")
+        missing = os.path.join(self.tmp, "missing.pem")
+        for args, words in ((["--tls-cert", cert], "--tls-cert needs --tls-key"),
+                            (["--tls-key", key], "--tls-key needs --tls-cert"),
+                            (["--tls-cert", missing, "--tls-key", key], "--tls-cert: cannot read"),
+                            (["--tls-cert", cert, "--tls-key", other_key], "--tls-cert/--tls-key"),
+                            (["--tls-cert", key, "--tls-key", cert], "--tls-cert/--tls-key")):
+            with self.subTest(args=args):
+                data = tempfile.mkdtemp(prefix="data-", dir=self.tmp)
+                proc = subprocess.run([server_binary(), "--port", "0", "--data-dir", data] + args,
+                                      capture_output=True, timeout=30)
+                self.assertEqual(proc.returncode, 2, proc.stderr)
+                self.assertIn(words.encode(), proc.stderr)
+                self.assertEqual(os.listdir(data), [], "the store was opened")
+
+
 class ConfigTest(ServerTestCase):
     """Flags, their environment variables, --help, logs, SIGINT."""
 
@@ -1480,7 +1540,8 @@ class ConfigTest(ServerTestCase):
     START = False
 
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
-             "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web")
+             "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web",
+             "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)
