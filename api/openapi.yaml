@@ -541,6 +541,17 @@ paths:
           $ref: '#/components/responses/Forbidden'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '409':
+          description: >-
+            The scene was deleted between the request's check and the plan's
+            insert (`conflict`); no plan was stored.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
@@ -2310,6 +2321,7 @@ components:
         | forbidden | 403 | a `read`-scoped token on a method other than GET |
         | not-found | 404 | unknown path, scene or plan |
         | method-not-allowed | 405 | a known path with a wrong method (with `Allow`) |
+        | conflict | 409 | a plan's scene was deleted while the plan was submitted (nothing stored) |
         | payload-too-large | 413 | the body is over `--max-body-bytes` |
         | unsupported-media-type | 415 | a body that is not `application/json` (`multipart/form-data` for `/v1/scenes:import`) |
         | validation | 422 | JSON that is not a valid document (errors: every problem) |
@@ -2331,6 +2343,7 @@ components:
             - urn:mirsplan:problem:forbidden
             - urn:mirsplan:problem:not-found
             - urn:mirsplan:problem:method-not-allowed
+            - urn:mirsplan:problem:conflict
             - urn:mirsplan:problem:payload-too-large
             - urn:mirsplan:problem:unsupported-media-type
             - urn:mirsplan:problem:validation
@@ -2377,6 +2390,8 @@ components:
           then: {properties: {status: {const: 404}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:method-not-allowed'}}}
           then: {properties: {status: {const: 405}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:conflict'}}}
+          then: {properties: {status: {const: 409}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:payload-too-large'}}}
           then: {properties: {status: {const: 413}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:unsupported-media-type'}}}

@@ -37,7 +37,10 @@ PlanService::Submitted PlanService::submit(const api::PlanResource& plan) {
   }
   StoredPlan record{plan.id, 0, plan.scene_id, PlanState::queued,
                     api::plan_resource_to_json(plan).dump()};
-  store_.insert_plan(record);
+  if (!store_.insert_plan(record)) {
+    log_job(plan.id, "rejected", "its scene was deleted meanwhile");
+    return Submitted::scene_gone;
+  }
   feed_.work_queued();
   log_job(plan.id, api::plan_state_name(PlanState::queued), "scene " + plan.scene_id);
   return Submitted::ok;

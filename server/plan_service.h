@@ -57,8 +57,9 @@ class PlanService {
   // and starts the dispatcher, the heartbeat and the workers.
   void start();
 
-  enum class Submitted { ok, queue_full, shutting_down };
-  // Stores the queued plan; any replica's worker may run it.
+  enum class Submitted { ok, queue_full, shutting_down, scene_gone };
+  // Stores the queued plan; any replica's worker may run it. scene_gone: its
+  // scene was deleted between the request's check and the insert.
   Submitted submit(const api::PlanResource& plan);
 
   // The Plan JSON text: from this replica's live record, or the store's.

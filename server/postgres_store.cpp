@@ -96,13 +96,16 @@ class PostgresStore final : public Store {
     return exec("delete_scene", "DELETE FROM scenes WHERE id = $1 RETURNING id", {id}).rows() > 0;
   }
 
-  void insert_plan(StoredPlan& p) override {
-    const PgResult r = exec("insert_plan",
-                            "WITH i AS (INSERT INTO plans (id, scene_id, status, resource)"
-                            " VALUES ($1, $2, $3, $4) RETURNING seq, id)"
-                            " SELECT seq, pg_notify('mirsplan', 'q ' || id) FROM i",
-                            {p.id, p.scene_id, api::plan_state_name(p.status), p.resource});
+  bool insert_plan(StoredPlan& p) override {
+    const PgResult r =
+        exec("insert_plan",
+             "WITH i AS (INSERT INTO plans (id, scene_id, status, resource)"
+             " SELECT $1, $2, $3, $4 WHERE EXISTS (SELECT 1 FROM scenes WHERE id = $2)"
+             " RETURNING seq, id) SELECT seq, pg_notify('mirsplan', 'q ' || id) FROM i",
+             {p.id, p.scene_id, api::plan_state_name(p.status), p.resource});
+    if (r.rows() == 0) return false;
     p.seq = r.integer(0, 0);
+    return true;
   }
 
   std::optional<StoredPlan> get_plan(const std::string& id) override {

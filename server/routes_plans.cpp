@@ -99,6 +99,9 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
           "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
     case PlanService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
+    case PlanService::Submitted::scene_gone:
+      return send_problem(res, 409, "conflict", "Conflict",
+                          "scene '" + scene_id + "' was deleted while the plan was submitted");
     case PlanService::Submitted::ok:
       break;
   }

@@ -153,16 +153,21 @@ class SqliteStore final : public Store {
     return sqlite3_changes(db_) > 0;
   }
 
-  void insert_plan(StoredPlan& p) override {
+  bool insert_plan(StoredPlan& p) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "insert_plan");
-    Statement(db_, "INSERT INTO plans (id, scene_id, status, resource) VALUES (?, ?, ?, ?)")
+    Statement(db_,
+              "INSERT INTO plans (id, scene_id, status, resource) SELECT ?, ?, ?, ?"
+              " WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
         .bind(1, p.id)
         .bind(2, p.scene_id)
         .bind(3, api::plan_state_name(p.status))
         .bind(4, p.resource)
+        .bind(5, p.scene_id)
         .step();
+    if (sqlite3_changes(db_) == 0) return false;
     p.seq = sqlite3_last_insert_rowid(db_);
+    return true;
   }
 
   std::optional<StoredPlan> get_plan(const std::string& id) override {

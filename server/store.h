@@ -73,8 +73,11 @@ class Store {
   virtual std::vector<StoredScene> list_scenes(std::int64_t before, int limit) = 0;
   virtual bool delete_scene(const std::string& id) = 0;
 
-  // A new plan (status queued, attempt 0); sets plan.seq.
-  virtual void insert_plan(StoredPlan& plan) = 0;
+  // A new plan (status queued, attempt 0); sets plan.seq. False, and nothing
+  // stored, when its scene is not stored (deleted meanwhile): the check and
+  // the insert are one statement, so a plan never outlives a scene it was
+  // submitted for without being seen by the deletion's cancel.
+  virtual bool insert_plan(StoredPlan& plan) = 0;
   virtual std::optional<StoredPlan> get_plan(const std::string& id) = 0;
   virtual std::vector<StoredPlan> list_plans(const PlanFilter& filter, std::int64_t before,
                                              int limit) = 0;

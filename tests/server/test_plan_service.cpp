@@ -122,6 +122,12 @@ TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
   EXPECT_EQ(c["progress"]["evaluations"].get<long>(), serial.evaluations);
   EXPECT_EQ(c["attempts"], 1);
 
+  // A scene deleted between the route's check and the insert: nothing is stored.
+  api::PlanResource orphan = queued_plan("pl_orphan", request_);
+  orphan.scene_id = "sc_deleted";
+  EXPECT_EQ(service.submit(orphan), PlanService::Submitted::scene_gone);
+  EXPECT_FALSE(store_->get_plan("pl_orphan"));
+
   service.shutdown(std::chrono::seconds(0));
   EXPECT_EQ(service.submit(queued_plan("pl_d", request_)), PlanService::Submitted::shutting_down);
   const auto counters = service.counters();
@@ -146,7 +152,7 @@ TEST_F(PlanServiceTest, ReRunsWhatADeadProcessLeftUpToMaxAttempts) {
   const auto insert = [&](const std::string& id) {
     StoredPlan p{id, 0, "sc_1", api::PlanState::queued,
                  api::plan_resource_to_json(queued_plan(id, request_)).dump()};
-    store_->insert_plan(p);
+    ASSERT_TRUE(store_->insert_plan(p));
   };
   // pl_spent started twice, pl_once once; a claim takes the oldest claimable plan.
   insert("pl_spent");

@@ -25,6 +25,15 @@ StoredPlan queued(const std::string& id, const std::string& scene = "sc_a") {
   return {id, 0, scene, PlanState::queued, "{\"id\":\"" + id + "\",\"status\":\"queued\"}"};
 }
 
+// Stores the plan, its scene first if the store lacks it.
+void insert(Store& store, StoredPlan plan) {
+  if (!store.scene_exists(plan.scene_id)) {
+    StoredScene scene{plan.scene_id, 0, "{}", "{}"};
+    store.put_scene(scene);
+  }
+  ASSERT_TRUE(store.insert_plan(plan)) << plan.id;
+}
+
 // The edit a worker makes: running, one attempt more.
 void start(StoredPlan& p) {
   p.status = PlanState::running;
@@ -59,9 +68,15 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   EXPECT_EQ(older[0].id, "sc_a");
 
   StoredPlan p = queued("pl_1"), q = queued("pl_2", "sc_b");
-  store_->insert_plan(p);
-  store_->insert_plan(q);
+  EXPECT_TRUE(store_->insert_plan(p));
+  EXPECT_TRUE(store_->insert_plan(q));
   EXPECT_GT(q.seq, p.seq);
+  // A plan for a scene the store does not have (deleted meanwhile) is not stored.
+  StoredPlan orphan = queued("pl_3", "sc_gone");
+  EXPECT_FALSE(store_->insert_plan(orphan));
+  EXPECT_FALSE(store_->get_plan("pl_3"));
+  EXPECT_TRUE(store_->scene_exists("sc_a"));
+  EXPECT_FALSE(store_->scene_exists("sc_gone"));
   EXPECT_EQ(store_->get_plan("pl_1")->resource, p.resource);
   EXPECT_EQ(store_->get_plan("pl_1")->attempt, 0);
   EXPECT_EQ(store_->queued_count(), 2);
@@ -84,10 +99,7 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
 }
 
 TEST_P(StoreContract, ClaimsOldestFirstOncePerPlanAndFencesEveryWrite) {
-  for (const char* id : {"pl_1", "pl_2"}) {
-    StoredPlan p = queued(id);
-    store_->insert_plan(p);
-  }
+  for (const char* id : {"pl_1", "pl_2"}) insert(*store_, queued(id));
   const auto first = store_->claim("replica-a", 30, start);
   ASSERT_TRUE(first);
   EXPECT_EQ(first->id, "pl_1");
@@ -124,8 +136,7 @@ TEST_P(StoreContract, ClaimsOldestFirstOncePerPlanAndFencesEveryWrite) {
 }
 
 TEST_P(StoreContract, ALapsedLeaseIsClaimedAgainAndTheOldAttemptIsFencedOut) {
-  StoredPlan p = queued("pl_1");
-  store_->insert_plan(p);
+  insert(*store_, queued("pl_1"));
   const auto first = store_->claim("replica-a", 0.3, start);
   ASSERT_TRUE(first);
   EXPECT_FALSE(store_->claim("replica-b", 0.3, start));
@@ -154,8 +165,7 @@ TEST_P(StoreContract, ALapsedLeaseIsClaimedAgainAndTheOldAttemptIsFencedOut) {
 }
 
 TEST_P(StoreContract, AClaimEditMayEndThePlanInsteadOfRunningIt) {
-  StoredPlan p = queued("pl_1");
-  store_->insert_plan(p);
+  insert(*store_, queued("pl_1"));
   const auto ended = store_->claim("replica-a", 30, [](StoredPlan& plan) {
     plan.status = PlanState::failed;
     plan.resource = R"({"status":"failed"})";
@@ -202,8 +212,7 @@ TEST(SqliteStore, KeepsRecordsAndTheLeaseColumnsAcrossReopening) {
   fs::remove_all(dir);
   {
     auto store = open_sqlite_store(dir.string());
-    StoredPlan p = queued("pl_1");
-    store->insert_plan(p);
+    insert(*store, queued("pl_1"));
     ASSERT_TRUE(store->claim("gone", 3600, start));
   }
   auto store = open_sqlite_store(dir.string());
