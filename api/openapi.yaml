@@ -101,7 +101,8 @@ info:
     flags win): `--host` (127.0.0.1), `--port` (8080; 0 picks a free port),
     `--workers` (the machine's cores), `--queue-limit` (64),
     `--max-plan-seconds` (600), `--max-wait-seconds` (60),
-    `--max-body-bytes` (67108864), `--data-dir` (./data), `--database`
+    `--max-body-bytes` (67108864), `--max-scene-points` (2000000: a scene
+    with more surface points is a 422 at `/objects`), `--data-dir` (./data), `--database`
     (a `postgresql://` URL; unset: SQLite in `--data-dir`), `--lease-seconds`
     (30), `--max-attempts` (3), `--replica-name` (host name and process id),
     `--auth-token-file`, `--tls-cert` and `--tls-key` (PEM: serve HTTPS),

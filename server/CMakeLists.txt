@@ -42,6 +42,7 @@ add_library(mirsplan_server STATIC
   routes_scene_import.cpp
   routes_scenes.cpp
   routes_web.cpp
+  scene_limits.cpp
   scene_registry.cpp
   sqlite_store.cpp
   web_assets.cpp

@@ -94,6 +94,13 @@ const std::vector<Flag>& flags() {
          return to_long(v, 1024, 1L << 34, &n) &&
                 (c.max_body_bytes = static_cast<std::size_t>(n), true);
        }},
+      {"max-scene-points", "MIRSPLAN_MAX_SCENE_POINTS",
+       "surface points a scene may have in all; more is a 422 (default 2000000)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 1000000000, &n) &&
+                (c.max_scene_points = static_cast<std::size_t>(n), true);
+       }},
       {"data-dir", "MIRSPLAN_DATA_DIR",
        "folder of the SQLite store (default ./data; :memory: keeps nothing)",
        [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},

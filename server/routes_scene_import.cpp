@@ -10,6 +10,7 @@
 #include "server/clock.h"
 #include "server/http_support.h"
 #include "server/ids.h"
+#include "server/scene_limits.h"
 
 namespace mirsplan::server {
 namespace {
@@ -113,6 +114,8 @@ void import_scene(Services& s, const httplib::Request& req, httplib::Response& r
     // workers' pool is not shared, so an import never delays a plan's tasks.
     const SerialRunner runner;
     const api::SceneImport imported = api::import_scene(manifest, upload.files, &runner);
+    // The manifest's objects, as imported, before their hulls are built.
+    check_scene_points(imported.scene, s.config.max_scene_points, "/objects");
     std::shared_ptr<const Scene> scene;
     try {
       scene = std::make_shared<const Scene>(api::build_scene(imported.scene));

@@ -8,6 +8,7 @@
 #include "server/http_support.h"
 #include "server/ids.h"
 #include "server/log.h"
+#include "server/scene_limits.h"
 
 namespace mirsplan::server {
 namespace {
@@ -40,6 +41,7 @@ void create_scene(Services& s, const httplib::Request& req, httplib::Response& r
   }
   try {
     if (!spec) spec = api::parse_scene(*doc);
+    check_scene_points(*spec, s.config.max_scene_points, "/objects");
     const double parse_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
     const TaskRunner* runner = s.plans.runner();

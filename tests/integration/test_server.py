@@ -1473,6 +1473,30 @@ class AuthTest(ServerTestCase):
 # ==================================================================== config
 
 
+class SceneLimitTest(ServerTestCase):
+    """--max-scene-points: a larger scene is a 422 naming its count, and nothing is stored."""
+
+    OWN_SERVER = True
+    START = False
+
+    def test_a_scene_over_max_scene_points_is_refused_with_its_count(self):
+        points = sum(len(cube(0, 0, 0)) for _ in range(2))  # tiny_scene: two cubes
+        server = self.start_server("--max-scene-points", str(points - 1))
+        self.http = Http(server.base_url)
+        resp, doc = self.call("POST", "/v1/scenes", body=tiny_scene(), expect=422)
+        self.assert_problem(resp, doc, 422, "validation", pointer="/objects")
+        message = doc["errors"][0]["message"]
+        self.assertIn("has %d surface points" % points, message)
+        self.assertIn("at most %d (--max-scene-points)" % (points - 1), message)
+        _, page = self.call("GET", "/v1/scenes", expect=200)
+        self.assertEqual(page["items"], [], "nothing stored")
+        self.assertEqual(server.stop(), 0)
+        server = self.start_server("--max-scene-points", str(points))
+        self.http = Http(server.base_url)
+        self.upload(tiny_scene())  # exactly at the limit
+        self.assertEqual(server.stop(), 0)
+
+
 class TlsTest(ServerTestCase):
     """--tls-cert and --tls-key: HTTPS with a certificate the test makes, checked with curl."""
 
@@ -1541,7 +1565,8 @@ class ConfigTest(ServerTestCase):
 
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
              "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web",
-             "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key")
+             "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key",
+             "max-scene-points")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)
