@@ -100,6 +100,8 @@ info:
     **Server flags** (each also from the environment as `MIRSPLAN_<UPPER_SNAKE>`,
     flags win): `--host` (127.0.0.1), `--port` (8080; 0 picks a free port),
     `--workers` (the machine's cores), `--queue-limit` (64),
+    `--max-plans-per-token` (32 queued or running plans a token, on all
+    replicas; 0: no limit),
     `--max-plan-seconds` (600), `--max-wait-seconds` (60),
     `--max-body-bytes` (67108864), `--max-scene-points` (2000000: a scene
     with more surface points is a 422 at `/objects`), `--data-dir` (./data), `--database`
@@ -558,7 +560,10 @@ paths:
         '422':
           $ref: '#/components/responses/ValidationFailed'
         '429':
-          description: The job queue is full (`queue-full`); retry later.
+          description: >-
+            The job queue is full (`queue-full`), or the caller's token has
+            `--max-plans-per-token` plans queued or running (`token-limit`);
+            retry later.
           headers:
             Retry-After:
               description: Seconds to wait before retrying (an integer).
@@ -2327,6 +2332,7 @@ components:
         | unsupported-media-type | 415 | a body that is not `application/json` (`multipart/form-data` for `/v1/scenes:import`) |
         | validation | 422 | JSON that is not a valid document (errors: every problem) |
         | queue-full | 429 | the job queue is full (with `Retry-After`) |
+        | token-limit | 429 | the token has `--max-plans-per-token` plans queued or running (with `Retry-After`) |
         | shutting-down | 503 | the server is stopping |
         | store-unavailable | 503 | the database cannot be reached; nothing was changed (with `Retry-After`) |
         | busy | 503 | too many `?wait=` calls and event streams are open (with `Retry-After`) |
@@ -2349,6 +2355,7 @@ components:
             - urn:mirsplan:problem:unsupported-media-type
             - urn:mirsplan:problem:validation
             - urn:mirsplan:problem:queue-full
+            - urn:mirsplan:problem:token-limit
             - urn:mirsplan:problem:shutting-down
             - urn:mirsplan:problem:store-unavailable
             - urn:mirsplan:problem:busy
@@ -2400,6 +2407,8 @@ components:
         - if: {properties: {type: {const: 'urn:mirsplan:problem:validation'}}}
           then: {properties: {status: {const: 422}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:queue-full'}}}
+          then: {properties: {status: {const: 429}}}
+        - if: {properties: {type: {const: 'urn:mirsplan:problem:token-limit'}}}
           then: {properties: {status: {const: 429}}}
         - if: {properties: {type: {const: 'urn:mirsplan:problem:shutting-down'}}}
           then: {properties: {status: {const: 503}}}

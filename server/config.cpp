@@ -79,6 +79,12 @@ const std::vector<Flag>& flags() {
          long n;
          return to_long(v, 1, 1000000, &n) && (c.queue_limit = static_cast<std::size_t>(n), true);
        }},
+      {"max-plans-per-token", "MIRSPLAN_MAX_PLANS_PER_TOKEN",
+       "plans one bearer token may have queued or running, on all replicas, before POST "
+       "/v1/plans answers 429 (default 32; 0: no limit)",
+       [](ServerConfig& c, const std::string& v) {
+         return to_long(v, 0, 1000000, &c.max_plans_per_token);
+       }},
       {"max-plan-seconds", "MIRSPLAN_MAX_PLAN_SECONDS", "wall-time cap of one plan (default 600)",
        [](ServerConfig& c, const std::string& v) {
          return to_double(v, 0.001, 86400, &c.max_plan_seconds);

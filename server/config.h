@@ -14,6 +14,7 @@ struct ServerConfig {
   int port = 8080;  // 0: any free port
   int workers = 0;  // 0: the machine's cores
   std::size_t queue_limit = 64;
+  long max_plans_per_token = 32;  // with --auth-token-file; 0: no limit
   double max_plan_seconds = 600;
   double max_wait_seconds = 60;
   std::size_t max_body_bytes = 64u << 20;

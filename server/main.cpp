@@ -90,9 +90,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   SceneRegistry scenes(*store);
-  PlanService plans(*store, scenes,
-                    {config->workers, config->max_plan_seconds, config->queue_limit,
-                     config->lease_seconds, config->max_attempts, replica_name(*config)});
+  PlanService plans(
+      *store, scenes,
+      {config->workers, config->max_plan_seconds, config->queue_limit, config->max_plans_per_token,
+       config->lease_seconds, config->max_attempts, replica_name(*config)});
   Metrics metrics;
   Services services{*config, *store, scenes, plans, metrics, auth, web ? &*web : nullptr};
   HttpServer http(services, std::move(listener));

@@ -29,14 +29,23 @@ void PlanService::start() {
   dispatcher_ = std::thread([this] { dispatch_loop(); });
 }
 
-PlanService::Submitted PlanService::submit(const api::PlanResource& plan) {
+PlanService::Submitted PlanService::submit(const api::PlanResource& plan,
+                                           const std::string& token_id) {
   if (stopping_) return Submitted::shutting_down;
   if (store_.queued_count() >= static_cast<long>(options_.queue_limit)) {
     log_job(plan.id, "rejected", "queue full");
     return Submitted::queue_full;
   }
-  StoredPlan record{plan.id, 0, plan.scene_id, PlanState::queued,
-                    api::plan_resource_to_json(plan).dump()};
+  // Checked, then inserted: concurrent submissions with one token may pass
+  // the limit by their number, never by more.
+  if (!token_id.empty() && options_.max_plans_per_token > 0 &&
+      store_.unfinished_count(token_id) >= options_.max_plans_per_token) {
+    log_job(plan.id, "rejected", "token " + token_id + " has its plans queued or running");
+    return Submitted::token_full;
+  }
+  StoredPlan record{
+      plan.id, 0,     plan.scene_id, PlanState::queued, api::plan_resource_to_json(plan).dump(),
+      0,       false, token_id};
   if (!store_.insert_plan(record)) {
     log_job(plan.id, "rejected", "its scene was deleted meanwhile");
     return Submitted::scene_gone;

@@ -42,7 +42,8 @@ struct LivePlan {
 struct PlanServiceOptions {
   int workers = 1;
   double max_plan_seconds = 600;
-  std::size_t queue_limit = 64;  // queued plans, across replicas
+  std::size_t queue_limit = 64;   // queued plans, across replicas
+  long max_plans_per_token = 32;  // queued or running, across replicas; 0: no limit
   double lease_seconds = 30;
   int max_attempts = 3;
   std::string owner = "local";  // this replica's name in the leases it holds
@@ -57,10 +58,12 @@ class PlanService {
   // and starts the dispatcher, the heartbeat and the workers.
   void start();
 
-  enum class Submitted { ok, queue_full, shutting_down, scene_gone };
-  // Stores the queued plan; any replica's worker may run it. scene_gone: its
-  // scene was deleted between the request's check and the insert.
-  Submitted submit(const api::PlanResource& plan);
+  enum class Submitted { ok, queue_full, token_full, shutting_down, scene_gone };
+  // Stores the queued plan; any replica's worker may run it. token_full: the
+  // token (auth.h's token_id; empty without auth) already has
+  // max_plans_per_token plans queued or running. scene_gone: its scene was
+  // deleted between the request's check and the insert.
+  Submitted submit(const api::PlanResource& plan, const std::string& token_id = "");
 
   // The Plan JSON text: from this replica's live record, or the store's.
   std::optional<std::string> resource_text(const std::string& id);

@@ -17,7 +17,8 @@ using api::PlanState;
 namespace {
 
 StoredPlan record_of(const api::PlanResource& r) {
-  return {r.id, 0, r.scene_id, r.status, api::plan_resource_to_json(r).dump(), r.attempts};
+  return {r.id,       0,     r.scene_id, r.status, api::plan_resource_to_json(r).dump(),
+          r.attempts, false, {}};
 }
 
 // How long a claimed plan's lease may go unrenewed before another replica

@@ -35,6 +35,9 @@ constexpr const char* kMigrations[] = {
     "CREATE INDEX plans_by_status ON plans (status, seq);"
     // The claim's scan: only unfinished plans, oldest first.
     "CREATE INDEX plans_claimable ON plans (seq) WHERE status IN ('queued', 'running');",
+    // 2: who submitted a plan, for --max-plans-per-token.
+    "ALTER TABLE plans ADD COLUMN token_id TEXT;"
+    "CREATE INDEX plans_by_token ON plans (token_id) WHERE status IN ('queued', 'running');",
 };
 
 api::PlanState stored_state(const std::string& name) {
@@ -43,10 +46,10 @@ api::PlanState stored_state(const std::string& name) {
 }
 
 StoredPlan plan_row(const PgResult& r, int row) {
-  return {r.text(row, 0),   r.integer(row, 1),
-          r.text(row, 2),   stored_state(r.text(row, 3)),
-          r.text(row, 4),   static_cast<int>(r.integer(row, 5)),
-          r.boolean(row, 6)};
+  return {r.text(row, 0),    r.integer(row, 1),
+          r.text(row, 2),    stored_state(r.text(row, 3)),
+          r.text(row, 4),    static_cast<int>(r.integer(row, 5)),
+          r.boolean(row, 6), {}};  // token_id: only counted, never read back
 }
 
 std::string seconds_text(double seconds) { return std::to_string(seconds); }
@@ -99,10 +102,11 @@ class PostgresStore final : public Store {
   bool insert_plan(StoredPlan& p) override {
     const PgResult r =
         exec("insert_plan",
-             "WITH i AS (INSERT INTO plans (id, scene_id, status, resource)"
-             " SELECT $1, $2, $3, $4 WHERE EXISTS (SELECT 1 FROM scenes WHERE id = $2)"
-             " RETURNING seq, id) SELECT seq, pg_notify('mirsplan', 'q ' || id) FROM i",
-             {p.id, p.scene_id, api::plan_state_name(p.status), p.resource});
+             "WITH i AS (INSERT INTO plans (id, scene_id, status, resource, token_id)"
+             " SELECT $1, $2, $3, $4, NULLIF($5, '') WHERE EXISTS (SELECT 1 FROM scenes"
+             " WHERE id = $2) RETURNING seq, id) SELECT seq, pg_notify('mirsplan', 'q ' || id)"
+             " FROM i",
+             {p.id, p.scene_id, api::plan_state_name(p.status), p.resource, p.token_id});
     if (r.rows() == 0) return false;
     p.seq = r.integer(0, 0);
     return true;
@@ -152,6 +156,14 @@ class PostgresStore final : public Store {
   long queued_count() override {
     return static_cast<long>(
         exec("queued_count", "SELECT COUNT(*) FROM plans WHERE status = 'queued'").integer(0, 0));
+  }
+
+  long unfinished_count(const std::string& token_id) override {
+    return static_cast<long>(exec("unfinished_count",
+                                  "SELECT COUNT(*) FROM plans WHERE token_id = $1 AND status IN"
+                                  " ('queued', 'running')",
+                                  {token_id})
+                                 .integer(0, 0));
   }
 
   std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,

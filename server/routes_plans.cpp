@@ -91,12 +91,17 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   plan.scene_id = scene_id;
   plan.status = api::PlanState::queued;
   plan.created_at = now_rfc3339();
-  switch (s.plans.submit(plan)) {
+  switch (s.plans.submit(plan, current_request().token_id)) {
     case PlanService::Submitted::queue_full:
       res.set_header("Retry-After", "5");
       return send_problem(
           res, 429, "queue-full", "Too many plans queued",
           "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
+    case PlanService::Submitted::token_full:
+      res.set_header("Retry-After", "5");
+      return send_problem(res, 429, "token-limit", "Too many plans for this token",
+                          "this token has " + std::to_string(s.config.max_plans_per_token) +
+                              " plans queued or running (--max-plans-per-token); retry later");
     case PlanService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
     case PlanService::Submitted::scene_gone:

@@ -57,10 +57,10 @@ constexpr const char* kPlanColumns =
     "id, seq, scene_id, status, resource, attempt, cancel_requested";
 
 StoredPlan plan_row(const Statement& q) {
-  return {q.text(0),        q.integer(1),
-          q.text(2),        stored_state(q.text(3)),
-          q.text(4),        static_cast<int>(q.integer(5)),
-          q.integer(6) != 0};
+  return {q.text(0),         q.integer(1),
+          q.text(2),         stored_state(q.text(3)),
+          q.text(4),         static_cast<int>(q.integer(5)),
+          q.integer(6) != 0, {}};  // token_id: only counted, never read back
 }
 
 double unix_seconds() {
@@ -83,6 +83,9 @@ constexpr const char* kMigrations[] = {
     "ALTER TABLE plans ADD COLUMN lease_owner TEXT;"
     "ALTER TABLE plans ADD COLUMN lease_until REAL;"
     "ALTER TABLE plans ADD COLUMN cancel_requested INTEGER NOT NULL DEFAULT 0;",
+    // 3: who submitted a plan, for --max-plans-per-token.
+    "ALTER TABLE plans ADD COLUMN token_id TEXT;"
+    "CREATE INDEX plans_by_token ON plans (token_id, status);",
 };
 
 class SqliteStore final : public Store {
@@ -157,13 +160,14 @@ class SqliteStore final : public Store {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "insert_plan");
     Statement(db_,
-              "INSERT INTO plans (id, scene_id, status, resource) SELECT ?, ?, ?, ?"
-              " WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
+              "INSERT INTO plans (id, scene_id, status, resource, token_id)"
+              " SELECT ?, ?, ?, ?, NULLIF(?, '') WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
         .bind(1, p.id)
         .bind(2, p.scene_id)
         .bind(3, api::plan_state_name(p.status))
         .bind(4, p.resource)
-        .bind(5, p.scene_id)
+        .bind(5, p.token_id)
+        .bind(6, p.scene_id)
         .step();
     if (sqlite3_changes(db_) == 0) return false;
     p.seq = sqlite3_last_insert_rowid(db_);
@@ -229,6 +233,16 @@ class SqliteStore final : public Store {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "queued_count");
     Statement q(db_, "SELECT COUNT(*) FROM plans WHERE status = 'queued'");
+    q.step();
+    return static_cast<long>(q.integer(0));
+  }
+
+  long unfinished_count(const std::string& token_id) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "unfinished_count");
+    Statement q(
+        db_, "SELECT COUNT(*) FROM plans WHERE token_id = ? AND status IN ('queued', 'running')");
+    q.bind(1, token_id);
     q.step();
     return static_cast<long>(q.integer(0));
   }

@@ -48,6 +48,7 @@ struct StoredPlan {
   std::string resource;                            // the Plan JSON text
   int attempt = 0;                                 // the fence: claims so far
   bool cancel_requested = false;                   // DELETE reached a running plan
+  std::string token_id{};  // who submitted it (auth.h token_id()); empty without auth
 };
 
 struct PlanFilter {
@@ -87,6 +88,8 @@ class Store {
   virtual std::vector<StoredPlan> unfinished_plans() = 0;
   virtual std::map<api::PlanState, long> plan_counts() = 0;  // by status
   virtual long queued_count() = 0;
+  // Queued and running plans submitted with this token (--max-plans-per-token).
+  virtual long unfinished_count(const std::string& token_id) = 0;
 
   // Takes the oldest plan that is queued or running with a lapsed lease,
   // lets `edit` decide what it becomes, and writes that: a running plan with

@@ -1451,6 +1451,32 @@ class AuthTest(ServerTestCase):
         for token in (self.TOKENS[0], self.READ_TOKEN):
             self.assertIn("tk_" + hashlib.sha256(token.encode()).hexdigest()[:12], log)
 
+    def test_max_plans_per_token_holds_a_token_not_the_others(self):
+        path = os.path.join(self.tmp_tokens, "two")
+        with open(path, "w") as f:
+            f.write("busy-token-000000000000\nother-token-11111111111\n")
+        server = self.start_server("--auth-token-file", path, "--max-plans-per-token", "1")
+        http = Http(server.base_url)
+        busy, other = ({"Authorization": "Bearer " + t} for t in ("busy-token-000000000000", "other-token-11111111111"))
+        _, summary = self.call("POST", "/v1/scenes", body=dumps(tiny_scene()),
+                               headers=busy, expect=201, http=http)
+        _, first = self.call("POST", "/v1/plans", body=dict(long_request(tiny_request()), scene_id=summary["id"]),
+                             headers=busy, expect=202, http=http)
+        resp, doc = self.call("POST", "/v1/plans", body=dict(tiny_request(), scene_id=summary["id"]),
+                              headers=busy, expect=429, http=http)
+        self.assert_problem(resp, doc, 429, "token-limit")
+        self.assertEqual(resp.header("Retry-After"), "5")
+        self.call("POST", "/v1/plans", query={"wait": 30}, body=dict(tiny_request(), scene_id=summary["id"]),
+                  headers=other, expect=200, http=http)
+        self.call("DELETE", "/v1/plans/{id}", id=first["id"], headers=busy, expect=202, http=http)
+        deadline = time.monotonic() + 15
+        while self.call("GET", "/v1/plans/{id}", id=first["id"], headers=busy, http=http)[1]["status"] not in FINISHED:
+            self.assertLess(time.monotonic(), deadline)
+            time.sleep(0.05)
+        self.call("POST", "/v1/plans", query={"wait": 30}, body=dict(tiny_request(), scene_id=summary["id"]),
+                  headers=busy, expect=200, http=http)
+        self.assertEqual(server.stop(), 0)
+
     def test_operations_stay_open(self):
         self.call("GET", "/healthz", expect=200)
         self.call("GET", "/readyz", expect=200)
@@ -1566,7 +1592,7 @@ class ConfigTest(ServerTestCase):
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
              "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web",
              "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key",
-             "max-scene-points")
+             "max-scene-points", "max-plans-per-token")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)

@@ -80,7 +80,7 @@ class PlanServiceTest : public ::testing::Test {
 };
 
 TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
-  PlanService service(*store_, scenes_, {2, 600, 8, 30, 3, "test"});
+  PlanService service(*store_, scenes_, {2, 600, 8, 0, 30, 3, "test"});
   service.start();
   // Two plans with no end of their own fill both workers; a third waits in the queue.
   PlanRequest endless = request_;
@@ -136,6 +136,31 @@ TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
   EXPECT_EQ(counters.leases_lost, 0u);
 }
 
+// --max-plans-per-token: queued and running plans count against their token,
+// in the store (so across replicas); other tokens and anonymous callers are not held up.
+TEST_F(PlanServiceTest, HoldsEachTokenToItsPlansQueuedOrRunning) {
+  PlanService service(*store_, scenes_, {1, 600, 8, 2, 30, 3, "test"});
+  service.start();
+  PlanRequest endless = request_;
+  endless.optimizer.max_evaluations = 10'000'000;
+  endless.optimizer.restarts = 1000;
+  using S = PlanService::Submitted;
+  EXPECT_EQ(service.submit(queued_plan("pl_1", endless), "tk_a"), S::ok);
+  EXPECT_EQ(service.submit(queued_plan("pl_2", endless), "tk_a"), S::ok);
+  ASSERT_TRUE(wait_running(*store_, "pl_1"));  // one running, one queued: both count
+  EXPECT_EQ(service.submit(queued_plan("pl_3", request_), "tk_a"), S::token_full);
+  EXPECT_FALSE(store_->get_plan("pl_3"));
+  EXPECT_EQ(service.submit(queued_plan("pl_4", request_), "tk_b"), S::ok);
+  EXPECT_EQ(service.submit(queued_plan("pl_5", request_)), S::ok);  // no auth, no token
+  EXPECT_EQ(store_->unfinished_count("tk_a"), 2);
+  // One ends: the token may submit again.
+  EXPECT_EQ(service.cancel("pl_2").kind, PlanService::Cancelled::cancelling);
+  EXPECT_EQ(store_->unfinished_count("tk_a"), 1);
+  EXPECT_EQ(service.submit(queued_plan("pl_6", request_), "tk_a"), S::ok);
+  for (const char* id : {"pl_1", "pl_6"}) (void)service.cancel(id);
+  service.shutdown(std::chrono::seconds(0));
+}
+
 // Plans a dead process left behind: each is run again up to max_attempts,
 // then ends failed: interrupted.
 TEST_F(PlanServiceTest, ReRunsWhatADeadProcessLeftUpToMaxAttempts) {
@@ -162,7 +187,7 @@ TEST_F(PlanServiceTest, ReRunsWhatADeadProcessLeftUpToMaxAttempts) {
   insert("pl_once");
   ASSERT_EQ(claim_as_dead()->id, "pl_once");
   store_->release_all_leases();
-  PlanService service(*store_, scenes_, {1, 600, 1, 30, 2, "next"});
+  PlanService service(*store_, scenes_, {1, 600, 1, 0, 30, 2, "next"});
   service.start();
   for (const char* id : {"pl_once", "pl_spent"})
     ASSERT_TRUE(service.wait(id, std::chrono::steady_clock::now() + kPatience)) << id;
