@@ -77,9 +77,21 @@ PgPool::Lease PgPool::borrow() {
   try {
     return Lease(*this, std::make_unique<PgConnection>(url_));
   } catch (...) {
-    std::lock_guard relock(mutex_);
-    --open_;
-    returned_.notify_one();
+    {
+      std::lock_guard relock(mutex_);
+      --open_;
+      returned_.notify_one();
+    }
+    drop_idle();
+    throw;
+  }
+}
+
+PgResult PgPool::Lease::exec(const std::string& sql, const std::vector<PgParam>& params) {
+  try {
+    return conn_->exec(sql, params);
+  } catch (const StoreUnavailable&) {
+    pool_.drop_idle();
     throw;
   }
 }

@@ -52,13 +52,17 @@ class PgPool {
  public:
   PgPool(std::string url, int size) : url_(std::move(url)), size_(size) {}
 
-  // A connection for the scope of one call (or one transaction).
+  // A connection for the scope of one call (or one transaction). A failed
+  // connect closes the idle connections as well (the server went away).
   class Lease {
    public:
     Lease(PgPool& pool, std::unique_ptr<PgConnection> conn) : pool_(pool), conn_(std::move(conn)) {}
     ~Lease() { pool_.give_back(std::move(conn_)); }
     Lease(const Lease&) = delete;
     Lease& operator=(const Lease&) = delete;
+    // A statement on the lent connection. When it finds the server gone,
+    // the pool's idle connections are closed too: they are as dead as this one.
+    PgResult exec(const std::string& sql, const std::vector<PgParam>& params = {});
     PgConnection* operator->() { return conn_.get(); }
 
    private:

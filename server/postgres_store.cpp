@@ -169,22 +169,22 @@ class PostgresStore final : public Store {
   std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,
                                   const ClaimEdit& edit) override {
     LatencyTimer timer(latency_, "claim");
-    auto conn = borrow();
+    auto conn = pool_.borrow();
     try {
-      conn->exec("BEGIN");
+      conn.exec("BEGIN");
       // SKIP LOCKED: a row another replica is claiming right now is passed over.
-      const PgResult r = conn->exec(std::string("SELECT ") + kPlanColumns +
-                                    " FROM plans WHERE status = 'queued' OR (status = 'running'"
-                                    " AND lease_until < now()) ORDER BY seq LIMIT 1"
-                                    " FOR UPDATE SKIP LOCKED");
+      const PgResult r = conn.exec(std::string("SELECT ") + kPlanColumns +
+                                   " FROM plans WHERE status = 'queued' OR (status = 'running'"
+                                   " AND lease_until < now()) ORDER BY seq LIMIT 1"
+                                   " FOR UPDATE SKIP LOCKED");
       if (r.rows() == 0) {
-        conn->exec("COMMIT");
+        conn.exec("COMMIT");
         return std::nullopt;
       }
       StoredPlan plan = plan_row(r, 0);
       edit(plan);
       const bool running = plan.status == api::PlanState::running;
-      conn->exec(
+      conn.exec(
           "WITH u AS (UPDATE plans SET status = $1, resource = $2, attempt = $3,"
           " lease_owner = $4, lease_until = now() + $5::float8 * interval '1 second',"
           " cancel_requested = FALSE WHERE id = $6 RETURNING id)"
@@ -192,13 +192,12 @@ class PostgresStore final : public Store {
           {api::plan_state_name(plan.status), plan.resource, std::to_string(plan.attempt),
            running ? PgParam(owner) : std::nullopt,
            running ? PgParam(seconds_text(lease_seconds)) : std::nullopt, plan.id});
-      conn->exec("COMMIT");
+      conn.exec("COMMIT");
       plan.cancel_requested = false;
       return plan;
-    } catch (const std::exception& e) {
+    } catch (...) {
       // A transaction left open would go back to the pool with its row locks.
       if (conn->healthy()) PQclear(PQexec(conn->raw(), "ROLLBACK"));
-      if (dynamic_cast<const StoreUnavailable*>(&e)) pool_.drop_idle();
       throw;
     }
   }
@@ -238,27 +237,11 @@ class PostgresStore final : public Store {
   const char* backend() const override { return "postgresql"; }
 
  private:
-  PgPool::Lease borrow() {
-    try {
-      return pool_.borrow();
-    } catch (const StoreUnavailable&) {
-      pool_.drop_idle();
-      throw;
-    }
-  }
-
   // One statement on a pooled connection, timed under `operation`.
   PgResult exec(const char* operation, const std::string& sql,
                 const std::vector<PgParam>& params = {}) {
     LatencyTimer timer(latency_, operation);
-    auto conn = borrow();
-    try {
-      return conn->exec(sql, params);
-    } catch (const StoreUnavailable&) {
-      // The server went away: the idle connections are as dead as this one.
-      pool_.drop_idle();
-      throw;
-    }
+    return pool_.borrow().exec(sql, params);
   }
 
   static std::vector<StoredPlan> rows(const PgResult& r) {
@@ -270,18 +253,18 @@ class PostgresStore final : public Store {
   // Under an advisory lock, so replicas starting together migrate once.
   void migrate() {
     auto conn = pool_.borrow();
-    conn->exec("BEGIN");
-    conn->exec("SELECT pg_advisory_xact_lock($1::bigint)", {std::to_string(kMigrationLock)});
-    conn->exec(
+    conn.exec("BEGIN");
+    conn.exec("SELECT pg_advisory_xact_lock($1::bigint)", {std::to_string(kMigrationLock)});
+    conn.exec(
         "CREATE TABLE IF NOT EXISTS mirsplan_schema (version INTEGER PRIMARY KEY,"
         " applied_at TIMESTAMPTZ NOT NULL DEFAULT now())");
     const long long version =
-        conn->exec("SELECT COALESCE(MAX(version), 0) FROM mirsplan_schema").integer(0, 0);
+        conn.exec("SELECT COALESCE(MAX(version), 0) FROM mirsplan_schema").integer(0, 0);
     for (std::size_t v = static_cast<std::size_t>(version); v < std::size(kMigrations); ++v) {
-      conn->exec(kMigrations[v]);
-      conn->exec("INSERT INTO mirsplan_schema (version) VALUES ($1)", {std::to_string(v + 1)});
+      conn.exec(kMigrations[v]);
+      conn.exec("INSERT INTO mirsplan_schema (version) VALUES ($1)", {std::to_string(v + 1)});
     }
-    conn->exec("COMMIT");
+    conn.exec("COMMIT");
   }
 
   void listen_loop() {
