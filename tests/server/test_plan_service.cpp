@@ -71,10 +71,14 @@ class PlanServiceTest : public ::testing::Test {
     request_ = abdomen_.request;
     request_.steps = 30;
     request_.optimizer.max_evaluations = 300;
+    // The most the request document allows: minutes of work, ended by cancels.
+    endless_ = request_;
+    endless_.optimizer.max_evaluations = 10'000'000;
+    endless_.optimizer.restarts = 1000;
   }
 
   SyntheticAbdomen abdomen_;
-  PlanRequest request_;
+  PlanRequest request_, endless_;
   std::unique_ptr<Store> store_ = open_sqlite_store(":memory:");
   SceneRegistry scenes_{*store_};
 };
@@ -83,10 +87,7 @@ TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
   PlanService service(*store_, scenes_, {2, 600, 8, 0, 30, 3, "test"});
   service.start();
   // Two plans with no end of their own fill both workers; a third waits in the queue.
-  PlanRequest endless = request_;
-  // The most the request document allows: minutes of work, ended by the cancels.
-  endless.optimizer.max_evaluations = 10'000'000;
-  endless.optimizer.restarts = 1000;
+  const PlanRequest& endless = endless_;
   ASSERT_EQ(service.submit(queued_plan("pl_a", endless)), PlanService::Submitted::ok);
   ASSERT_EQ(service.submit(queued_plan("pl_b", endless)), PlanService::Submitted::ok);
   ASSERT_TRUE(wait_running(*store_, "pl_a"));
@@ -141,9 +142,7 @@ TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {
 TEST_F(PlanServiceTest, HoldsEachTokenToItsPlansQueuedOrRunning) {
   PlanService service(*store_, scenes_, {1, 600, 8, 2, 30, 3, "test"});
   service.start();
-  PlanRequest endless = request_;
-  endless.optimizer.max_evaluations = 10'000'000;
-  endless.optimizer.restarts = 1000;
+  const PlanRequest& endless = endless_;
   using S = PlanService::Submitted;
   EXPECT_EQ(service.submit(queued_plan("pl_1", endless), "tk_a"), S::ok);
   EXPECT_EQ(service.submit(queued_plan("pl_2", endless), "tk_a"), S::ok);
