@@ -61,6 +61,17 @@ void check_stl_layout(const std::string& bytes) {
       " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated?)");
 }
 
+// Assimp 5.2's PLY reader never returns on a header that does not end (it
+// spins at the end of the bytes, found by tests/fuzz): a PLY file must have
+// its end_header line before Assimp sees it.
+void check_ply_header(const std::string& bytes) {
+  for (std::size_t at = bytes.find("end_header"); at != std::string::npos;
+       at = bytes.find("end_header", at + 1)) {
+    if (at == 0 || bytes[at - 1] == '\n' || bytes[at - 1] == '\r') return;
+  }
+  throw AnatomyFileError("not a PLY file: its header has no end_header line (truncated?)");
+}
+
 // Joins vertices by their exact float position across all meshes of the
 // scene (Assimp's JoinIdenticalVertices works within one mesh only).
 class VertexJoiner {
@@ -137,6 +148,7 @@ std::optional<MeshFormat> mesh_format_of(const std::string& filename) {
 MeshFile read_mesh(const std::string& bytes, MeshFormat format) {
   if (bytes.empty()) throw AnatomyFileError("the file is empty");
   if (format == MeshFormat::stl) check_stl_layout(bytes);
+  if (format == MeshFormat::ply) check_ply_header(bytes);
 
   Assimp::Importer importer;
   // Only positions matter; dropping the per-face normals STL gives every
