@@ -121,6 +121,14 @@ TriangleMesh merged_triangles(const aiScene& scene) {
     for (unsigned f = 0; f < part.mNumFaces; ++f) {
       const aiFace& face = part.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines bound no volume
+      // Assimp does not validate (aiProcess_ValidateDataStructure is off), and
+      // its PLY reader passes on indices past the vertices (found by tests/fuzz).
+      for (unsigned c = 0; c < 3; ++c) {
+        if (face.mIndices[c] >= part.mNumVertices) {
+          throw AnatomyFileError("a face refers to vertex " + std::to_string(face.mIndices[c]) +
+                                 " of " + std::to_string(part.mNumVertices));
+        }
+      }
       const std::array<int, 3> t = {ids[face.mIndices[0]], ids[face.mIndices[1]],
                                     ids[face.mIndices[2]]};
       // A triangle with a repeated corner has no area and no volume.
