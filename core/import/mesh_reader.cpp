@@ -63,11 +63,18 @@ void check_stl_layout(const std::string& bytes) {
 
 // Assimp 5.2's PLY reader never returns on a header that does not end (it
 // spins at the end of the bytes, found by tests/fuzz): a PLY file must have
-// its end_header line before Assimp sees it.
+// its end_header line, as Assimp reads one, before Assimp sees it. Assimp
+// ends lines at \r \n \f and NUL, and takes a token followed by one of
+// those, a space or a tab.
 void check_ply_header(const std::string& bytes) {
-  for (std::size_t at = bytes.find("end_header"); at != std::string::npos;
-       at = bytes.find("end_header", at + 1)) {
-    if (at == 0 || bytes[at - 1] == '\n' || bytes[at - 1] == '\r') return;
+  const auto line_end = [](char c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
+  const std::string token = "end_header";
+  for (std::size_t at = bytes.find(token); at != std::string::npos;
+       at = bytes.find(token, at + 1)) {
+    const std::size_t after = at + token.size();
+    if ((at == 0 || line_end(bytes[at - 1])) && (after == bytes.size() || line_end(bytes[after]) ||
+                                                 bytes[after] == ' ' || bytes[after] == '\t'))
+      return;
   }
   throw AnatomyFileError("not a PLY file: its header has no end_header line (truncated?)");
 }
