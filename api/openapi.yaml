@@ -104,7 +104,10 @@ info:
     replicas; 0: no limit),
     `--max-plan-seconds` (600), `--max-wait-seconds` (60),
     `--max-body-bytes` (67108864), `--max-scene-points` (2000000: a scene
-    with more surface points is a 422 at `/objects`), `--data-dir` (./data), `--database`
+    with more surface points is a 422 at `/objects`), `--scene-cache-mb` (a
+    quarter of the machine's or container's memory: built scenes past it are
+    evicted, least recently used first, and rebuilt from the store on demand),
+    `--data-dir` (./data), `--database`
     (a `postgresql://` URL; unset: SQLite in `--data-dir`), `--lease-seconds`
     (30), `--max-attempts` (3), `--replica-name` (host name and process id),
     `--auth-token-file`, `--tls-cert` and `--tls-key` (PEM: serve HTTPS),
@@ -988,7 +991,10 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     PayloadTooLarge:
-      description: The body is larger than `--max-body-bytes` (`payload-too-large`).
+      description: >-
+        The body is larger than `--max-body-bytes` (`payload-too-large`). A
+        chunked body is refused as soon as it passes the limit, without being
+        read to its end; the answer then carries `Connection: close`.
       headers:
         X-Request-Id:
           $ref: '#/components/headers/RequestId'

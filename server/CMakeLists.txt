@@ -43,6 +43,8 @@ add_library(mirsplan_server STATIC
   routes_scenes.cpp
   routes_web.cpp
   scene_limits.cpp
+  heap.cpp
+  machine_memory.cpp
   scene_registry.cpp
   sqlite_store.cpp
   web_assets.cpp

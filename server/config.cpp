@@ -107,6 +107,15 @@ const std::vector<Flag>& flags() {
          return to_long(v, 1, 1000000000, &n) &&
                 (c.max_scene_points = static_cast<std::size_t>(n), true);
        }},
+      {"scene-cache-mb", "MIRSPLAN_SCENE_CACHE_MB",
+       "MiB of built scenes kept in memory; the least recently used is evicted and rebuilt "
+       "from the store when next needed (default: a quarter of the machine's or container's "
+       "memory)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 1L << 30, &n) &&
+                (c.scene_cache_mb = static_cast<std::size_t>(n), true);
+       }},
       {"data-dir", "MIRSPLAN_DATA_DIR",
        "folder of the SQLite store (default ./data; :memory: keeps nothing)",
        [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},

@@ -19,8 +19,9 @@ struct ServerConfig {
   double max_wait_seconds = 60;
   std::size_t max_body_bytes = 64u << 20;
   std::size_t max_scene_points = 2'000'000;  // surface points of one scene, in all
-  std::string data_dir = "./data";           // ":memory:" keeps nothing on disk
-  std::string database;                      // postgresql://… ; empty: SQLite in data_dir
+  std::size_t scene_cache_mb = 0;   // built scenes kept in memory; 0: a quarter of the memory
+  std::string data_dir = "./data";  // ":memory:" keeps nothing on disk
+  std::string database;             // postgresql://… ; empty: SQLite in data_dir
   double lease_seconds = 30;
   int max_attempts = 3;
   std::string replica_name;  // empty: host name and process id

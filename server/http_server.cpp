@@ -162,12 +162,22 @@ void HttpServer::install_routes() {
               std::string(method) + " is not allowed on " + req.path + "; allowed: " + allow);
         };
       }
+      // A request with a body goes to the content-reader handler, which
+      // reads it under the limit (read_body); one without, to the plain one.
+      const httplib::Server::HandlerWithContentReader with_body =
+          [this, handler](const httplib::Request& req, httplib::Response& res,
+                          const httplib::ContentReader& reader) {
+            // httplib's own non-const request, handed to the handler as const.
+            auto& request = const_cast<httplib::Request&>(req);
+            if (read_body(request, res, reader, s_.config.max_body_bytes)) handler(req, res);
+            release_large_body(request);
+          };
       const std::string m = method;
       if (m == "GET") server_->Get(route.pattern, handler);
-      if (m == "POST") server_->Post(route.pattern, handler);
-      if (m == "PUT") server_->Put(route.pattern, handler);
-      if (m == "PATCH") server_->Patch(route.pattern, handler);
-      if (m == "DELETE") server_->Delete(route.pattern, handler);
+      if (m == "POST") server_->Post(route.pattern, handler).Post(route.pattern, with_body);
+      if (m == "PUT") server_->Put(route.pattern, handler).Put(route.pattern, with_body);
+      if (m == "PATCH") server_->Patch(route.pattern, handler).Patch(route.pattern, with_body);
+      if (m == "DELETE") server_->Delete(route.pattern, handler).Delete(route.pattern, with_body);
     }
   }
   // Last: a GET that no route above took is a file of the UI (or a 404).

@@ -6,6 +6,7 @@
 
 #include "server/compression.h"
 #include "server/header_text.h"
+#include "server/heap.h"
 
 namespace mirsplan::server {
 
@@ -63,16 +64,59 @@ std::string media_type(const httplib::Request& req) {
   return squeezed_lower(type.substr(0, type.find(';')));
 }
 
-bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
-                          std::size_t max_bytes) {
-  // httplib enforces the limit only for bodies with a Content-Length; a
-  // chunked one arrives whole and is refused here.
-  if (req.body.size() > max_bytes) {
+bool read_body(httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader,
+               std::size_t max_bytes) {
+  std::size_t bytes = 0;
+  bool too_large = false;
+  const auto take = [&](std::size_t n) {
+    bytes += n;
+    too_large = bytes > max_bytes;
+    return !too_large;
+  };
+  bool read;
+  if (req.is_multipart_form_data()) {
+    auto part = req.files.end();
+    read = reader(
+        [&](const httplib::MultipartFormData& header) {
+          part = req.files.emplace(header.name, header);
+          return true;
+        },
+        [&](const char* data, std::size_t n) {
+          return take(n) && (part->second.content.append(data, n), true);
+        });
+  } else {
+    read = reader([&](const char* data, std::size_t n) {
+      return take(n) && (req.body.append(data, n), true);
+    });
+  }
+  if (read) return true;
+  // httplib sets 413 itself for a declared Content-Length over the limit,
+  // and 400 for a multipart body without a boundary.
+  if (too_large || res.status == 413) {
     send_problem(
         res, 413, "payload-too-large", "Payload too large",
         "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
-    return false;
+    // The rest of the body is never read: this connection cannot carry
+    // another request.
+    res.set_header("Connection", "close");
+  } else {
+    send_problem(res, 400, "bad-request", "Bad request",
+                 req.is_multipart_form_data() ? "the multipart body could not be read"
+                                              : "the body could not be read");
   }
+  return false;
+}
+
+void release_large_body(httplib::Request& req) {
+  std::size_t bytes = req.body.size();
+  for (const auto& [name, part] : req.files) bytes += part.content.size();
+  if (bytes < (std::size_t(1) << 20)) return;
+  std::string().swap(req.body);
+  req.files.clear();
+  release_free_memory();
+}
+
+bool json_body_acceptable(const httplib::Request& req, httplib::Response& res) {
   if (media_type(req) != "application/json") {
     send_problem(
         res, 415, "unsupported-media-type", "Unsupported media type",
@@ -82,9 +126,8 @@ bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
   return true;
 }
 
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
-                                   std::size_t max_bytes) {
-  if (!json_body_acceptable(req, res, max_bytes)) return std::nullopt;
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res) {
+  if (!json_body_acceptable(req, res)) return std::nullopt;
   try {
     return api::parse_json_text(req.body);
   } catch (const api::ValidationError& e) {

@@ -61,19 +61,27 @@ void send_problem(httplib::Response& res, int status, const std::string& kind,
                   const std::vector<api::FieldError>& errors = {});
 void send_validation_problem(httplib::Response& res, const api::ValidationError& e);
 
-// The body as JSON, after the checks every JSON body gets (413 over
-// `max_bytes`, 415 without an application/json Content-Type, 400 when it
-// does not parse). nullopt when
+// Reads the body into req.body (a multipart one into req.files) through
+// httplib's content reader, refusing it with 413 as soon as it passes
+// `max_bytes`: a chunked body, whose length nobody declared, is never buffered
+// past the limit. false when an error answer has been written.
+bool read_body(httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader,
+               std::size_t max_bytes);
+
+// Frees a body of 1 MiB or more once its request has been answered, and
+// gives the memory its handling freed back to the system (heap.h).
+void release_large_body(httplib::Request& req);
+
+// The body as JSON, after the checks every JSON body gets (415 without an
+// application/json Content-Type, 400 when it does not parse). nullopt when
 // an error answer has been written.
-std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res,
-                                   std::size_t max_bytes);
+std::optional<api::json> json_body(const httplib::Request& req, httplib::Response& res);
 // The Content-Type without its parameters, spaces or upper case:
 // "multipart/form-data" for "Multipart/Form-Data; boundary=x".
 std::string media_type(const httplib::Request& req);
-// Only the checks before the parse (413, 415), for a route that reads the
-// text itself; false when an error answer has been written.
-bool json_body_acceptable(const httplib::Request& req, httplib::Response& res,
-                          std::size_t max_bytes);
+// Only the check before the parse (415), for a route that reads the text
+// itself; false when an error answer has been written.
+bool json_body_acceptable(const httplib::Request& req, httplib::Response& res);
 
 // Whether the request's If-None-Match names `etag` (or is "*"); weak
 // comparison (RFC 9110 13.1.2), so a W/ prefix on either side is ignored.

@@ -11,6 +11,7 @@
 #include "server/config.h"
 #include "server/http_server.h"
 #include "server/log.h"
+#include "server/machine_memory.h"
 #include "server/metrics.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
@@ -89,7 +90,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mirsplan-server: %s\n", e.what());
     return 1;
   }
-  SceneRegistry scenes(*store);
+  SceneRegistry scenes(*store, config->scene_cache_mb > 0 ? config->scene_cache_mb << 20
+                                                          : available_memory_bytes() / 4);
   PlanService plans(
       *store, scenes,
       {config->workers, config->max_plan_seconds, config->queue_limit, config->max_plans_per_token,
@@ -120,6 +122,7 @@ int main(int argc, char** argv) {
   const std::string scheme = config->tls_cert.empty() ? "http" : "https";
   log_info("listening on " + scheme + "://" + config->host + ":" + std::to_string(port) + " with " +
            std::to_string(config->workers) + " workers, " + store_description(*config) +
+           ", scene cache " + std::to_string(scenes.stats().limit_bytes >> 20) + " MiB" +
            (auth.enabled() ? ", auth on" : ", auth off") +
            (web ? ", web UI from " + web->root() : ", no web UI"));
   std::cout << "mirsplan-server listening on " << scheme << "://" << config->host << ":" << port

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "server/plan_service.h"
+#include "server/scene_registry.h"
 #include "server/store.h"
 
 namespace mirsplan::server {
@@ -30,7 +31,7 @@ void gauge(std::ostream& out, const char* name, const char* help, long value) {
 
 }  // namespace
 
-std::string Metrics::render(PlanService& plans, Store& store) const {
+std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistry& scenes) const {
   std::ostringstream out;
   out.precision(10);
   {
@@ -55,6 +56,20 @@ std::string Metrics::render(PlanService& plans, Store& store) const {
   const auto queued = counts.find(api::PlanState::queued);
   gauge(out, "mirsplan_queue_depth", "Plans waiting for a worker (on any replica).",
         queued == counts.end() ? 0 : queued->second);
+  const SceneCacheStats cache = scenes.stats();
+  gauge(out, "mirsplan_scene_cache_bytes", "Bytes of built scenes in the cache.",
+        static_cast<long>(cache.bytes));
+  gauge(out, "mirsplan_scene_cache_limit_bytes", "The cache's limit (--scene-cache-mb).",
+        static_cast<long>(cache.limit_bytes));
+  gauge(out, "mirsplan_scene_cache_scenes", "Built scenes in the cache.",
+        static_cast<long>(cache.scenes));
+  counter(out, "mirsplan_scene_cache_hits_total", "Requests for a scene the cache held.",
+          cache.hits);
+  counter(out, "mirsplan_scene_cache_rebuilds_total",
+          "Scenes rebuilt from the store (evicted, from before a restart, or another replica's).",
+          cache.rebuilds);
+  counter(out, "mirsplan_scene_cache_evictions_total",
+          "Scenes evicted, least recently used first, to stay under the limit.", cache.evictions);
   gauge(out, "mirsplan_workers", "Planning threads.", plans.workers());
   gauge(out, "mirsplan_workers_busy", "Planning threads running a plan.", plans.busy_workers());
   counter(out, "mirsplan_cost_evaluations_total",

@@ -12,12 +12,13 @@
 namespace mirsplan::server {
 
 class PlanService;
+class SceneRegistry;
 class Store;
 
 class Metrics {
  public:
   void observe(const std::string& route, const std::string& method, int status, double seconds);
-  std::string render(PlanService& plans, Store& store) const;
+  std::string render(PlanService& plans, Store& store, const SceneRegistry& scenes) const;
 
  private:
   mutable std::mutex mutex_;

@@ -61,7 +61,7 @@ std::optional<double> wait_parameter(Services& s, const httplib::Request& req,
 void create_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
   const auto wait = wait_parameter(s, req, res);
   if (!wait) return;
-  const auto doc = json_body(req, res, s.config.max_body_bytes);
+  const auto doc = json_body(req, res);
   if (!doc) return;
   std::shared_ptr<const Scene> scene;
   std::string scene_id;

@@ -99,14 +99,7 @@ void import_scene(Services& s, const httplib::Request& req, httplib::Response& r
                         "the body must be multipart/form-data (a \"manifest\" part and one part "
                         "per file), got '" +
                             req.get_header_value("Content-Type") + "'");
-  // httplib refuses a Content-Length over the limit before the handler runs;
-  // a chunked upload arrives whole and is measured here.
-  std::size_t bytes = 0;
-  for (const auto& [name, part] : req.files) bytes += part.content.size();
-  if (bytes > s.config.max_body_bytes)
-    return send_problem(res, 413, "payload-too-large", "Payload too large",
-                        "the body is larger than the server accepts (" +
-                            std::to_string(s.config.max_body_bytes) + " bytes)");
+  // The body's size was bounded while it was read (read_body).
   try {
     const Upload upload = read_upload(req);
     const api::ImportManifest& manifest = upload.manifest;

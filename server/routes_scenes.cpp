@@ -31,12 +31,12 @@ std::string ms_text(double ms) { return std::to_string(static_cast<long>(ms + 0.
 // hulls are built on the plan workers' pool. The log line says where the
 // time went.
 void create_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
-  if (!json_body_acceptable(req, res, s.config.max_body_bytes)) return;
+  if (!json_body_acceptable(req, res)) return;
   auto start = std::chrono::steady_clock::now();
   std::optional<SceneSpec> spec = api::read_valid_scene_text(req.body);
   std::optional<api::json> doc;
   if (!spec) {
-    doc = json_body(req, res, s.config.max_body_bytes);
+    doc = json_body(req, res);
     if (!doc) return;
   }
   try {
@@ -135,7 +135,7 @@ void evaluate_on_scene(Services& s, const httplib::Request& req, httplib::Respon
   const std::string id = req.matches[1];
   const auto scene = s.scenes.get(id);
   if (!scene) return scene_not_found(res, id);
-  const auto doc = json_body(req, res, s.config.max_body_bytes);
+  const auto doc = json_body(req, res);
   if (!doc) return;
   try {
     const EvaluateRequest request = api::parse_evaluate_request(*doc, *scene);

@@ -51,7 +51,8 @@ target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 mirsplan_layer_tests(cli test_cli.cpp)
 add_dependencies(cli_tests mirsplan)
 
-mirsplan_layer_tests(server test_plan_service.cpp test_server_parts.cpp test_store.cpp)
+mirsplan_layer_tests(server test_plan_service.cpp test_scene_registry.cpp test_server_parts.cpp
+  test_store.cpp)
 target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 
 # The HTTP service end to end: the real mirsplan-server on a free loopback

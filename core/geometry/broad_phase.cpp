@@ -44,6 +44,11 @@ int BroadPhase::build(std::vector<int>& order, int begin, int end, const std::ve
   return index;
 }
 
+std::size_t BroadPhase::memory_bytes() const {
+  return nodes_.capacity() * sizeof(Node) + refs_.capacity() * sizeof(PartRef) +
+         boxes_.capacity() * sizeof(Box);
+}
+
 void BroadPhase::overlapping(const Box& query, std::vector<PartRef>* out) const {
   out->clear();
   visit_overlapping(query, [&](const PartRef& r) { out->push_back(r); });

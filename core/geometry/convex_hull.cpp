@@ -170,6 +170,12 @@ void ConvexHull::build_direction_cells() {
       }
 }
 
+std::size_t ConvexHull::memory_bytes() const {
+  return vertices_.capacity() * sizeof(Vec3) + facets_.capacity() * sizeof(HullFacet) +
+         (neighbour_offsets_.capacity() + neighbours_.capacity() + cell_vertex_.capacity()) *
+             sizeof(int);
+}
+
 int ConvexHull::support_index(const Vec3& d, int hint) const {
   if (vertices_.size() <= kBruteForceSupportLimit) {
     int best = 0;

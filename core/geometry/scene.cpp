@@ -123,4 +123,14 @@ std::size_t Scene::part_count() const {
   return n;
 }
 
+std::size_t Scene::memory_bytes() const {
+  std::size_t n = sizeof(Scene) + name_.capacity() + broad_phase_.memory_bytes() +
+                  objects_.capacity() * sizeof(Object);
+  for (const Object& o : objects_) {
+    n += o.name.capacity() + o.parts.capacity() * sizeof(Part);
+    for (const Part& p : o.parts) n += p.hull.memory_bytes();
+  }
+  return n;
+}
+
 }  // namespace mirsplan

@@ -21,8 +21,10 @@ import json
 import math
 import os
 import re
+import select
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -32,6 +34,7 @@ import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import scene_cache  # noqa: E402
 from mirsplan_http import (  # noqa: E402
     CURL_DIR,
     EXAMPLE_REQUEST,
@@ -1365,6 +1368,37 @@ class LimitsTest(ServerTestCase):
         self.assert_healthy()
         self.call("GET", "/v1/scenes/{id}", id=self.scene_id, expect=200)
 
+    def test_an_endless_chunked_body_is_refused_while_it_is_read(self):
+        # 64 MB offered in 64 kB chunks, against the 1 MB limit: the 413 must
+        # come while the body is still being sent, not after the server has
+        # read (and buffered) all of it.
+        sock = socket.create_connection((self.http.host, self.http.port), timeout=30)
+        sent, answer = 0, b""
+        try:
+            sock.sendall(b"POST /v1/scenes HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                         b"Transfer-Encoding: chunked\r\n\r\n")
+            chunk = b"10000\r\n" + b" " * 0x10000 + b"\r\n"
+            for _ in range(1024):
+                if select.select([sock], [], [], 0)[0]:
+                    break  # the server answered
+                try:
+                    sock.sendall(chunk)
+                except (BrokenPipeError, ConnectionResetError):
+                    break
+                sent += 0x10000
+            while b"\r\n\r\n" not in answer:
+                data = sock.recv(65536)
+                if not data:
+                    break
+                answer += data
+        finally:
+            sock.close()
+        self.assertTrue(answer.startswith(b"HTTP/1.1 413"), answer[:200])
+        self.assertIn(b"payload-too-large", answer)
+        # Socket buffers hold a few MB at most; the server stopped reading at 1 MB.
+        self.assertLess(sent, 16 << 20, "sent %d bytes before the 413" % sent)
+        self.assert_healthy()
+
 
 # ====================================================================== auth
 
@@ -1523,6 +1557,22 @@ class SceneLimitTest(ServerTestCase):
         self.assertEqual(server.stop(), 0)
 
 
+class SceneCacheTest(ServerTestCase):
+    """--scene-cache-mb: twelve 200,000-point scenes through a 48 MiB cache (scene_cache.py;
+    the README reports the same run with twenty 1,000,000-point scenes)."""
+
+    OWN_SERVER = True
+    SERVER_ARGS = ("--scene-cache-mb", "48")
+
+    def test_uploads_stay_under_the_cache_limit_and_an_evicted_scene_plans_the_same(self):
+        figures = scene_cache.run(self.http, self.server.proc.pid, scenes=12, points=20000,
+                                  report=lambda line: None)
+        self.assertEqual(figures["limit_mib"], 48)
+        self.assertGreaterEqual(figures["evictions"], 9, figures)  # about two 17 MiB scenes fit
+        for ok, message in scene_cache.check(figures):
+            self.assertTrue(ok, "%s: %s" % (message, figures))
+
+
 class TlsTest(ServerTestCase):
     """--tls-cert and --tls-key: HTTPS with a certificate the test makes, checked with curl."""
 
@@ -1592,7 +1642,7 @@ class ConfigTest(ServerTestCase):
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
              "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web",
              "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key",
-             "max-scene-points", "max-plans-per-token")
+             "max-scene-points", "max-plans-per-token", "scene-cache-mb")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)

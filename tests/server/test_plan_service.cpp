@@ -80,7 +80,7 @@ class PlanServiceTest : public ::testing::Test {
   SyntheticAbdomen abdomen_;
   PlanRequest request_, endless_;
   std::unique_ptr<Store> store_ = open_sqlite_store(":memory:");
-  SceneRegistry scenes_{*store_};
+  SceneRegistry scenes_{*store_, std::size_t(1) << 30};
 };
 
 TEST_F(PlanServiceTest, CancelsQueuedAndRunningPlansThenRunsOneAsTheCoreDoes) {

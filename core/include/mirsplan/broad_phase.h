@@ -4,6 +4,7 @@
 // costs little more than the few near the probe.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <mirsplan/geometry.h>
@@ -27,6 +28,7 @@ class BroadPhase {
   // The same, into `out` (cleared first), sorted by (object, part).
   void overlapping(const Box& query, std::vector<PartRef>* out) const;
   std::size_t size() const { return refs_.size(); }
+  std::size_t memory_bytes() const;  // heap bytes of the hierarchy
 
  private:
   struct Node {

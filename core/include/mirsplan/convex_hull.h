@@ -3,6 +3,7 @@
 // vertex adjacency (for hill-climbing support mappings) and its facet planes.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ class ConvexHull {
   const std::vector<int>& neighbour_offsets() const { return neighbour_offsets_; }
   const std::vector<int>& neighbours() const { return neighbours_; }
   double volume() const { return volume_; }
+  // Heap bytes the hull holds (its arrays' capacities): what a cache of built
+  // scenes counts against its limit.
+  std::size_t memory_bytes() const;
 
   // Index of a vertex maximising d.x. Brute force for small hulls; for large
   // ones, greedy ascent over the vertex graph (exact: on a convex polytope a

@@ -74,6 +74,9 @@ class Scene {
   const std::vector<Object>& objects() const { return objects_; }
   const Box& bounds() const { return bounds_; }
   std::size_t part_count() const;
+  // Heap bytes the built scene holds (hulls, broad phase, names), to within
+  // the allocator's per-block overhead: what a cache of scenes is bounded by.
+  std::size_t memory_bytes() const;
   // Every part's box in one hierarchy: parts_overlapping(box) visits only
   // the parts whose boxes overlap `box`, without a pass over all objects.
   const BroadPhase& broad_phase() const { return broad_phase_; }
