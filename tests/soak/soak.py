@@ -20,8 +20,9 @@ SQLite store in a temporary directory and its log beside it, and runs for
   filter), cancels of queued/running plans, deletes of finished ones, SSE
   followers until `end`, evaluates, and garbage: malformed JSON, wrong content
   types, invalid documents, oversize bodies (Content-Length and chunked), bad
-  query parameters, unknown routes, wrong methods, OPTIONS, and clients that
-  go away (a body cut short, a `?wait=` or an event stream dropped).
+  query parameters, unknown routes, wrong methods, methods no route has,
+  OPTIONS, and clients that go away (a body cut short, a `?wait=` or an event
+  stream dropped).
   Every request carries its own X-Request-Id, so the server's log lines of a
   failing request can be found. Every answer is checked against the statuses
   expected for that operation in the state the client knows; a 404/409/422 for
@@ -29,11 +30,20 @@ SQLite store in a temporary directory and its log beside it, and runs for
   else, every 5xx and every request without an answer is an error, counted by
   (operation, status, problem type), the first few of each kind logged with
   the request, the answer and the server's log lines. A sample of the JSON
-  answers is also validated against api/openapi.yaml.
+  answers is also validated against api/openapi.yaml, and the contents are
+  checked where the client knows the truth: a finished plan never changes
+  status, no plan ends `failed` (they are all valid), an event stream ends
+  with exactly one `end`, a status-filtered list holds only that status.
+  Known races that the contract allows (a cancel answered 202 by a plan that
+  ended meanwhile) are counted as "tolerated", not errors. At the end the
+  server's log is scanned: a request line with no method, or a duration
+  longer than the run, is an answer to something no client sent (an error).
 * a sampler (every --sample-seconds) reads VmRSS and Threads from
   /proc/PID/status, the open fds from /proc/PID/fd, /healthz and /metrics
-  (mirsplan_workers_busy, mirsplan_queue_depth, plans by status);
-* a prober times `GET /v1/plans/{id}` of one finished plan (made at the start
+  (mirsplan_workers_busy, mirsplan_queue_depth, plans by status, and the
+  number of series, which must stay bounded too; /metrics must parse);
+* a prober, in a process of its own (in the clients' process the GIL would
+  add to its timings), times `GET /v1/plans/{id}` of one finished plan (made at the start
   on a scene the soak never deletes; its bytes must never change) every
   --probe-interval seconds, alternately on one keep-alive connection and on a
   fresh connection. It reads mirsplan_workers_busy just before and just after
@@ -42,7 +52,8 @@ SQLite store in a temporary directory and its log beside it, and runs for
 
 Growth. RSS, fds and threads are compared over the samples after the warm-up:
 the maximum over the last quarter must not exceed the maximum over the first
-quarter by more than a tolerance (RSS: 16 MiB plus 10 %; fds: 6; threads: 2).
+quarter by more than a tolerance (RSS: 16 MiB plus 10 %; fds: 6; threads: 2;
+/metrics series: 20).
 Maxima over a quarter, because the instantaneous values swing with what is in
 flight (a 2 MB body being read, an upload's hulls being built, up to
 --threads + 2 client connections), while a leak raises the peaks themselves;
@@ -66,6 +77,7 @@ import copy
 import http.client
 import json
 import math
+import multiprocessing
 import os
 import random
 import re
@@ -249,8 +261,15 @@ class World:
         self.deleted_plans = set()
         self.recently_deleted_scenes = collections.deque(maxlen=20)
         self.ref_scene = None
-        self.busy = 0.0
-        self.queue_depth = 0.0
+        self.queue_value = None  # a multiprocessing.Value, shared with the prober
+
+    @property
+    def queue_depth(self):
+        return self.queue_value.value
+
+    @queue_depth.setter
+    def queue_depth(self, v):
+        self.queue_value.value = v
 
     def scene_gone(self, sid):
         with self.lock:
@@ -509,7 +528,9 @@ class Client(threading.Thread):
         return sid, doc
 
     def queue_full(self):
-        return self.world.queue_depth >= QUEUE_LIMIT
+        # Two below the limit: the depth read is up to a probe interval old, and a 429
+        # costs its Retry-After (5 s) of this thread's time.
+        return self.world.queue_depth >= QUEUE_LIMIT - 2
 
     def submit(self, op, wait=None, stale=False):
         if self.queue_full() and not stale:
@@ -710,7 +731,7 @@ class Client(threading.Thread):
             self.stats.error("sse_abandon", "none", "no-response", {"request": path, "request_id": rid,
                                                                     "exception": repr(e)})
 
-    def raw(self, op, data, read_first=False, hold=0.0):
+    def raw(self, op, data, hold=0.0):
         """Sends raw bytes and closes (a client that goes away); True if the connection worked."""
         try:
             s = socket.create_connection((self.http.host, self.http.port), timeout=10)
@@ -909,6 +930,67 @@ class Client(threading.Thread):
             self.content_error("options", "no-allow", {"request": path, "request_id": rid})
 
 
+# ------------------------------------------------------------------ prober
+
+
+def probe_process(base_url, path, ref_body, interval, stop, queue_depth, out):
+    """Times GET path in a process of its own: in the clients' process the GIL, shared
+    with a dozen busy threads, would add its own milliseconds to every reading."""
+    http = Http(base_url, timeout=30)
+    probes, errors, served = [], [], collections.Counter()
+    keep = None
+    n = 0
+
+    def busy_now(send):
+        r = send("GET", "/metrics")
+        m, q = BUSY_RE.search(r.body), QUEUE_RE.search(r.body)
+        if q:
+            queue_depth.value = float(q.group(1))
+        return float(m.group(1)) if m else -1
+
+    while not stop.wait(interval):
+        n += 1
+        try:
+            if keep is None:
+                keep = http.keep_alive()
+            send = keep[0]
+            b0 = busy_now(send)
+            if n % 2:
+                t = time.monotonic()
+                r = send("GET", path)
+                dt = time.monotonic() - t
+                mode = "keep-alive"
+            else:
+                r = http.request("GET", path, timeout=30)
+                dt, mode = r.elapsed, "fresh"
+            b1 = busy_now(send)
+        except Exception as e:
+            if keep is not None:
+                keep[1]()
+            keep = None
+            # The server closes a keep-alive connection after its idle timeout or its
+            # request count; the next request on it fails and a new one is made.
+            if isinstance(e, (http_client_closed())):
+                served["reconnect"] += 1
+            else:
+                errors.append(("probe", "none", "no-response", {"exception": repr(e)}))
+            continue
+        served[r.status] += 1
+        if r.status != 200 or r.body != ref_body:
+            errors.append(("probe", r.status, "probe-body",
+                           {"request": path, "answer": r.body[:300].decode("utf-8", "replace")}))
+            continue
+        probes.append((time.monotonic(), mode, b0 >= 2 and b1 >= 2, dt))
+    if keep is not None:
+        keep[1]()
+    out.send({"probes": probes, "errors": errors, "served": dict(served)})
+    out.close()
+
+
+def http_client_closed():
+    return (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError)
+
+
 # ------------------------------------------------------------------- the run
 
 
@@ -932,7 +1014,9 @@ class Soak:
         self.stop = threading.Event()
         self.contract = Contract()
         self.samples = []
-        self.probes = []  # (t, mode, both_busy, seconds)
+        self.probes = []  # (monotonic t, mode, both_busy, seconds)
+        self.mp = multiprocessing.get_context("spawn")
+        self.world.queue_value = self.mp.Value("d", 0.0, lock=False)
         self.failures = []
         self.health_failures = []
         self.abdomen_bytes = load(EXAMPLE_SCENE)
@@ -991,54 +1075,6 @@ class Soak:
             phase = "warmup" if time.monotonic() < self.warm_at else "load"
             self.sample(phase)
 
-    def prober(self):
-        path = "/v1/plans/" + self.ref_plan
-        keep = None
-        n = 0
-
-        def busy_now(send):
-            r = send("GET", "/metrics")
-            m = BUSY_RE.search(r.body)
-            q = QUEUE_RE.search(r.body)
-            if q:
-                self.world.queue_depth = float(q.group(1))
-            return float(m.group(1)) if m else -1
-
-        while not self.stop.wait(self.args.probe_interval):
-            n += 1
-            try:
-                if keep is None:
-                    keep = self.http.keep_alive()
-                send, _ = keep
-                b0 = busy_now(send)
-                if n % 2:
-                    t = time.monotonic()
-                    r = send("GET", path)
-                    dt = time.monotonic() - t
-                    mode = "keep-alive"
-                else:
-                    r = self.http.request("GET", path, timeout=30)
-                    dt = r.elapsed
-                    mode = "fresh"
-                b1 = busy_now(send)
-            except Exception as e:
-                if keep is not None:
-                    keep[1]()
-                keep = None
-                # The keep-alive connection may be closed by the server's idle timeout; a
-                # fresh one failing is an error.
-                if not isinstance(e, (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError)):
-                    self.stats.error("probe", "none", "no-response", {"exception": repr(e)})
-                continue
-            self.stats.count("probe", r.status)
-            if r.status != 200 or r.body != self.ref_body:
-                self.stats.error("probe", r.status, "probe-body",
-                                 {"request": path, "answer": r.body[:300].decode("utf-8", "replace")})
-                continue
-            self.probes.append((time.monotonic() - self.t0, mode, b0 >= 2 and b1 >= 2, dt))
-        if keep is not None:
-            keep[1]()
-
     def setup(self):
         """The reference scene and finished plan that the prober reads."""
         r = self.http.request("POST", "/v1/scenes", body=self.abdomen_bytes)
@@ -1073,8 +1109,13 @@ class Soak:
             start = time.monotonic()
             self.warm_at = start + a.warmup
             self.end_at = start + a.duration
-            threads = [threading.Thread(target=self.sampler, name="sampler", daemon=True),
-                       threading.Thread(target=self.prober, name="prober", daemon=True)]
+            probe_stop = self.mp.Event()
+            probe_in, probe_out = self.mp.Pipe(duplex=False)
+            prober = self.mp.Process(target=probe_process, name="prober", daemon=True,
+                                     args=(self.server.base_url, "/v1/plans/" + self.ref_plan, self.ref_body,
+                                           a.probe_interval, probe_stop, self.world.queue_value, probe_out))
+            prober.start()
+            threads = [threading.Thread(target=self.sampler, name="sampler", daemon=True)]
             clients = [Client(i, self) for i in range(a.threads)]
             for t in threads + clients:
                 t.start()
@@ -1087,6 +1128,19 @@ class Soak:
                     print("soak: warm-up over at %.0f s" % (time.monotonic() - self.t0), flush=True)
             self.end_sample = self.sample("end") if self.server.proc.poll() is None else None
             self.stop.set()
+            probe_stop.set()
+            if probe_in.poll(40):
+                got = probe_in.recv()
+                self.probes = got["probes"]
+                for e in got["errors"]:
+                    self.stats.error(*e)
+                for status, n in got["served"].items():
+                    self.stats.served[("probe", status)] += n
+            else:
+                self.failures.append("the prober did not report within 40 s of the end")
+            prober.join(10)
+            if prober.is_alive():
+                prober.kill()
             for t in clients + threads:
                 t.join(max(1.0, 70.0 - (time.monotonic() - self.end_at)))
             hung = [t.name for t in clients + threads if t.is_alive()]
@@ -1132,7 +1186,7 @@ class Soak:
                             ("all", lambda p: True)):
             for mode in ("keep-alive", "fresh", "any"):
                 v = [p[3] * 1000 for p in self.probes
-                     if pick(p) and (mode == "any" or p[1] == mode) and p[0] >= self.warm_at - self.t0]
+                     if pick(p) and (mode == "any" or p[1] == mode) and p[0] >= self.warm_at]
                 out["%s/%s" % (label, mode)] = {"n": len(v), "p50_ms": percentile(v, 50), "p99_ms": percentile(v, 99),
                                                 "max_ms": max(v) if v else None}
         return out
@@ -1215,6 +1269,7 @@ class Soak:
             "resources": marks,
             "growth": growth,
             "samples_both_workers_busy": "%d of %d" % (both, len(load)),
+            "queue_depth_max": max((s.get("queue", 0) for s in self.samples), default=None),
             "get_plan_latency_ms": lat,
             "goal_p99_both_busy_under_50ms": (lat["both_busy/any"]["p99_ms"] is not None
                                               and lat["both_busy/any"]["p99_ms"] < 50),
@@ -1263,7 +1318,8 @@ class Soak:
             print("  growth %-7s first-quarter max %s, last-quarter max %s, growth %s, tolerance %s: %s"
                   % (k, fmt(g["first_quarter_max"]), fmt(g["last_quarter_max"]), fmt(g["growth"]),
                      fmt(g["tolerance"]), "ok" if g["ok"] else "GREW"))
-        print("== samples with both workers busy: %s" % r["samples_both_workers_busy"])
+        print("== samples with both workers busy: %s; queue depth at most %s (limit %d)"
+              % (r["samples_both_workers_busy"], r["queue_depth_max"], QUEUE_LIMIT))
         print("== GET /v1/plans/{id} (after warm-up), ms")
         for k, v in r["get_plan_latency_ms"].items():
             if v["n"]:
