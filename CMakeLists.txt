@@ -15,6 +15,7 @@ option(MIRSPLAN_BUILD_CLI "Build the mirsplan command" ON)
 option(MIRSPLAN_BUILD_WEB "Build the web UI that mirsplan-server serves at / (needs npm)" ON)
 option(MIRSPLAN_BUILD_TESTS "Build the test suite (needs the server and the CLI)" ON)
 option(MIRSPLAN_WERROR "Treat compiler warnings as errors" OFF)
+option(MIRSPLAN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see tests/fuzz/run.sh)" OFF)
 set(MIRSPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
 
 add_compile_options(-Wall -Wextra)
@@ -33,6 +34,17 @@ if(MIRSPLAN_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=${MIRSPLAN_SANITIZE})
+endif()
+
+if(MIRSPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR MIRSPLAN_SANITIZE)
+    message(FATAL_ERROR "MIRSPLAN_FUZZ needs clang (CXX=clang++) and no MIRSPLAN_SANITIZE")
+  endif()
+  # Every library a harness links is instrumented for the fuzzer's coverage
+  # and checked by ASan and UBSan; the harnesses link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 include(GNUInstallDirs)
@@ -73,6 +85,10 @@ if(MIRSPLAN_BUILD_TESTS)
   endif()
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(MIRSPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/install.cmake)
