@@ -2,9 +2,12 @@
 // first byte picks the format (STL, OBJ, PLY), the rest is the file. Beyond
 // "no crash": a mesh that is returned has triangles, every index in range and
 // every vertex finite, as anatomy_files.h promises (else AnatomyFileError).
+// MIRSPLAN_FUZZ_MESH_FORMATS (e.g. "stl,obj") leaves the other formats out,
+// to fuzz those while another format has an open finding.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include <mirsplan/anatomy_files.h>
@@ -14,9 +17,23 @@
 using namespace mirsplan;
 using fuzz::finding;
 
+namespace {
+
+bool format_chosen(int index) {
+  static const std::string chosen = [] {
+    const char* env = std::getenv("MIRSPLAN_FUZZ_MESH_FORMATS");
+    return std::string(env ? env : "stl,obj,ply");
+  }();
+  const char* names[] = {"stl", "obj", "ply"};
+  return chosen.find(names[index]) != std::string::npos;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const MeshFormat formats[] = {MeshFormat::stl, MeshFormat::obj, MeshFormat::ply};
+  if (!format_chosen(data[0] % 3)) return -1;
   const MeshFormat format = formats[data[0] % 3];
   MeshFile file;
   try {
