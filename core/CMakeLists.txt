@@ -68,6 +68,7 @@ add_library(mirsplan_import
   import/mesh_reader.cpp
   import/nifti_reader.cpp
   import/nifti_voxels.cpp
+  import/ply_reader.cpp
   import/space_note.cpp)
 add_library(mirsplan::import ALIAS mirsplan_import)
 set_target_properties(mirsplan_import PROPERTIES EXPORT_NAME import)

@@ -1,4 +1,5 @@
-// read_mesh through Assimp. Assimp logs nothing unless a DefaultLogger is
+// read_mesh: STL and OBJ through Assimp, PLY through the project's own reader
+// (ply_reader.h). Assimp logs nothing unless a DefaultLogger is
 // created (it is not: the default is its NullLogger), so it stays silent.
 #include <algorithm>
 #include <cctype>
@@ -13,6 +14,7 @@
 
 #include <mirsplan/anatomy_files.h>
 
+#include "import/ply_reader.h"
 #include "import/space_note.h"
 #include "import/stl_layout.h"
 
@@ -61,31 +63,13 @@ void check_stl_layout(const std::string& bytes) {
       " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated?)");
 }
 
-// Assimp 5.2's PLY reader never returns on a header that does not end (it
-// spins at the end of the bytes, found by tests/fuzz): a PLY file must have
-// its end_header line, as Assimp reads one, before Assimp sees it. Assimp
-// ends lines at \r \n \f and NUL, and takes a token followed by one of
-// those, a space or a tab.
-void check_ply_header(const std::string& bytes) {
-  const auto line_end = [](char c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
-  const std::string token = "end_header";
-  for (std::size_t at = bytes.find(token); at != std::string::npos;
-       at = bytes.find(token, at + 1)) {
-    const std::size_t after = at + token.size();
-    if ((at == 0 || line_end(bytes[at - 1])) && (after == bytes.size() || line_end(bytes[after]) ||
-                                                 bytes[after] == ' ' || bytes[after] == '\t'))
-      return;
-  }
-  throw AnatomyFileError("not a PLY file: its header has no end_header line (truncated?)");
-}
-
 // Joins vertices by their exact float position across all meshes of the
 // scene (Assimp's JoinIdenticalVertices works within one mesh only).
 class VertexJoiner {
  public:
-  int id(const aiVector3D& p) {
+  int id(float x, float y, float z) {
     // +0.0f turns -0 into +0, so the two zeros join.
-    const float xyz[3] = {p.x + 0.0f, p.y + 0.0f, p.z + 0.0f};
+    const float xyz[3] = {x + 0.0f, y + 0.0f, z + 0.0f};
     Key key;
     std::memcpy(key.bits, xyz, sizeof xyz);
     const auto [it, added] = ids_.try_emplace(key, static_cast<int>(vertices.size()));
@@ -124,12 +108,15 @@ TriangleMesh merged_triangles(const aiScene& scene) {
       }
     }
     std::vector<int> ids(part.mNumVertices);
-    for (unsigned v = 0; v < part.mNumVertices; ++v) ids[v] = joiner.id(part.mVertices[v]);
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      ids[v] = joiner.id(p.x, p.y, p.z);
+    }
     for (unsigned f = 0; f < part.mNumFaces; ++f) {
       const aiFace& face = part.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines bound no volume
       // Assimp does not validate (aiProcess_ValidateDataStructure is off), and
-      // its PLY reader passes on indices past the vertices (found by tests/fuzz).
+      // its readers may pass on indices past the vertices (found by tests/fuzz).
       for (unsigned c = 0; c < 3; ++c) {
         if (face.mIndices[c] >= part.mNumVertices) {
           throw AnatomyFileError("a face refers to vertex " + std::to_string(face.mIndices[c]) +
@@ -142,6 +129,22 @@ TriangleMesh merged_triangles(const aiScene& scene) {
       if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
       mesh.triangles.push_back(t);
     }
+  }
+  mesh.vertices = std::move(joiner.vertices);
+  return mesh;
+}
+
+// The PLY reader's mesh, its corners joined as Assimp's meshes are.
+TriangleMesh joined(const PlyMesh& ply) {
+  VertexJoiner joiner;
+  std::vector<int> ids(ply.vertices.size());
+  for (std::size_t v = 0; v < ply.vertices.size(); ++v)
+    ids[v] = joiner.id(ply.vertices[v][0], ply.vertices[v][1], ply.vertices[v][2]);
+  TriangleMesh mesh;
+  for (const auto& corners : ply.triangles) {
+    const std::array<int, 3> t = {ids[corners[0]], ids[corners[1]], ids[corners[2]]};
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    mesh.triangles.push_back(t);
   }
   mesh.vertices = std::move(joiner.vertices);
   return mesh;
@@ -163,7 +166,13 @@ std::optional<MeshFormat> mesh_format_of(const std::string& filename) {
 MeshFile read_mesh(const std::string& bytes, MeshFormat format) {
   if (bytes.empty()) throw AnatomyFileError("the file is empty");
   if (format == MeshFormat::stl) check_stl_layout(bytes);
-  if (format == MeshFormat::ply) check_ply_header(bytes);
+  if (format == MeshFormat::ply) {
+    MeshFile file;
+    file.mesh = joined(read_ply(bytes));
+    if (file.mesh.triangles.empty()) throw AnatomyFileError("the PLY file has no triangles");
+    file.space = mesh_space_note(bytes, format);
+    return file;
+  }
 
   Assimp::Importer importer;
   // Only positions matter; dropping the per-face normals STL gives every

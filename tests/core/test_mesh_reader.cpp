@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -154,6 +155,96 @@ TEST(MeshReader, ObjAndPlyCubesAreReadWithTheirFacesJoined) {
   expect_cube(p.mesh);
   EXPECT_EQ(o.space, std::nullopt);
   EXPECT_EQ(p.space, std::nullopt);
+}
+
+// The cube of ply() in a binary encoding: float coordinates, uchar counts,
+// int indices, each in the given byte order.
+std::string binary_ply(bool big_endian) {
+  std::string out = std::string("ply\nformat ") +
+                    (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 12\nproperty list uchar int vertex_indices\n"
+                    "end_header\n";
+  const auto put = [&](const void* value, std::size_t n) {
+    std::string raw(static_cast<const char*>(value), n);
+    if (big_endian) std::reverse(raw.begin(), raw.end());  // this machine is little-endian
+    out += raw;
+  };
+  for (int c = 0; c < 8; ++c)
+    for (const double x : corner(c)) {
+      const float f = static_cast<float>(x);
+      put(&f, 4);
+    }
+  for (const auto& t : kCubeTriangles) {
+    out += '\3';
+    for (const int i : t) put(&i, 4);
+  }
+  return out;
+}
+
+TEST(MeshReader, BinaryPlyInEitherByteOrderEqualsTheAsciiOne) {
+  const MeshFile ascii = read_mesh(ply(""), MeshFormat::ply);
+  for (const bool big : {false, true}) {
+    const MeshFile binary = read_mesh(binary_ply(big), MeshFormat::ply);
+    expect_cube(binary.mesh);
+    EXPECT_EQ(binary.mesh.vertices, ascii.mesh.vertices) << big;
+    EXPECT_EQ(binary.mesh.triangles, ascii.mesh.triangles) << big;
+  }
+}
+
+TEST(MeshReader, PlyPolygonsAreFannedAndOtherElementsSkipped) {
+  // The cube as six quads, with a colour on each vertex and an edge element.
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty uchar red\n"
+         "property float y\nproperty float z\nelement edge 1\nproperty int vertex1\n"
+         "property int vertex2\nelement face 6\nproperty list uchar uint vertex_index\n"
+         "end_header\n";
+  for (int c = 0; c < 8; ++c) {
+    const auto p = corner(c);
+    out << p[0] << " 255 " << p[1] << " " << p[2] << "\n";
+  }
+  out << "0 1\n";
+  const std::string text = obj("");  // its quads, 1-based after "f"
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("f ", 0) != 0) continue;
+    std::istringstream f(line.substr(2));
+    out << "4";
+    for (int i; f >> i;) out << " " << i - 1;
+    out << "\n";
+  }
+  const MeshFile file = read_mesh(out.str(), MeshFormat::ply);
+  expect_cube(file.mesh);
+}
+
+TEST(MeshReader, PlyCountsAndIndicesAreCheckedAgainstTheFile) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string corners = "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(error_of(header + corners + "3 0 1 3\n", MeshFormat::ply),
+            "a face refers to vertex 3 of 3");
+  EXPECT_EQ(error_of(header + corners + "3 0 -1 2\n", MeshFormat::ply),
+            "a face refers to vertex -1 of 3");
+  EXPECT_EQ(error_of(header + corners + "3 0 1\n", MeshFormat::ply),
+            "not a readable PLY file: the data ends before the header's elements do (truncated?)");
+  EXPECT_EQ(error_of(header + corners + "200000000 0 1 2\n", MeshFormat::ply),
+            "not a readable PLY file: a list's length 200000000.000000 is not a count the file "
+            "holds");
+  std::string huge = header;
+  huge.replace(huge.find("vertex 3"), 8, "vertex 4000000000");
+  EXPECT_EQ(error_of(huge + corners, MeshFormat::ply),
+            "not a readable PLY file: the header declares 4000000000 vertex items, more than the "
+            "file's 18 bytes hold");
+  EXPECT_EQ(error_of(header, MeshFormat::ply),
+            "not a readable PLY file: the header declares 3 vertex items, more than the file's 0 "
+            "bytes hold");
+  EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 3\n", MeshFormat::ply),
+            "not a readable PLY file: its header has no end_header line (truncated?)");
+  EXPECT_EQ(error_of("ply\nformat ascii 2.0\nend_header\n", MeshFormat::ply),
+            "not a readable PLY file: its format line is not 'format <encoding> 1.0'");
+  EXPECT_EQ(error_of(header + "0 0 nan\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::ply),
+            "a vertex has a non-finite coordinate (NaN or infinite)");
 }
 
 TEST(MeshReader, TheSpaceNoteIsFoundWhereSlicerWritesIt) {
