@@ -2097,6 +2097,8 @@ components:
           description: >-
             `interrupted`: the plan was started `--max-attempts` times and each
             time its server stopped (died, or lost its lease) before it ended.
+            `scene_deleted` is only in plans stored by earlier versions: a
+            plan whose scene is deleted now ends `cancelled`.
         message:
           type: string
     PlanFields:

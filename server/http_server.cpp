@@ -18,6 +18,14 @@ namespace {
 const std::regex kRequestId("[A-Za-z0-9._-]{1,128}");
 const char* const kMethods[] = {"GET", "POST", "PUT", "PATCH", "DELETE"};
 
+// The methods the API knows; metrics and logs name any other "other", so a
+// client cannot make up label values (or break the exposition format).
+bool known_method(const std::string& method) {
+  for (const char* m : {"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"})
+    if (method == m) return true;
+  return false;
+}
+
 const char* title_for(int status) {
   switch (status) {
     case 400:
@@ -165,11 +173,13 @@ void HttpServer::install_routes() {
       // A request with a body goes to the content-reader handler, which
       // reads it under the limit (read_body); one without, to the plain one.
       const httplib::Server::HandlerWithContentReader with_body =
-          [this, handler](const httplib::Request& req, httplib::Response& res,
-                          const httplib::ContentReader& reader) {
+          [this, handler, multipart = route.multipart](const httplib::Request& req,
+                                                       httplib::Response& res,
+                                                       const httplib::ContentReader& reader) {
             // httplib's own non-const request, handed to the handler as const.
             auto& request = const_cast<httplib::Request&>(req);
-            if (read_body(request, res, reader, s_.config.max_body_bytes)) handler(req, res);
+            if (read_body(request, res, reader, s_.config.max_body_bytes, multipart))
+              handler(req, res);
             release_large_body(request);
           };
       const std::string m = method;
@@ -265,10 +275,16 @@ void HttpServer::install_hooks() {
   });
   server_->set_logger([this](const httplib::Request& req, const httplib::Response& res) {
     RequestContext& context = current_request();
+    // A request httplib could not parse never reached the pre-routing hook:
+    // it has no start time, and its method is whatever bytes the client sent.
+    const bool parsed = context.start != std::chrono::steady_clock::time_point{};
     const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
-    s_.metrics.observe(context.route, req.method, res.status, seconds);
-    log_request(context.request_id, req.method, req.path, res.status, res.body.size(),
+        parsed ? std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start)
+                     .count()
+               : 0.0;
+    const std::string method = known_method(req.method) ? req.method : "other";
+    s_.metrics.observe(context.route, method, res.status, seconds);
+    log_request(context.request_id, method, parsed ? req.path : "-", res.status, res.body.size(),
                 seconds * 1000.0, context.token_id);
     context = RequestContext{};
   });

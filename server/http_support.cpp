@@ -65,7 +65,7 @@ std::string media_type(const httplib::Request& req) {
 }
 
 bool read_body(httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader,
-               std::size_t max_bytes) {
+               std::size_t max_bytes, bool multipart) {
   std::size_t bytes = 0;
   bool too_large = false;
   const auto take = [&](std::size_t n) {
@@ -74,7 +74,15 @@ bool read_body(httplib::Request& req, httplib::Response& res, const httplib::Con
     return !too_large;
   };
   bool read;
-  if (req.is_multipart_form_data()) {
+  if (req.is_multipart_form_data() && !multipart) {
+    // httplib reads a body by its Content-Type: hide it for the read.
+    const std::string type = req.get_header_value("Content-Type");
+    req.headers.erase("Content-Type");
+    read = reader([&](const char* data, std::size_t n) {
+      return take(n) && (req.body.append(data, n), true);
+    });
+    req.headers.emplace("Content-Type", type);
+  } else if (req.is_multipart_form_data()) {
     auto part = req.files.end();
     read = reader(
         [&](const httplib::MultipartFormData& header) {

@@ -65,8 +65,10 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
 // httplib's content reader, refusing it with 413 as soon as it passes
 // `max_bytes`: a chunked body, whose length nobody declared, is never buffered
 // past the limit. false when an error answer has been written.
+// A route that takes no multipart body reads one as plain bytes, so that its
+// own media type check answers (415).
 bool read_body(httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader,
-               std::size_t max_bytes);
+               std::size_t max_bytes, bool multipart);
 
 // Frees a body of 1 MiB or more once its request has been answered, and
 // gives the memory its handling freed back to the system (heap.h).
@@ -97,6 +99,7 @@ struct Route {
   std::string pattern;  // regex for httplib
   std::string label;    // the route as the metrics name it, e.g. /v1/plans/{id}
   std::vector<std::pair<std::string, RouteHandler>> methods;
+  bool multipart = false;  // takes multipart/form-data bodies (parsed into req.files)
 };
 
 std::vector<Route> scene_routes(Services& s);

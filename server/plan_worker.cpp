@@ -229,10 +229,10 @@ void PlanService::run(LivePlan& plan) {
     plan.resource.error = std::move(error);
   };
   const std::shared_ptr<const Scene> scene = scene_for(plan, scene_id);
-  if (!scene)
-    return end(PlanState::failed,
-               api::PlanError{"scene_deleted", "the scene was deleted before the plan started"});
-  if (plan.cancel.cancelled()) return end(PlanState::cancelled, std::nullopt);
+  // A plan is stored only while its scene is (insert_plan), so a scene gone
+  // now was deleted, and the deletion cancelled this plan: the heartbeat may
+  // not have brought that cancel here yet (found by tests/soak).
+  if (!scene || plan.cancel.cancelled()) return end(PlanState::cancelled, std::nullopt);
   // The request as stored: every replica, and every attempt, runs the same one.
   PlanRequest request = api::parse_plan_request(request_doc, *scene, {});
   // The server's cap bounds every plan's wall time, whatever the request says.

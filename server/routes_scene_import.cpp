@@ -141,9 +141,10 @@ std::vector<Route> scene_import_routes(Services& s) {
   using W = httplib::Response&;
   // std::regex: ':' is a literal, and httplib matches whole paths, so neither
   // /v1/scenes nor /v1/scenes/(sc_...) takes this path, nor it theirs.
-  return {{"/v1/scenes:import", "/v1/scenes:import", {{"POST", [&s](R req, W res) {
-                                                         import_scene(s, req, res);
-                                                       }}}}};
+  return {{"/v1/scenes:import",
+           "/v1/scenes:import",
+           {{"POST", [&s](R req, W res) { import_scene(s, req, res); }}},
+           /*multipart=*/true}};
 }
 
 }  // namespace mirsplan::server

@@ -412,6 +412,23 @@ class ServiceTest(ServerTestCase):
         # A token that no file lists is simply ignored when authentication is off.
         self.call("GET", "/v1/plans", headers={"Authorization": "Bearer whatever"}, expect=200, auth=False)
 
+    def test_unparsable_requests_and_unknown_methods_leave_metrics_well_formed(self):
+        # A method is a label value: made-up ones are "other", and a request
+        # httplib could not parse neither breaks the exposition format nor
+        # counts the time since the server started (found by tests/soak).
+        for raw in (b'GE"T /v1/plans HTTP/1.1\r\nHost: x\r\n\r\n',
+                    b"SOAK123 /v1/plans HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n"):
+            with socket.create_connection((self.http.host, self.http.port), timeout=30) as sock:
+                sock.sendall(raw)
+                answer = sock.recv(65536)
+            self.assertRegex(answer, rb"^HTTP/1\.1 4[0-9][0-9] ", raw)
+        _, samples = self.metrics()  # raises on a line that is not a sample
+        methods = {l["method"] for n, l, _ in samples if n == "mirsplan_http_requests_total"}
+        self.assertLessEqual(methods, {"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS", "other"})
+        self.assertIn("other", methods)
+        # Not a timing: the bug counted hours for each such request.
+        self.assertLess(metric_sum(samples, "mirsplan_http_request_duration_seconds_sum", route="unmatched"), 600)
+
     def test_metrics_families_and_counters_move(self):
         types, samples = self.metrics()
         expected = {
@@ -1149,7 +1166,9 @@ class ServiceTest(ServerTestCase):
 
     def test_wrong_content_type_is_415(self):
         body = dumps(tiny_scene())
-        for content_type in ("text/plain", "application/x-www-form-urlencoded", "application/jsonx", None):
+        # multipart: only the import route reads one; elsewhere it is not JSON (found by tests/soak).
+        for content_type in ("text/plain", "application/x-www-form-urlencoded", "application/jsonx", None,
+                             "multipart/form-data; boundary=x"):
             with self.subTest(content_type=content_type):
                 resp, doc = self.call("POST", "/v1/scenes", body=body, content_type=content_type, expect=415)
                 self.assert_problem(resp, doc, 415, "unsupported-media-type")

@@ -160,6 +160,25 @@ TEST_F(PlanServiceTest, HoldsEachTokenToItsPlansQueuedOrRunning) {
   service.shutdown(std::chrono::seconds(0));
 }
 
+// A plan whose scene is deleted before a worker starts it ends cancelled,
+// as the deletion's cancel would have it, not failed (found by tests/soak:
+// the cancel had not reached the worker yet).
+TEST_F(PlanServiceTest, APlanWhoseSceneIsGoneEndsCancelled) {
+  StoredPlan p{"pl_orphan", 0, "sc_1", api::PlanState::queued,
+               api::plan_resource_to_json(queued_plan("pl_orphan", request_)).dump()};
+  ASSERT_TRUE(store_->insert_plan(p));
+  ASSERT_TRUE(store_->delete_scene("sc_1"));  // the deletion's cancel is not sent
+  PlanService service(*store_, scenes_, {1, 600, 8, 0, 30, 3, "test"});
+  service.start();
+  ASSERT_TRUE(service.wait("pl_orphan", std::chrono::steady_clock::now() + kPatience));
+  const api::json orphan = stored(*store_, "pl_orphan");
+  EXPECT_EQ(orphan["status"], "cancelled");
+  EXPECT_TRUE(orphan["error"].is_null());
+  EXPECT_TRUE(orphan["result"].is_null());
+  EXPECT_EQ(orphan["attempts"], 1);
+  service.shutdown(std::chrono::seconds(0));
+}
+
 // Plans a dead process left behind: each is run again up to max_attempts,
 // then ends failed: interrupted.
 TEST_F(PlanServiceTest, ReRunsWhatADeadProcessLeftUpToMaxAttempts) {

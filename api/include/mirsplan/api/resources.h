@@ -32,7 +32,7 @@ struct PlanProgress {
 json progress_to_json(const PlanProgress& progress);
 
 struct PlanError {
-  std::string reason;  // interrupted | scene_deleted | internal
+  std::string reason;  // interrupted | internal (scene_deleted: earlier versions' plans)
   std::string message;
 };
 
