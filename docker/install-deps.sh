@@ -11,16 +11,11 @@ packages=(
   libassimp-dev libnifti2-dev zlib1g-dev
   nodejs
 )
-# The test suites: GoogleTest, Google Benchmark, and the HTTP integration
-# tests (Debian's python3 with jsonschema and yaml, curl for the scripts), and
-# clang-format for the format test, and Debian's chromium for the web UI's
-# browser tests (Playwright drives it; it downloads no browser), and the
-# PostgreSQL 15 server, whose initdb and pg_ctl the replica tests run for a
-# throwaway cluster of their own.
+# The test suites' packages are listed in docker/test-packages.txt;
 # MIRSPLAN_NO_TEST_DEPS=1 (the Dockerfile's build stage) leaves them out.
 if [ "${MIRSPLAN_NO_TEST_DEPS:-0}" != 1 ]; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema python3-yaml curl
-             clang-format chromium postgresql-15)
+  list="$(dirname "$0")/test-packages.txt"
+  packages+=($(sed 's/#.*//' "$list"))
 fi
 
 missing=()

@@ -1,10 +1,10 @@
 #include "server/machine_memory.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace mirsplan::server {
 

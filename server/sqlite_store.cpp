@@ -84,8 +84,10 @@ constexpr const char* kMigrations[] = {
     "ALTER TABLE plans ADD COLUMN lease_until REAL;"
     "ALTER TABLE plans ADD COLUMN cancel_requested INTEGER NOT NULL DEFAULT 0;",
     // 3: who submitted a plan, for --max-plans-per-token.
-    "ALTER TABLE plans ADD COLUMN token_id TEXT;"
-    "CREATE INDEX plans_by_token ON plans (token_id, status);",
+    // (In parentheses: clang takes two literals joined in an array for a
+    // missing comma.)
+    ("ALTER TABLE plans ADD COLUMN token_id TEXT;"
+     "CREATE INDEX plans_by_token ON plans (token_id, status);"),
 };
 
 class SqliteStore final : public Store {

@@ -55,6 +55,19 @@ mirsplan_layer_tests(server test_plan_service.cpp test_scene_registry.cpp test_s
   test_store.cpp)
 target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 
+# Under TSan (tests/sanitizers.sh) only the tests that run work on several
+# threads are built, core's and the server's in one executable: the other
+# test files would cost build time and run on one thread.
+if(MIRSPLAN_SANITIZE STREQUAL "thread")
+  add_executable(thread_tests
+    core/test_cost_planner.cpp core/test_multistart.cpp core/test_nlopt_optimizer.cpp
+    core/test_penetration_warm.cpp core/test_warm_start.cpp
+    server/test_plan_service.cpp server/test_scene_registry.cpp server/test_server_parts.cpp)
+  target_include_directories(thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(thread_tests PRIVATE mirsplan_test_support mirsplan::thread_pool
+                        mirsplan_server GTest::gtest_main Threads::Threads)
+endif()
+
 # The HTTP service end to end: the real mirsplan-server on a free loopback
 # port, driven by Debian's python3 (stdlib + jsonschema + yaml) and checked
 # against api/openapi.yaml.

@@ -1,18 +1,27 @@
 #!/usr/bin/env bash
-# The unit tests once more under the sanitizers, as CI runs them (after
-# docker/install-deps.sh): build-asan with ASan+UBSan and -Werror runs the
-# core, api and server tests; build-tsan with TSan runs the tests that use
-# threads. Only the test targets are built, to keep CI time down. Any finding
-# stops the run with a stack trace and a non-zero exit.
+# The unit tests once more under the sanitizers, and the fuzz harnesses, as
+# CI runs them (after docker/install-deps.sh):
+#  - build-asan, clang with ASan+UBSan and -Werror, its libraries also
+#    instrumented for libFuzzer: the core, api and server unit tests, then
+#    every harness of tests/fuzz for MIRSPLAN_FUZZ_SECONDS (60) after its
+#    regression inputs (tests/fuzz/run.sh). One build serves both.
+#  - build-tsan, GCC with TSan: the tests that run work on several threads,
+#    built as one executable (tests/CMakeLists.txt, thread_tests).
+# Only those targets are built, with line tables for debug information, to
+# keep CI time down. Any finding stops the run with a stack trace and a
+# non-zero exit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 
-# RelWithDebInfo: -O2 keeps the planning tests fast enough, -g names the
-# lines in the reports.
-configure() {  # <dir> <sanitizers>
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIRSPLAN_WERROR=ON \
-        -DMIRSPLAN_SANITIZE="$2" -DMIRSPLAN_BUILD_WEB=OFF >/dev/null
+# -O2 keeps the planning tests fast enough; line tables name the lines in the
+# reports at a fraction of full debug information's compile time.
+configure() {  # <dir> <line-tables flag> <cmake options...>
+  local dir="$1" lines="$2"
+  shift 2
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 $lines -DNDEBUG" -DMIRSPLAN_WERROR=ON \
+        -DMIRSPLAN_BUILD_WEB=OFF "$@" >/dev/null
 }
 
 # Runs one test binary, split into one shard a core so both cores work; the
@@ -40,31 +49,33 @@ run_sharded() {  # <binary> [gtest flags...]
   return "$status"
 }
 
-echo "== ASan+UBSan, -Werror (build-asan)"
-configure build-asan address,undefined
-cmake --build build-asan -j"$jobs" --target core_tests api_tests server_tests
+echo "== ASan+UBSan, -Werror (build-asan, clang)"
+CC=clang CXX=clang++ configure build-asan -gline-tables-only -DMIRSPLAN_FUZZ=ON
+cmake --build build-asan -j"$jobs" --target core_tests api_tests server_tests fuzzers
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 for layer in core api server; do
   run_sharded "build-asan/tests/${layer}_tests"
 done
 
+echo "== fuzzing (tests/fuzz, build-asan)"
+MIRSPLAN_FUZZ_BUILD=build-asan bash tests/fuzz/run.sh "${MIRSPLAN_FUZZ_SECONDS:-60}"
+
 echo "== TSan (build-tsan)"
-configure build-tsan thread
-cmake --build build-tsan -j"$jobs" --target core_tests server_tests
+configure build-tsan -g1 -DMIRSPLAN_SANITIZE=thread
+cmake --build build-tsan -j"$jobs" --target thread_tests
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 # The tests that run work on several threads: the parallel multistart and
 # planner (same result on any thread count, progress from one thread at a
 # time), the per-thread separation cache, NLopt on several threads, and the
-# server's thread pool and plan service (its dispatcher, heartbeat, workers,
-# claims and cancellation).
-core_threads='*ThreadCount*:*OneThreadAtATime*:SyntheticPlanThreads.*:PenetrationWarm.*:NloptOptimizer.RunsOnSeveralThreads*'
-server_threads='ThreadPool.*:PlanServiceTest.*'
+# server's thread pool, plan service (its dispatcher, heartbeat, workers,
+# claims and cancellation) and scene cache (a shared rebuild).
+threads='*ThreadCount*:*OneThreadAtATime*:SyntheticPlanThreads.*:PenetrationWarm.*:NloptOptimizer.RunsOnSeveralThreads*'
+threads+=':ThreadPool.*:PlanServiceTest.*:SceneRegistryTest.*'
 # TSan maps its shadow memory at fixed addresses; with the kernel's larger
 # ASLR ranges (vm.mmap_rnd_bits > 28) GCC 12's TSan cannot start, so the
 # tests run without address randomisation.
 norandom=()
 if setarch "$(uname -m)" -R true 2>/dev/null; then norandom=(setarch "$(uname -m)" -R); fi
-"${norandom[@]}" build-tsan/tests/core_tests --gtest_filter="$core_threads" --gtest_brief=1
-"${norandom[@]}" build-tsan/tests/server_tests --gtest_filter="$server_threads" --gtest_brief=1
+"${norandom[@]}" build-tsan/tests/thread_tests --gtest_filter="$threads" --gtest_brief=1
 echo "== sanitizers: clean"

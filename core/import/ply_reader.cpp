@@ -18,10 +18,10 @@ enum class Type { i8, u8, i16, u16, i32, u32, f32, f64 };
 
 std::optional<Type> type_named(const std::string& name) {
   static const std::pair<const char*, Type> names[] = {
-      {"char", Type::i8},     {"int8", Type::i8},     {"uchar", Type::u8},   {"uint8", Type::u8},
-      {"short", Type::i16},   {"int16", Type::i16},   {"ushort", Type::u16}, {"uint16", Type::u16},
-      {"int", Type::i32},     {"int32", Type::i32},   {"uint", Type::u32},   {"uint32", Type::u32},
-      {"float", Type::f32},   {"float32", Type::f32}, {"double", Type::f64}, {"float64", Type::f64}};
+      {"char", Type::i8},   {"int8", Type::i8},     {"uchar", Type::u8},   {"uint8", Type::u8},
+      {"short", Type::i16}, {"int16", Type::i16},   {"ushort", Type::u16}, {"uint16", Type::u16},
+      {"int", Type::i32},   {"int32", Type::i32},   {"uint", Type::u32},   {"uint32", Type::u32},
+      {"float", Type::f32}, {"float32", Type::f32}, {"double", Type::f64}, {"float64", Type::f64}};
   for (const auto& [n, t] : names)
     if (name == n) return t;
   return std::nullopt;
@@ -57,7 +57,9 @@ struct Element {
   std::vector<Property> properties;
 };
 
-[[noreturn]] void fail(const std::string& what) { throw AnatomyFileError("not a readable PLY file: " + what); }
+[[noreturn]] void fail(const std::string& what) {
+  throw AnatomyFileError("not a readable PLY file: " + what);
+}
 
 // The header's lines, up to and including end_header; `body` is set to the
 // offset of the first byte after it.
@@ -127,14 +129,22 @@ class Reader {
     if (swap)
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(raw[i], raw[n - 1 - i]);
     switch (type) {
-      case Type::i8: return static_cast<std::int8_t>(raw[0]);
-      case Type::u8: return raw[0];
-      case Type::i16: return as<std::int16_t>(raw);
-      case Type::u16: return as<std::uint16_t>(raw);
-      case Type::i32: return as<std::int32_t>(raw);
-      case Type::u32: return as<std::uint32_t>(raw);
-      case Type::f32: return as<float>(raw);
-      case Type::f64: return as<double>(raw);
+      case Type::i8:
+        return static_cast<std::int8_t>(raw[0]);
+      case Type::u8:
+        return raw[0];
+      case Type::i16:
+        return as<std::int16_t>(raw);
+      case Type::u16:
+        return as<std::uint16_t>(raw);
+      case Type::i32:
+        return as<std::int32_t>(raw);
+      case Type::u32:
+        return as<std::uint32_t>(raw);
+      case Type::f32:
+        return as<float>(raw);
+      case Type::f64:
+        return as<double>(raw);
     }
     return 0;
   }
@@ -188,10 +198,14 @@ PlyMesh read_ply(const std::string& bytes) {
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (w.size() != 3 || w[2] != "1.0") fail("its format line is not 'format <encoding> 1.0'");
-      if (w[1] == "ascii") encoding = Encoding::ascii;
-      else if (w[1] == "binary_little_endian") encoding = Encoding::little;
-      else if (w[1] == "binary_big_endian") encoding = Encoding::big;
-      else fail("unknown encoding '" + w[1] + "'");
+      if (w[1] == "ascii")
+        encoding = Encoding::ascii;
+      else if (w[1] == "binary_little_endian")
+        encoding = Encoding::little;
+      else if (w[1] == "binary_big_endian")
+        encoding = Encoding::big;
+      else
+        fail("unknown encoding '" + w[1] + "'");
     } else if (w[0] == "element") {
       if (w.size() != 3) fail("an element line is not 'element <name> <count>'");
       elements.push_back({w[1], count_of(w[2]), {}});
@@ -201,14 +215,17 @@ PlyMesh read_ply(const std::string& bytes) {
       if (w.size() == 5 && w[1] == "list") {
         const auto count = type_named(w[2]), item = type_named(w[3]);
         if (!count || !item) fail("unknown type in '" + lines[i] + "'");
-        if (*count == Type::f32 || *count == Type::f64) fail("a list count must be an integer type");
+        if (*count == Type::f32 || *count == Type::f64)
+          fail("a list count must be an integer type");
         p = {w[4], *item, count};
       } else if (w.size() == 3) {
         const auto type = type_named(w[1]);
         if (!type) fail("unknown type '" + w[1] + "'");
         p = {w[2], *type, std::nullopt};
       } else {
-        fail("a property line is not 'property <type> <name>' or 'property list <type> <type> <name>'");
+        fail(
+            "a property line is not 'property <type> <name>' or 'property list <type> <type> "
+            "<name>'");
       }
       elements.back().properties.push_back(p);
     } else {

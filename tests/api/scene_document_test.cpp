@@ -148,7 +148,8 @@ TEST(SceneDocument, PartsAndPointsTogetherOrNeitherAreErrors) {
   EXPECT_TRUE(
       has_error(scene_errors({{"objects", {no_parts}}}), "/objects/0/parts", "at least one part"));
   json part_without_points = object_doc("a", 0);
-  part_without_points["parts"] = {json::object()};
+  // json::array: a braced list of one json is an array for GCC, a copy for clang.
+  part_without_points["parts"] = json::array({json::object()});
   EXPECT_TRUE(has_error(scene_errors({{"objects", {part_without_points}}}),
                         "/objects/0/parts/0/points", "is required"));
 }

@@ -170,7 +170,8 @@ TEST(SceneText, DegeneratePartIsPointedAtInTheFormTheTextUsed) {
   for (const auto& [text, pointer] :
        {std::pair{shorthand, "/objects/0/points"}, std::pair{parts, "/objects/0/parts/1/points"}}) {
     const SceneSpec spec = parse_scene_text(text);
-    const auto errors = validation_errors([&] { (void)build_scene_from_text(spec, text); });
+    const std::string& document = text;  // C++17 lambdas cannot capture a structured binding
+    const auto errors = validation_errors([&] { (void)build_scene_from_text(spec, document); });
     ASSERT_EQ(errors.size(), 1u);
     EXPECT_EQ(errors[0].pointer, pointer);
     EXPECT_NE(errors[0].message.find("coplanar"), std::string::npos) << errors[0].message;

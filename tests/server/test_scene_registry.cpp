@@ -1,9 +1,12 @@
 // The cache of built scenes: least recently used evicted past the limit,
 // rebuilt from the store on demand into the same hulls, deletions honoured,
 // and a scene bigger than the whole cache served but not kept.
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -51,13 +54,13 @@ TEST(SceneMemory, CountsEveryHullArray) {
   const ConvexHull& hull = scene.objects()[0].parts[0].hull;
   ASSERT_EQ(hull.vertices().size(), 500u);
   // At least the vertices, the facets (2V - 4 of them) and the adjacency.
-  const std::size_t floor = 500 * sizeof(Vec3) + 996 * sizeof(HullFacet) +
-                            (501 + hull.neighbours().size()) * sizeof(int);
+  const std::size_t floor =
+      500 * sizeof(Vec3) + 996 * sizeof(HullFacet) + (501 + hull.neighbours().size()) * sizeof(int);
   EXPECT_GE(hull.memory_bytes(), floor);
   EXPECT_GE(scene.memory_bytes(), hull.memory_bytes() + sizeof(Scene));
   // Twice the points, about twice the bytes.
-  const double ratio = double(Scene::build(sphere_scene(1000, 0)).memory_bytes()) /
-                       double(scene.memory_bytes());
+  const double ratio =
+      double(Scene::build(sphere_scene(1000, 0)).memory_bytes()) / double(scene.memory_bytes());
   EXPECT_GT(ratio, 1.8);
   EXPECT_LT(ratio, 2.2);
 }
@@ -108,6 +111,30 @@ TEST_F(SceneRegistryTest, DeletedScenesAreGoneAndOversizedOnesAreServedButNotKep
   ASSERT_NE(served, nullptr);
   EXPECT_EQ(served->objects()[0].parts[0].hull.vertices().size(), 100u);
   EXPECT_EQ(tiny.stats().scenes, 0u);
+}
+
+TEST_F(SceneRegistryTest, ConcurrentRequestsForAnEvictedSceneShareOneRebuild) {
+  const std::size_t one = Scene::build(sphere_scene(20000, 0)).memory_bytes();
+  SceneRegistry registry(*store_, one + one / 2);  // room for one
+  upload(registry, "sc_a", sphere_scene(20000, 0));
+  upload(registry, "sc_b", sphere_scene(20000, 100));  // evicts a
+  ASSERT_EQ(registry.stats().evictions, 1u);
+  // Four requests for a at once: one rebuilds it (tens of milliseconds), the
+  // others wait for that rebuild or find its result cached.
+  std::atomic<bool> go{false};
+  std::vector<std::shared_ptr<const Scene>> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] {
+      while (!go) std::this_thread::yield();
+      got[i] = registry.get("sc_a");
+    });
+  go = true;
+  for (std::thread& t : threads) t.join();
+  ASSERT_NE(got[0], nullptr);
+  for (const auto& scene : got) EXPECT_EQ(scene, got[0]);
+  EXPECT_EQ(registry.stats().rebuilds, 1u);
+  EXPECT_EQ(registry.stats().scenes, 1u);
 }
 
 }  // namespace
