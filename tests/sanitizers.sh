@@ -54,8 +54,15 @@ CC=clang CXX=clang++ configure build-asan -gline-tables-only -DMIRSPLAN_FUZZ=ON
 cmake --build build-asan -j"$jobs" --target core_tests api_tests server_tests fuzzers
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# PenetrationAccuracy.SampledSphereSixtyPoses holds libccd's EPA and MPR (the
+# baseline engines) to the accuracy figures the README quotes for the GCC
+# build, where CTest checks them; built by clang, the floating point of their
+# support callbacks rounds differently (18 of 60 poses off where GCC has 12).
+# Every other test runs here.
 for layer in core api server; do
-  run_sharded "build-asan/tests/${layer}_tests"
+  filter=()
+  [[ $layer == core ]] && filter=(--gtest_filter=-PenetrationAccuracy.SampledSphereSixtyPoses)
+  run_sharded "build-asan/tests/${layer}_tests" "${filter[@]}"
 done
 
 echo "== fuzzing (tests/fuzz, build-asan)"
