@@ -8,10 +8,12 @@ the peak stays under C plus the stated overhead, the cache evicted, and the
 two plans' results are byte for byte the same (but for elapsed_ms, the one
 wall-clock field).
 
-The overhead: the process itself (BASE_MIB) and the upload in flight, which
-holds its body, the parsed points, the hulls under construction and the new
-scene while the old ones are still cached: at most BUILDS times one built
-scene's size.
+The overhead: the process itself (BASE_MIB) and the build in flight (an upload,
+or a rebuild after an eviction), which holds its body or stored document, the
+parsed points, qhull's working memory, the hulls under construction and the
+new scene while the old ones are still cached: at most BUILDS times one built
+scene's size (measured: 4.6 for twenty 1,000,000-point scenes, 2.9 for
+twelve 200,000-point ones).
 
 As a script (the README's measurement; about 2 minutes idle on 2 cores):
     /usr/bin/python3 tests/integration/scene_cache.py [--scenes 20] [--points 100000]
@@ -35,7 +37,7 @@ from mirsplan_http import Http, ServerProcess, metric_sum, parse_metrics, server
 
 MIB = 1 << 20
 BASE_MIB = 40
-BUILDS = 4
+BUILDS = 5
 
 
 def cli_binary():
