@@ -1201,22 +1201,34 @@ class Soak:
             f = open(self.server.log_path, "rb")
         except OSError:
             return {}
+        # The server logs a request it could not parse as "other -". The soak
+        # sends such requests itself (op_bad_request_line), one line each: more
+        # of them are answers to bytes no client meant as a request, e.g. the
+        # rest of a body the server refused (the smuggling finding).
+        with self.stats.lock:
+            bad_lines_sent = sum(n for (op, _), n in self.stats.served.items() if op == "bad_request_line")
+        unparsed = []
         with f:
             for raw in f:
                 line = raw.decode("utf-8", "replace").rstrip("\n")
                 m = LOG_LINE.match(line)
                 if m:
-                    method, ms = m.group(3), float(m.group(7))
+                    method, path, ms = m.group(3), m.group(4), float(m.group(7))
                     if method == "" or ms > limit_ms:
                         kind = "empty-method" if method == "" else "duration-past-run"
                         self.stats.error("server_log", m.group(5), kind, {"log": line})
+                    if method == "other" and path == "-":
+                        unparsed.append(line)
                     continue
                 lm = re.match(r"^\[[^\]]*\] \[(\w+)\] (.*)$", line)
                 level = lm.group(1) if lm else "unformatted"
                 levels[level] += 1
                 if level not in ("info", "debug") and len(shown[level]) < 10:
                     shown[level].append(line[:400])
-        return {"levels": dict(levels), "first": dict(shown)}
+        for line in unparsed[bad_lines_sent:]:
+            self.stats.error("server_log", "-", "unparsed-request-no-client-sent", {"log": line})
+        return {"levels": dict(levels), "first": dict(shown), "unparsed_requests": len(unparsed),
+                "bad_request_lines_sent": bad_lines_sent}
 
     def log_lines(self, rid):
         try:
