@@ -74,15 +74,7 @@ bool read_body(httplib::Request& req, httplib::Response& res, const httplib::Con
     return !too_large;
   };
   bool read;
-  if (req.is_multipart_form_data() && !multipart) {
-    // httplib reads a body by its Content-Type: hide it for the read.
-    const std::string type = req.get_header_value("Content-Type");
-    req.headers.erase("Content-Type");
-    read = reader([&](const char* data, std::size_t n) {
-      return take(n) && (req.body.append(data, n), true);
-    });
-    req.headers.emplace("Content-Type", type);
-  } else if (req.is_multipart_form_data()) {
+  if (multipart && req.is_multipart_form_data()) {
     auto part = req.files.end();
     read = reader(
         [&](const httplib::MultipartFormData& header) {
@@ -93,9 +85,15 @@ bool read_body(httplib::Request& req, httplib::Response& res, const httplib::Con
           return take(n) && (part->second.content.append(data, n), true);
         });
   } else {
+    // httplib reads a body by its Content-Type: a multipart one on a route
+    // that takes none is read as bytes, with the type hidden for the read.
+    const std::string type = req.get_header_value("Content-Type");
+    const bool hide = req.is_multipart_form_data();
+    if (hide) req.headers.erase("Content-Type");
     read = reader([&](const char* data, std::size_t n) {
       return take(n) && (req.body.append(data, n), true);
     });
+    if (hide) req.headers.emplace("Content-Type", type);
   }
   if (read) return true;
   // httplib sets 413 itself for a declared Content-Length over the limit,
@@ -104,8 +102,8 @@ bool read_body(httplib::Request& req, httplib::Response& res, const httplib::Con
     send_problem(
         res, 413, "payload-too-large", "Payload too large",
         "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
-    // The rest of the body is never read: this connection cannot carry
-    // another request.
+    // The rest of the body is never read, so the answer says the connection
+    // ends; cpp-httplib 0.11 still reads on from it (an open soak finding).
     res.set_header("Connection", "close");
   } else {
     send_problem(res, 400, "bad-request", "Bad request",

@@ -1,6 +1,5 @@
 #include "server/machine_memory.h"
 
-#include <algorithm>
 #include <fstream>
 #include <string>
 
