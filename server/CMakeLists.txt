@@ -32,6 +32,7 @@ add_library(mirsplan_server STATIC
   change_feed.cpp
   log.cpp
   latency.cpp
+  lingering_close.cpp
   metrics.cpp
   pg_connection.cpp
   plan_service.cpp

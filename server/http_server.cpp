@@ -8,6 +8,7 @@
 
 #include "server/compression.h"
 #include "server/ids.h"
+#include "server/lingering_close.h"
 #include "server/log.h"
 #include "server/store.h"
 #include "server/web_assets.h"
@@ -287,6 +288,9 @@ void HttpServer::install_hooks() {
     log_request(context.request_id, method, parsed ? req.path : "-", res.status, res.body.size(),
                 seconds * 1000.0, context.token_id);
     context = RequestContext{};
+    // httplib calls this once the answer is written: the moment to end a
+    // connection whose body was left unread.
+    end_abandoned_connection(req);
   });
 }
 

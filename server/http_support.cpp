@@ -7,6 +7,7 @@
 #include "server/compression.h"
 #include "server/header_text.h"
 #include "server/heap.h"
+#include "server/lingering_close.h"
 
 namespace mirsplan::server {
 
@@ -96,20 +97,20 @@ bool read_body(httplib::Request& req, httplib::Response& res, const httplib::Con
     if (hide) req.headers.emplace("Content-Type", type);
   }
   if (read) return true;
+  // What is left of the body must never be read as the next request.
+  abandon_connection();
   // httplib sets 413 itself for a declared Content-Length over the limit,
   // and 400 for a multipart body without a boundary.
   if (too_large || res.status == 413) {
     send_problem(
         res, 413, "payload-too-large", "Payload too large",
         "the body is larger than the server accepts (" + std::to_string(max_bytes) + " bytes)");
-    // The rest of the body is never read, so the answer says the connection
-    // ends; cpp-httplib 0.11 still reads on from it (an open soak finding).
-    res.set_header("Connection", "close");
   } else {
     send_problem(res, 400, "bad-request", "Bad request",
                  req.is_multipart_form_data() ? "the multipart body could not be read"
                                               : "the body could not be read");
   }
+  res.set_header("Connection", "close");
   return false;
 }
 

@@ -1,0 +1,98 @@
+#include "server/lingering_close.h"
+
+#include <arpa/inet.h>
+#include <dirent.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+
+namespace mirsplan::server {
+
+namespace {
+
+// A worker thread handles one request at a time, from its headers to the
+// logger call after its answer, so the mark can live with the thread.
+thread_local bool abandoned = false;
+
+// How long an abandoned connection is drained: nginx's defaults are 30 s in
+// all and 5 s of silence; a refused upload should not hold a thread that
+// long, and a client that read "Connection: close" stops within a round trip.
+constexpr auto kDrainTotal = std::chrono::seconds(5);
+constexpr int kDrainIdleMs = 1000;
+
+bool same_endpoint(const sockaddr_storage& a, const std::string& address, int port) {
+  char text[INET6_ADDRSTRLEN] = {};
+  int a_port = -1;
+  if (a.ss_family == AF_INET) {
+    const auto& v4 = reinterpret_cast<const sockaddr_in&>(a);
+    inet_ntop(AF_INET, &v4.sin_addr, text, sizeof text);
+    a_port = ntohs(v4.sin_port);
+  } else if (a.ss_family == AF_INET6) {
+    const auto& v6 = reinterpret_cast<const sockaddr_in6&>(a);
+    inet_ntop(AF_INET6, &v6.sin6_addr, text, sizeof text);
+    a_port = ntohs(v6.sin6_port);
+  } else {
+    return false;
+  }
+  // getnameinfo, which httplib uses, adds a zone to a link-local address.
+  return a_port == port && address.substr(0, address.find('%')) == text;
+}
+
+// httplib (0.11) shows a handler neither the socket nor the stream, only the
+// two endpoints, and its per-connection function is private. A TCP
+// connection is one pair of endpoints, so its socket is the open descriptor
+// with both: found among the process's descriptors, on this rare path only.
+std::optional<int> socket_of(const httplib::Request& req) {
+  DIR* fds = opendir("/proc/self/fd");
+  if (!fds) return std::nullopt;
+  std::optional<int> found;
+  while (const dirent* entry = readdir(fds)) {
+    char* end = nullptr;
+    const long fd = std::strtol(entry->d_name, &end, 10);
+    if (end == entry->d_name || *end != '\0' || fd == dirfd(fds)) continue;
+    sockaddr_storage peer{}, local{};
+    socklen_t peer_size = sizeof peer, local_size = sizeof local;
+    if (getpeername(static_cast<int>(fd), reinterpret_cast<sockaddr*>(&peer), &peer_size) != 0 ||
+        getsockname(static_cast<int>(fd), reinterpret_cast<sockaddr*>(&local), &local_size) != 0)
+      continue;
+    if (same_endpoint(peer, req.remote_addr, req.remote_port) &&
+        same_endpoint(local, req.local_addr, req.local_port)) {
+      found = static_cast<int>(fd);
+      break;
+    }
+  }
+  closedir(fds);
+  return found;
+}
+
+}  // namespace
+
+void abandon_connection() { abandoned = true; }
+
+bool end_abandoned_connection(const httplib::Request& req) {
+  if (!abandoned) return false;
+  abandoned = false;
+  const std::optional<int> sock = socket_of(req);
+  if (!sock) return true;  // no socket (an in-memory stream): nothing to end
+  ::shutdown(*sock, SHUT_WR);
+  const auto deadline = std::chrono::steady_clock::now() + kDrainTotal;
+  char discard[16384];
+  while (std::chrono::steady_clock::now() < deadline) {
+    pollfd fd{*sock, POLLIN, 0};
+    if (::poll(&fd, 1, kDrainIdleMs) <= 0) break;                // silent for a second
+    if (::recv(*sock, discard, sizeof discard, 0) <= 0) break;  // the client closed
+  }
+  // Whatever arrives from here on is never parsed: httplib's next read sees
+  // the end of the stream and closes the connection.
+  ::shutdown(*sock, SHUT_RD);
+  return true;
+}
+
+}  // namespace mirsplan::server
