@@ -716,7 +716,9 @@ paths:
             data: {"id": "pl_...", "status": "succeeded"}
 
         (an `EndEvent`; status `succeeded`, `failed` or `cancelled`) and
-        closes the stream. A client that connects after the plan ended gets
+        closes the stream, also when the plan is deleted right after it
+        ended (the server keeps a deleted plan's final status for ten
+        minutes for this). A client that connects after the plan ended gets
         only the `end` event, at once. Fetch `/v1/plans/{id}` for the result.
       parameters:
         - $ref: '#/components/parameters/RequestId'

@@ -38,6 +38,10 @@ constexpr const char* kMigrations[] = {
     // 2: who submitted a plan, for --max-plans-per-token.
     "ALTER TABLE plans ADD COLUMN token_id TEXT;"
     "CREATE INDEX plans_by_token ON plans (token_id) WHERE status IN ('queued', 'running');",
+    // 3: the final status of deleted plans, for a while (store.h).
+    "CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
+    " deleted_at TIMESTAMPTZ NOT NULL DEFAULT now());"
+    "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);",
 };
 
 api::PlanState stored_state(const std::string& name) {
@@ -132,11 +136,27 @@ class PostgresStore final : public Store {
   }
 
   bool delete_finished_plan(const std::string& id) override {
+    // One statement: the row goes, its tombstone comes, old tombstones go
+    // (the parts see one snapshot, so the pruning never meets the new one).
     return exec("delete_plan",
-                "DELETE FROM plans WHERE id = $1 AND status IN ('succeeded', 'failed',"
-                " 'cancelled') RETURNING id",
-                {id})
+                "WITH gone AS (DELETE FROM plans WHERE id = $1 AND status IN ('succeeded',"
+                " 'failed', 'cancelled') RETURNING id, status),"
+                " kept AS (INSERT INTO plan_tombstones (id, status) SELECT id, status FROM gone"
+                " ON CONFLICT (id) DO UPDATE SET status = EXCLUDED.status, deleted_at = now()"
+                " RETURNING id),"
+                " pruned AS (DELETE FROM plan_tombstones WHERE deleted_at < now() - $2::float8 * interval"
+                " '1 second') SELECT id FROM kept",
+                {id, std::to_string(kTombstoneSeconds)})
                .rows() > 0;
+  }
+
+  std::optional<api::PlanState> deleted_plan_status(const std::string& id) override {
+    const PgResult r = exec("deleted_plan_status",
+                            "SELECT status FROM plan_tombstones WHERE id = $1 AND deleted_at >="
+                            " now() - $2::float8 * interval '1 second'",
+                            {id, std::to_string(kTombstoneSeconds)});
+    if (r.rows() == 0) return std::nullopt;
+    return stored_state(r.text(0, 0));
   }
 
   std::vector<StoredPlan> unfinished_plans() override {

@@ -200,10 +200,13 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
   const std::string id = req.matches[1];
   const auto first = s.plans.resource_text(id);
   if (!first) return plan_not_found(res, id);
-  const auto end_event = [id](const api::json& plan) -> std::optional<std::string> {
+  const auto final_event = [id](api::PlanState status) {
+    return sse_event("end", {{"id", id}, {"status", api::plan_state_name(status)}});
+  };
+  const auto end_event = [final_event](const api::json& plan) -> std::optional<std::string> {
     const auto status = api::parse_plan_state(plan.at("status").get<std::string>());
     if (!status || !api::is_final(*status)) return std::nullopt;
-    return sse_event("end", {{"id", id}, {"status", api::plan_state_name(*status)}});
+    return final_event(*status);
   };
   if (const auto end = end_event(api::json::parse(*first))) {
     res.set_header("Cache-Control", "no-store");
@@ -229,8 +232,10 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
   state->slot = slot;
   state->watch = s.plans.watch(id);
   PlanService& plans = s.plans;
+  Store& store = s.store;
   res.set_chunked_content_provider(
-      "text/event-stream", [id, state, end_event, &plans](std::size_t, httplib::DataSink& sink) {
+      "text/event-stream",
+      [id, state, end_event, final_event, &plans, &store](std::size_t, httplib::DataSink& sink) {
         using clock = std::chrono::steady_clock;
         if (state->started) {
           // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
@@ -240,14 +245,21 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
         }
         state->started = true;
         std::optional<std::string> current;
+        std::string text;
+        bool end = false;
         try {
           current = plans.resource_text(id);
-          if (!current) return false;  // removed (it had ended, and another client saw that)
+          if (!current) {
+            // Deleted, so it had ended, since this stream's last read: its
+            // tombstone says how.
+            const auto status = store.deleted_plan_status(id);
+            if (!status) return false;  // deleted longer ago than a stream can wait
+            text = final_event(*status);
+            end = true;
+          }
         } catch (const StoreUnavailable&) {
           // The database is away: keep the stream; the plan goes on.
         }
-        std::string text;
-        bool end = false;
         if (current) {
           const api::json plan = api::json::parse(*current);
           if (auto e = end_event(plan)) {

@@ -88,6 +88,10 @@ constexpr const char* kMigrations[] = {
     // missing comma.)
     ("ALTER TABLE plans ADD COLUMN token_id TEXT;"
      "CREATE INDEX plans_by_token ON plans (token_id, status);"),
+    // 4: the final status of deleted plans, for a while (store.h).
+    ("CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
+     " deleted_at REAL NOT NULL);"
+     "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);"),
 };
 
 class SqliteStore final : public Store {
@@ -204,11 +208,30 @@ class SqliteStore final : public Store {
   bool delete_finished_plan(const std::string& id) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "delete_plan");
-    Statement(db_,
-              "DELETE FROM plans WHERE id = ? AND status IN ('succeeded', 'failed', 'cancelled')")
-        .bind(1, id)
+    const double now = unix_seconds();
+    Transaction tx(*this);
+    Statement(db_, "DELETE FROM plan_tombstones WHERE deleted_at < ?")
+        .bind(1, now - kTombstoneSeconds)
         .step();
-    return sqlite3_changes(db_) > 0;
+    Statement(db_,
+              "INSERT OR REPLACE INTO plan_tombstones (id, status, deleted_at) SELECT id, status, ?"
+              " FROM plans WHERE id = ? AND status IN ('succeeded', 'failed', 'cancelled')")
+        .bind(1, now)
+        .bind(2, id)
+        .step();
+    if (sqlite3_changes(db_) == 0) return false;
+    Statement(db_, "DELETE FROM plans WHERE id = ?").bind(1, id).step();
+    tx.commit();
+    return true;
+  }
+
+  std::optional<api::PlanState> deleted_plan_status(const std::string& id) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "deleted_plan_status");
+    Statement q(db_, "SELECT status FROM plan_tombstones WHERE id = ? AND deleted_at >= ?");
+    q.bind(1, id).bind(2, unix_seconds() - kTombstoneSeconds);
+    if (!q.step()) return std::nullopt;
+    return stored_state(q.text(0));
   }
 
   std::vector<StoredPlan> unfinished_plans() override {

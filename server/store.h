@@ -64,6 +64,10 @@ using ClaimEdit = std::function<void(StoredPlan& plan)>;
 // write put work on the queue. SQLite has no other writers and never calls it.
 using ChangeListener = std::function<void(const std::string& plan_id, bool queued)>;
 
+// A stream reads its plan at least every second; ten minutes is ample, and
+// bounds the tombstones by the deletions of ten minutes.
+constexpr double kTombstoneSeconds = 600;
+
 class Store {
  public:
   virtual ~Store() = default;
@@ -82,8 +86,13 @@ class Store {
   virtual std::optional<StoredPlan> get_plan(const std::string& id) = 0;
   virtual std::vector<StoredPlan> list_plans(const PlanFilter& filter, std::int64_t before,
                                              int limit) = 0;
-  // Removes a plan that has ended; false when there is none (or it has not ended).
+  // Removes a plan that has ended; false when there is none (or it has not
+  // ended). Its final status stays behind as a tombstone for
+  // kTombstoneSeconds, so an event stream whose plan ended and was deleted
+  // between two of its reads still ends with the right `end`.
   virtual bool delete_finished_plan(const std::string& id) = 0;
+  // The final status of a plan deleted in the last kTombstoneSeconds.
+  virtual std::optional<api::PlanState> deleted_plan_status(const std::string& id) = 0;
   // Plans whose stored status is queued or running.
   virtual std::vector<StoredPlan> unfinished_plans() = 0;
   virtual std::map<api::PlanState, long> plan_counts() = 0;  // by status

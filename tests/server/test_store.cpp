@@ -91,8 +91,14 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   done.resource = R"({"status":"cancelled"})";
   ASSERT_TRUE(store_->update_plan(done, PlanState::queued, 0));
   EXPECT_EQ(store_->get_plan("pl_1")->resource, R"({"status":"cancelled"})");
+  EXPECT_FALSE(store_->deleted_plan_status("pl_1"));  // not deleted yet
   EXPECT_TRUE(store_->delete_finished_plan("pl_1"));
   EXPECT_FALSE(store_->delete_finished_plan("pl_1"));
+  EXPECT_FALSE(store_->get_plan("pl_1"));
+  // The deleted plan's tombstone keeps its final status; the queued one has none.
+  EXPECT_EQ(store_->deleted_plan_status("pl_1"), std::optional(PlanState::cancelled));
+  EXPECT_FALSE(store_->deleted_plan_status("pl_2"));
+  EXPECT_FALSE(store_->deleted_plan_status("pl_9"));
   EXPECT_TRUE(store_->delete_scene("sc_a"));
   EXPECT_FALSE(store_->delete_scene("sc_a"));
   EXPECT_TRUE(store_->get_plan("pl_2"));  // a plan outlives its scene
@@ -174,6 +180,7 @@ TEST_P(StoreContract, AClaimEditMayEndThePlanInsteadOfRunningIt) {
   EXPECT_EQ(store_->get_plan("pl_1")->status, PlanState::failed);
   EXPECT_FALSE(store_->claim("replica-a", 30, start));
   EXPECT_TRUE(store_->delete_finished_plan("pl_1"));
+  EXPECT_EQ(store_->deleted_plan_status("pl_1"), std::optional(PlanState::failed));
 }
 
 // --------------------------------------------------------------- backends
