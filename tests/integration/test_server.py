@@ -28,6 +28,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 import urllib.parse
@@ -1047,6 +1048,33 @@ class ServiceTest(ServerTestCase):
         self.assertEqual(CONTRACT.check_event("end", events[-1]["data"])["status"], "cancelled")
         self.assertEqual([e["event"] for e in events].count("end"), 1)
 
+    def test_a_stream_whose_plan_ends_and_is_deleted_at_once_still_ends(self):
+        # Cancel, then DELETE again until the ended plan is gone: that lands
+        # inside the stream's 100 ms throttle, so the stream's next read finds
+        # no plan. It must still end with one `end` saying how the plan ended.
+        for _ in range(3):
+            _, plan = self.submit(self.abdomen_id, long_request())
+            self.wait_running(plan["id"])
+            conn, resp = self.http.open_stream("/v1/plans/%s/events" % plan["id"])
+            try:
+                self.assertEqual(resp.status, 200)
+                deadline = time.monotonic() + 20
+                first, _ = read_sse_one(resp, deadline)
+                self.assertEqual(first and first["event"], "progress")
+                status = None
+                while status != 204 and time.monotonic() < deadline:
+                    status = self.call("DELETE", "/v1/plans/{id}", id=plan["id"], expect=(202, 204))[0].status
+                self.assertEqual(status, 204)
+                events, closed = read_sse(resp, deadline)
+            finally:
+                conn.close()
+            self.assertTrue(closed)
+            names = [e["event"] for e in events]
+            self.assertEqual(names.count("end"), 1, names)
+            self.assertEqual(names[-1], "end", names)
+            self.assertEqual(CONTRACT.check_event("end", events[-1]["data"]), {"id": plan["id"], "status": "cancelled"})
+            self.call("GET", "/v1/plans/{id}", id=plan["id"], expect=404)
+
     def test_delete_scene_cancels_its_running_plans_keeps_finished(self):
         scene = self.upload(load_json(EXAMPLE_SCENE))
         sid = scene["id"]
@@ -1418,6 +1446,45 @@ class LimitsTest(ServerTestCase):
         self.assertLess(sent, 16 << 20, "sent %d bytes before the 413" % sent)
         self.assert_healthy()
 
+    def test_the_rest_of_a_refused_body_is_never_read_as_requests(self):
+        # A chunked body over the 1 MB limit whose bytes are themselves
+        # requests. The server stops reading at the limit; whatever it left
+        # unread must never be parsed as requests on the connection (request
+        # smuggling): one answer, the 413, then the end of the connection.
+        smuggled = b"GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n"
+        data = smuggled * (0x10000 // len(smuggled))
+        stream = (b"POST /v1/scenes HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                  b"Transfer-Encoding: chunked\r\n\r\n"
+                  + (b"%x\r\n" % len(data) + data + b"\r\n") * 20 + b"0\r\n\r\n")
+        sock = socket.create_connection((self.http.host, self.http.port), timeout=15)
+
+        def send():
+            try:
+                sock.sendall(stream)
+            except OSError:
+                pass  # the server may close first; the answer is what counts
+
+        sender = threading.Thread(target=send)
+        sender.start()
+        answer, ended = b"", False
+        try:
+            while True:
+                data_in = sock.recv(65536)
+                if not data_in:
+                    ended = True
+                    break
+                answer += data_in
+        except socket.timeout:
+            pass
+        finally:
+            sender.join()
+            sock.close()
+        self.assertTrue(answer.startswith(b"HTTP/1.1 413"), answer[:200])
+        self.assertEqual(answer.count(b"HTTP/1.1 "), 1, answer[:2000])
+        self.assertIn(b"Connection: close", answer)
+        self.assertTrue(ended, "the connection stayed open after the 413")
+        self.assert_healthy()
+
 
 # ====================================================================== auth
 
@@ -1610,7 +1677,7 @@ class TlsTest(ServerTestCase):
 
     def test_https_with_the_certificate_and_nothing_in_the_clear(self):
         cert, key = self.make_certificate("server")
-        server = self.start_server("--tls-cert", cert, "--tls-key", key)
+        server = self.start_server("--tls-cert", cert, "--tls-key", key, "--max-body-bytes", "200000")
         self.assertTrue(server.base_url.startswith("https://127.0.0.1:"), server.base_url)
         done = self.curl("--cacert", cert, server.base_url + "/healthz")
         self.assertEqual(done.returncode, 0, done.stderr)
@@ -1627,6 +1694,17 @@ class TlsTest(ServerTestCase):
         done = self.curl("--cacert", cert, "-w", "%{http_code}", "-o", os.devnull,
                          server.base_url + "/v1/scenes/" + summary["id"])
         self.assertEqual(done.stdout, b"200")
+        # A chunked body over the limit: the 413 arrives through TLS, and the
+        # connection that is then ended leaves the server serving.
+        big_file = os.path.join(self.tmp, "big.json")
+        with open(big_file, "wb") as f:
+            f.write(b" " * 1000000)
+        done = self.curl("--cacert", cert, "-w", "%{http_code}", "-o", os.devnull, "-H", "Content-Type: application/json",
+                         "-H", "Transfer-Encoding: chunked", "--data-binary", "@" + big_file,
+                         server.base_url + "/v1/scenes")
+        self.assertEqual(done.stdout, b"413", done.stderr)
+        done = self.curl("--cacert", cert, server.base_url + "/healthz")
+        self.assertEqual(json.loads(done.stdout), {"status": "ok"})
         # An unknown certificate is refused by the client; plain HTTP gets no answer.
         self.assertEqual(self.curl(server.base_url + "/healthz").returncode, 60)
         plain = self.curl(server.base_url.replace("https://", "http://") + "/healthz")
