@@ -3,6 +3,10 @@
 #   tests/fuzz/run.sh [seconds]          replay tests/fuzz/regressions, then fuzz
 #                                        every harness that long (default 60),
 #                                        two at a time, on a copy of its corpus
+#   tests/fuzz/run.sh --runs N [harness...]
+#                                        the same, but each harness (default all)
+#                                        runs until N executions (the long runs
+#                                        the README reports)
 #   tests/fuzz/run.sh <harness> file...  run those inputs once (a reproducer)
 # Builds in build-fuzz/ (MIRSPLAN_FUZZ_BUILD to use another directory). Exits
 # non-zero on any finding (crash, sanitizer report, leak, timeout, out of
@@ -41,12 +45,20 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$repo/tests/fuzz/lsan.supp:${LSAN_OPTIONS:-}"
 common=(-timeout=10 -rss_limit_mb=2048)
 
-if [[ $# -ge 1 && ! "$1" =~ ^[0-9]+$ ]]; then
+if [[ $# -ge 1 && "$1" != --runs && ! "$1" =~ ^[0-9]+$ ]]; then
   harness="$1"
   shift
   exec "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") "$@"
 fi
-seconds="${1:-60}"
+limit=(-max_total_time="${1:-60}")
+what="${1:-60}s"
+if [[ "${1:-}" == --runs ]]; then
+  [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "usage: $0 --runs N [harness...]" >&2; exit 2; }
+  limit=(-runs="$2")
+  what="$2 runs"
+  shift 2
+  [[ $# -gt 0 ]] && harnesses=("$@")
+fi
 
 status=0
 echo "== regressions"
@@ -64,7 +76,7 @@ for dir in tests/fuzz/regressions/*/; do
   fi
 done
 
-# One harness for `seconds`: its corpus copied to work/<harness>/corpus, new
+# One harness until `limit`: its corpus copied to work/<harness>/corpus, new
 # inputs written there, findings (crash-*, leak-*, timeout-*, oom-*) to
 # work/<harness>/.
 fuzz_one() {
@@ -72,9 +84,12 @@ fuzz_one() {
   rm -rf "$work"
   mkdir -p "$work/corpus"
   cp -r "tests/fuzz/corpus/$harness/." "$work/corpus/"
+  local started=$SECONDS rc=0
   "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") -max_len="$(max_len "$harness")" \
-    -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
-    >"$work/log" 2>&1
+    "${limit[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
+    >"$work/log" 2>&1 || rc=$?
+  echo $((SECONDS - started)) >"$work/seconds"
+  return "$rc"
 }
 
 report() {  # <harness> <exit status>
@@ -89,10 +104,10 @@ report() {  # <harness> <exit status>
   local done_line runs
   done_line="$(grep -E '^#[0-9]+[[:space:]]+DONE' "$work/log" | tail -1)"
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
-  echo "fuzz_$harness: ${runs:-?} runs in ${seconds}s; ${done_line#*DONE   }"
+  echo "fuzz_$harness: ${runs:-?} runs in $(cat "$work/seconds")s; ${done_line#*DONE   }"
 }
 
-echo "== fuzzing each harness for ${seconds}s, two at a time"
+echo "== fuzzing each harness for $what, two at a time"
 available=()
 for h in "${harnesses[@]}"; do
   [[ -x "$build/tests/fuzz/fuzz_$h" ]] && available+=("$h")
