@@ -94,6 +94,13 @@ if(TARGET mirsplan-server)
     set_tests_properties(web_browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                          ENVIRONMENT "MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
   endif()
+  # The soak's short form (tests/soak/soak.py; the README has the 20-minute
+  # run): two minutes of mixed load on one server with --workers 2, every
+  # answer, stream, log line and resource sample checked. Alone, so that its
+  # latency figures are the server's and not the other tests'.
+  add_test(NAME soak COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py --duration 120 --seed 1)
+  set_tests_properties(soak PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE
+                       ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>")
 endif()
 
 # PostgreSQL: each test starts a throwaway PostgreSQL 15 cluster of its own
