@@ -27,6 +27,7 @@ add_library(mirsplan_core
   geometry/broad_phase.cpp
   geometry/probe.cpp
   geometry/scene.cpp
+  geometry/surface_sampling.cpp
   decomposition/column_grid.cpp
   decomposition/part_hull.cpp
   decomposition/cell_points.cpp
@@ -49,7 +50,8 @@ add_library(mirsplan_core
   optimizers/projected_gradient.cpp
   optimizers/cmaes.cpp
   optimizers/nlopt_optimizer.cpp
-  planner/planner.cpp)
+  planner/planner.cpp
+  planner/port_search.cpp)
 add_library(mirsplan::core ALIAS mirsplan_core)
 set_target_properties(mirsplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mirsplan_core)
 target_include_directories(mirsplan_core

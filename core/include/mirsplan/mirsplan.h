@@ -12,8 +12,10 @@
 #include <mirsplan/optimizer.h>
 #include <mirsplan/penetration.h>
 #include <mirsplan/planner.h>
+#include <mirsplan/port_search.h>
 #include <mirsplan/probe.h>
 #include <mirsplan/run_control.h>
 #include <mirsplan/scene.h>
+#include <mirsplan/surface_sampling.h>
 #include <mirsplan/task_runner.h>
 #include <mirsplan/version.h>
