@@ -17,6 +17,8 @@ add_library(mirsplan_api
   organ_presets.cpp
   patient_frame.cpp
   plan_document.cpp
+  plan_settings.cpp
+  port_search_document.cpp
   probe_document.cpp
   resources.cpp
   result_document.cpp

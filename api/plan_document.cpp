@@ -11,6 +11,7 @@
 #include "json_reader.h"
 #include "json_writer.h"
 #include "message_text.h"
+#include "plan_settings.h"
 #include "probe_document.h"
 #include "request_limits.h"
 
@@ -18,106 +19,10 @@ namespace mirsplan::api {
 
 namespace {
 
-const char* initial_name(InitialTrajectory initial) {
-  return initial == InitialTrajectory::straight ? "straight" : "random";
-}
-
-// Returns whether *box holds a valid box (both corners, min <= max).
-bool read_box(const json& value, ErrorList& errors, Box* box) {
-  ObjectReader reader(value, "/bounding_box", errors, {"min", "max"});
-  std::optional<Vec3> min, max;
-  if (const json* v = reader.require("min")) min = read_vec3(*v, reader.pointer_to("min"), errors);
-  if (const json* v = reader.require("max")) max = read_vec3(*v, reader.pointer_to("max"), errors);
-  if (!min || !max) return false;
-  bool ordered = true;
-  for (int k = 0; k < 3; ++k) {
-    if ((*min)[k] > (*max)[k]) {
-      errors.add(reader.pointer_to("min"), std::string("min.") + axis_name(k) + " (" +
-                                               format_number((*min)[k]) + ") is greater than max." +
-                                               axis_name(k) + " (" + format_number((*max)[k]) +
-                                               ")");
-      ordered = false;
-    }
-  }
-  if (ordered) *box = Box{*min, *max};
-  return ordered;
-}
-
 // The first and last point of a warm start may differ from start and goal by
 // this much (mm, per coordinate), so that a client which prints a previous
 // result's points with a digit less still matches; the plan uses start and goal.
 constexpr double kEndpointTolerance = 1e-9;
-
-// `initial` is a name or {"control_points": [...]}; the points are returned in
-// *warm_points, to be checked once degree, start, goal and box are known.
-void read_initial(const json& value, const std::string& pointer, ErrorList& errors,
-                  OptimizerOptions* options, const json** warm_points) {
-  if (value.is_object()) {
-    ObjectReader reader(value, pointer, errors, {"control_points"});
-    *warm_points = reader.require("control_points");
-    return;
-  }
-  if (!value.is_string()) {
-    errors.add(pointer,
-               "must be \"random\", \"straight\" or {\"control_points\": [[x, y, z], ...]}");
-    return;
-  }
-  const std::vector<std::string> names = {initial_name(InitialTrajectory::random),
-                                          initial_name(InitialTrajectory::straight)};
-  if (auto name = read_choice(value, pointer, errors, names, "initial trajectory")) {
-    options->initial =
-        *name == "straight" ? InitialTrajectory::straight : InitialTrajectory::random;
-  }
-}
-
-void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* options,
-                    const json** warm_points) {
-  ObjectReader reader(
-      value, "/optimizer", errors,
-      {"method", "initial", "seed", "max_evaluations", "restarts", "tolerance", "time_limit_ms"});
-  if (const json* v = reader.get("method")) {
-    if (auto name =
-            read_choice(*v, reader.pointer_to("method"), errors, optimizer_names(), "method")) {
-      options->method = *name;
-    }
-  }
-  if (const json* v = reader.get("initial")) {
-    read_initial(*v, reader.pointer_to("initial"), errors, options, warm_points);
-  }
-  if (const json* v = reader.get("seed")) {
-    if (auto seed = read_unsigned(*v, reader.pointer_to("seed"), errors)) options->seed = *seed;
-  }
-  if (const json* v = reader.get("max_evaluations")) {
-    if (auto n =
-            read_integer(*v, reader.pointer_to("max_evaluations"), errors, 1, kMaxEvaluations)) {
-      options->max_evaluations = static_cast<long>(*n);
-    }
-  }
-  if (const json* v = reader.get("restarts")) {
-    if (auto n = read_integer(*v, reader.pointer_to("restarts"), errors, 0, kMaxRestarts)) {
-      options->restarts = static_cast<int>(*n);
-    }
-  }
-  if (const json* v = reader.get("tolerance")) {
-    if (auto t = read_number(*v, reader.pointer_to("tolerance"), errors, greater_than(0.0)))
-      options->tolerance = *t;
-  }
-  if (const json* v = reader.get("time_limit_ms")) {
-    options->time_limit_ms =
-        read_number(*v, reader.pointer_to("time_limit_ms"), errors, greater_than(0.0));
-  }
-}
-
-// Start and goal are P_0 and P_d; the box bounds the whole path (model item 7).
-void check_inside(const std::optional<Vec3>& p, const std::string& pointer, const Box& box,
-                  bool default_box, ErrorList& errors) {
-  if (!p || box.contains(*p)) return;
-  const std::string which =
-      default_box ? "the default box (scene bounds + " + format_number(kDefaultBoxMargin) + " mm)"
-                  : std::string("the given bounding box");
-  errors.add(pointer, format_vec3(*p) + " is outside " + which + ", min " + format_vec3(box.min) +
-                          ", max " + format_vec3(box.max));
-}
 
 // What the warm start's points are checked against; a field that failed to
 // parse is absent, so its own error is not repeated here.
@@ -169,10 +74,9 @@ std::vector<Vec3> read_warm_start(const json& value, const WarmStartContext& c, 
 PlanRequest parse_plan_request(const json& doc, const Scene& scene,
                                const std::vector<std::string>& extra_fields) {
   ErrorList errors;
-  ObjectReader reader(doc, "", errors,
-                      {"entry_point", "start", "goal", "degree", "steps", "bounding_box", "probe",
-                       "optimizer", "engine", "safety_margin", "length_weight"},
-                      extra_fields);
+  std::vector<std::string> fields = {"entry_point", "start", "goal"};
+  fields.insert(fields.end(), plan_setting_fields().begin(), plan_setting_fields().end());
+  ObjectReader reader(doc, "", errors, fields, extra_fields);
   PlanRequest request;
   std::optional<Vec3> entry, start, goal;
   if (const json* v = reader.require("entry_point")) entry = read_vec3(*v, "/entry_point", errors);
@@ -182,54 +86,19 @@ PlanRequest parse_plan_request(const json& doc, const Scene& scene,
   if (start) request.start = *start;
   if (goal) request.goal = *goal;
 
+  const TrajectoryAndBox read = read_trajectory_and_box(reader, scene, errors, request);
   WarmStartContext warm_context;
-  warm_context.degree = request.degree;
-  if (const json* v = reader.get("degree")) {
-    auto d = read_integer(*v, "/degree", errors, kMinDegree, kMaxDegree);
-    if (d) request.degree = static_cast<int>(*d);
-    warm_context.degree = d ? std::optional<int>(request.degree) : std::nullopt;
-  }
-  if (const json* v = reader.get("steps")) {
-    if (auto s = read_integer(*v, "/steps", errors, kMinSteps, kMaxSteps))
-      request.steps = static_cast<int>(*s);
-  }
-
-  const json* box = reader.get("bounding_box");
-  bool box_valid = true;
-  if (box != nullptr) {
-    box_valid = read_box(*box, errors, &request.bounding_box);
-  } else {
-    request.bounding_box = scene.bounds().grown(kDefaultBoxMargin);
-  }
-  if (box_valid) {
-    check_inside(start, "/start", request.bounding_box, box == nullptr, errors);
-    check_inside(goal, "/goal", request.bounding_box, box == nullptr, errors);
+  warm_context.degree = read.degree;
+  if (read.box_valid) {
+    check_inside(start, "/start", request.bounding_box, read.default_box, errors);
+    check_inside(goal, "/goal", request.bounding_box, read.default_box, errors);
     warm_context.box = request.bounding_box;
   }
   warm_context.start = start;
   warm_context.goal = goal;
-  warm_context.default_box = box == nullptr;
-
-  // Optional terms of the objective beyond G (core/objective.h); 0 = off.
-  if (const json* v = reader.get("safety_margin")) {
-    if (auto m = read_number(*v, "/safety_margin", errors, at_least(0.0)))
-      request.terms.safety_margin = *m;
-  }
-  if (const json* v = reader.get("length_weight")) {
-    if (auto w = read_number(*v, "/length_weight", errors, at_least(0.0)))
-      request.terms.length_weight = *w;
-  }
-
-  bool shape_known = true;
-  if (const json* v = reader.get("probe"))
-    shape_known = read_probe(*v, "/probe", errors, &request.probe);
-  const json* warm_points = nullptr;
-  if (const json* v = reader.get("optimizer"))
-    read_optimizer(*v, errors, &request.optimizer, &warm_points);
-  if (warm_points)
+  warm_context.default_box = read.default_box;
+  if (const json* warm_points = read_terms_probe_optimizer_engine(reader, errors, request))
     request.initial_control_points = read_warm_start(*warm_points, warm_context, errors);
-  read_engine(reader.get("engine"), "/engine", errors, shape_known ? &request.probe.shape : nullptr,
-              &request.engine);
 
   errors.throw_if_any();
   return request;

@@ -14,4 +14,12 @@ constexpr int kMinSides = 3;
 constexpr double kMaxProbeRadius = 100.0;  // mm; no laparoscopic instrument is wider
 constexpr std::size_t kMaxTips = 100000;   // explicit tips in one evaluate request
 
+// Port search: a plan per candidate, so candidates are bounded like work.
+constexpr std::size_t kMaxPortCandidates = 10000;
+constexpr long long kMaxPortsReturned = 100;
+constexpr std::size_t kMaxSurfaceVertices = 2000000;
+constexpr std::size_t kMaxSurfaceTriangles = 4000000;
+constexpr double kDefaultPortSpacing = 10.0;  // mm
+constexpr double kMinPortSpacing = 1.0;       // mm: finer than a trocar's own size
+
 }  // namespace mirsplan::api

@@ -8,6 +8,7 @@
 
 #include <mirsplan/api/documents.h>
 
+#include "by_object.h"
 #include "json_text_writer.h"
 #include "json_writer.h"
 
@@ -24,9 +25,9 @@ void check_size(const std::vector<double>& values, const Scene& scene) {
   }
 }
 
-// {"liver": 1.2, ...}: every object, or with `sparse` only those above 0.
-// Empty when the core gave no values (nothing was evaluated).
-json by_object(const std::vector<double>& values, const Scene& scene, bool sparse = false) {
+}  // namespace
+
+json by_object(const std::vector<double>& values, const Scene& scene, bool sparse) {
   check_size(values, scene);
   const auto& objects = scene.objects();
   json map = json::object();
@@ -34,6 +35,8 @@ json by_object(const std::vector<double>& values, const Scene& scene, bool spars
     if (!sparse || values[i] > 0.0) map[objects[i].name] = values[i];
   return map;
 }
+
+namespace {
 
 json trace_to_json(const std::vector<TraceSample>& trace, const Scene& scene) {
   json list = json::array();

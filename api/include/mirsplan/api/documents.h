@@ -13,6 +13,7 @@
 
 #include <mirsplan/api/errors.h>
 #include <mirsplan/planner.h>
+#include <mirsplan/port_search.h>
 #include <mirsplan/scene.h>
 
 namespace mirsplan::api {
@@ -58,6 +59,16 @@ json plan_request_to_json(
 EvaluateRequest parse_evaluate_request(const json& doc, const Scene& scene,
                                        const std::vector<std::string>& extra_fields = {});
 json evaluate_request_to_json(const EvaluateRequest& request);
+
+// Port search request (issue 14): goal, candidates (points with optional
+// outward normals, or a triangle surface sampled at "spacing" mm, optionally
+// within "radius" of "near"), the rules, and the plan request's settings.
+PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
+                                            const std::vector<std::string>& extra_fields = {});
+// The answer: counts, the ranked ports (each with the plain plan request that
+// reproduces its plan), and every candidate's outcome for a heat map.
+json port_search_result_to_json(const PortSearchResult& result, const PortSearchRequest& request,
+                                const Scene& scene);
 
 // In every trace sample, pd_by_object lists only the objects with pd > 0.
 json plan_result_to_json(const PlanResult& result, const Scene& scene);
