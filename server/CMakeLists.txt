@@ -49,6 +49,7 @@ add_library(mirsplan_server STATIC
   scene_registry.cpp
   sqlite_store.cpp
   web_assets.cpp
+  worker_priority.cpp
   ${OPENAPI_CPP})
 # The server's own headers are included as "server/..." (the tests use them too).
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})

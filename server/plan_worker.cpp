@@ -9,6 +9,7 @@
 #include "server/clock.h"
 #include "server/log.h"
 #include "server/plan_service.h"
+#include "server/worker_priority.h"
 
 namespace mirsplan::server {
 
@@ -165,6 +166,7 @@ void PlanService::renew(LivePlan& plan) {
 }
 
 void PlanService::work(const std::shared_ptr<LivePlan>& plan) {
+  lower_worker_priority();
   // Frees the slot however the job ends, a failing store included.
   struct Release {
     PlanService& service;

@@ -7,8 +7,12 @@
 #include <future>
 #include <mutex>
 #include <set>
+#include <thread>
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <mirsplan/api/resources.h>
@@ -19,6 +23,7 @@
 #include "server/config.h"
 #include "server/header_text.h"
 #include "server/web_assets.h"
+#include "server/worker_priority.h"
 
 namespace mirsplan::server {
 namespace {
@@ -261,6 +266,25 @@ TEST(ThreadPool, TasksUseTheOtherThreads) {
   });
   EXPECT_EQ(waiting.load(), 2);
   EXPECT_EQ(threads.size(), 2u);
+}
+
+TEST(WorkerPriority, LowersOnlyTheCallingThreadOnce) {
+  const auto nice_of = [] {
+    return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+  };
+  const int main_before = nice_of();
+  int first = 0, second = 0, before = 0;
+  std::thread worker([&] {
+    before = nice_of();
+    server::lower_worker_priority();
+    first = nice_of();
+    server::lower_worker_priority();  // once per thread
+    second = nice_of();
+  });
+  worker.join();
+  EXPECT_EQ(first, std::min(19, before + server::kWorkerNiceness));
+  EXPECT_EQ(second, first);
+  EXPECT_EQ(nice_of(), main_before);  // the other threads keep theirs
 }
 
 TEST(PlanState, NamesRoundTripAndUnknownNamesAreRefused) {
