@@ -794,34 +794,39 @@ class Client(threading.Thread):
     # -- garbage
 
     def post_targets(self):
+        """(path, route, scene id the path names or None)."""
         sid, _ = self.world.pick_scene(self.rng)
         sid = sid or self.world.ref_scene
-        return [("/v1/scenes", "/v1/scenes", False), ("/v1/plans", "/v1/plans", False),
-                ("/v1/scenes/%s/evaluate" % sid, "/v1/scenes/{id}/evaluate", self.world.scene_gone(sid))]
+        return [("/v1/scenes", "/v1/scenes", None), ("/v1/plans", "/v1/plans", None),
+                ("/v1/scenes/%s/evaluate" % sid, "/v1/scenes/{id}/evaluate", sid)]
+
+    def gone_by_now(self, sid):
+        """Whether the scene a request named was deleted by the time its answer came
+        (another client may delete it while the request is on its way)."""
+        return sid is not None and self.world.scene_gone(sid)
 
     def op_bad_json(self):
-        path, route, gone = self.rng.choice(self.post_targets())
+        path, route, sid = self.rng.choice(self.post_targets())
         body = self.rng.choice((b'{"objects": [', b"\xff\xfe{}", b'{"a": 1}}', b"", b"[1, 2,]", b"nul",
                                 b'{"objects": [{"name": "a" "stiffness": 1}]}'))
         resp, rid = self.send("bad_json", "POST", path, body=body)
         # The evaluate route looks up the scene first: a deleted one is a 404.
-        ok = {400, 404} if gone else {400}
+        ok = {400, 404} if self.gone_by_now(sid) else {400}
         self.check("bad_json", "POST", path, resp, rid, ok, route=route, req_body=body,
                    problem={400: "malformed-json"})
 
     def op_bad_content_type(self):
-        path, route, gone = self.rng.choice(self.post_targets())
+        path, route, sid = self.rng.choice(self.post_targets())
         ctype = self.rng.choice(("text/plain", "application/x-www-form-urlencoded", None, "application/jsonx",
                                  "multipart/form-data; boundary=x"))
         resp, rid = self.send("bad_content_type", "POST", path, body=b"{}", content_type=ctype)
-        ok = {415, 404} if gone else {415}
+        ok = {415, 404} if self.gone_by_now(sid) else {415}
         self.check("bad_content_type", "POST", path, resp, rid, ok, route=route,
                    problem={415: "unsupported-media-type"})
 
     def op_bad_document(self):
         sid, kind = self.world.pick_scene(self.rng)
         sid = sid or self.world.ref_scene
-        gone = self.world.scene_gone(sid)
         plan = tiny_plan(self.rng)
         plan["scene_id"] = self.world.ref_scene
         choices = [
@@ -840,15 +845,15 @@ class Client(threading.Thread):
         path, route, doc = self.rng.choice(choices)
         body = doc if isinstance(doc, bytes) else dumps(doc)
         resp, rid = self.send("bad_document", "POST", path, body=body)
-        ok = {422, 404} if "evaluate" in path and gone else {422}
+        ok = {422, 404} if "evaluate" in path and self.gone_by_now(sid) else {422}
         self.check("bad_document", "POST", path, resp, rid, ok, route=route, req_body=body,
                    problem={422: "validation"})
 
     def op_oversize(self):
-        path, route, gone = self.rng.choice(self.post_targets())
+        path, route, sid = self.rng.choice(self.post_targets())
         body = self.soak.oversize_body
         resp, rid = self.send("oversize", "POST", path, body=body)
-        ok = {413, 404} if gone else {413}
+        ok = {413, 404} if self.gone_by_now(sid) else {413}
         self.check("oversize", "POST", path, resp, rid, ok, route=route)
 
     def send_chunked(self, op, path, body, chunk=16384):
@@ -871,15 +876,15 @@ class Client(threading.Thread):
             conn.close()
 
     def op_oversize_chunked(self):
-        path, route, gone = self.rng.choice(self.post_targets())
+        path, route, sid = self.rng.choice(self.post_targets())
         resp, rid = self.send_chunked("oversize_chunked", path, self.soak.oversize_body, chunk=65536)
-        ok = {413, 404} if gone else {413}
+        ok = {413, 404} if self.gone_by_now(sid) else {413}
         self.check("oversize_chunked", "POST", path, resp, rid, ok, route=route)
 
     def op_bad_chunked(self):
-        path, route, gone = self.rng.choice(self.post_targets())
+        path, route, sid = self.rng.choice(self.post_targets())
         resp, rid = self.send_chunked("bad_chunked", path, b'{"objects": [{"name": ' + b" " * 3000, chunk=500)
-        ok = {400, 404} if gone else {400}
+        ok = {400, 404} if self.gone_by_now(sid) else {400}
         self.check("bad_chunked", "POST", path, resp, rid, ok, route=route, problem={400: "malformed-json"})
 
     def op_bad_query(self):
