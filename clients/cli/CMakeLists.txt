@@ -12,15 +12,17 @@ add_executable(mirsplan
   cmd_bench_replan.cpp
   cmd_evaluate.cpp
   cmd_plan.cpp
+  cmd_ports.cpp
   cmd_scene_gen.cpp
   cmd_scene_import.cpp
   files.cpp
   inputs.cpp
+  interrupt.cpp
   main.cpp
   method_spec.cpp
   optima.cpp
   summary.cpp)
 # Its own headers are included as "clients/cli/...".
 target_include_directories(mirsplan PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mirsplan PRIVATE mirsplan::api mirsplan::core mirsplan::synthetic
+target_link_libraries(mirsplan PRIVATE mirsplan::api mirsplan::core mirsplan::import mirsplan::synthetic
                       mirsplan::thread_pool mirsplan_pd_baseline)

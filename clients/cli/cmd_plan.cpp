@@ -1,9 +1,9 @@
 // mirsplan plan: optimise a trajectory for a scene and a plan request.
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <optional>
 
 #include <mirsplan/planner.h>
 #include <mirsplan/thread_pool.h>
@@ -11,18 +11,10 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
+#include "clients/cli/interrupt.h"
 #include "clients/cli/summary.h"
 
 namespace mirsplan::cli {
-namespace {
-
-// Ctrl-C cancels the plan; the best-so-far result is still written.
-CancellationToken* g_interrupt = nullptr;
-extern "C" void on_interrupt(int) {
-  if (g_interrupt) g_interrupt->cancel();
-}
-
-}  // namespace
 
 int run_plan(Arguments& args) {
   std::string scene_path, request_path, out;
@@ -43,8 +35,7 @@ int run_plan(Arguments& args) {
     const PlanRequest request = validated("plan request '" + request_path + "'",
                                           [&] { return api::parse_plan_request(doc, scene); });
     CancellationToken interrupt;
-    g_interrupt = &interrupt;
-    std::signal(SIGINT, on_interrupt);
+    std::optional<InterruptCancels> ctrl_c(std::in_place, interrupt);
     ProgressPrinter progress(!quiet);
     if (!quiet)
       std::fprintf(stderr, "planning: %zu objects, %zu parts, degree %d, %d steps, %s, engine %s\n",
@@ -53,8 +44,7 @@ int run_plan(Arguments& args) {
     // The plan's parallel starts use every core.
     const ThreadPool pool(hardware_threads());
     const PlanResult result = plan(scene, request, {std::ref(progress), &interrupt, &pool});
-    std::signal(SIGINT, SIG_DFL);
-    g_interrupt = nullptr;
+    ctrl_c.reset();
     emit_document(out, api::plan_result_to_json(result, scene));
     print_summary(stderr, result, scene);
     return result.status == PlanStatus::cancelled ? 130 : 0;

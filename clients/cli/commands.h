@@ -34,6 +34,7 @@ class UsageError : public std::runtime_error {
 
 int run_plan(Arguments& args);
 int run_evaluate(Arguments& args);
+int run_ports(Arguments& args);
 int run_scene_gen(Arguments& args);
 int run_scene_import(Arguments& args);
 int run_bench(Arguments& args);

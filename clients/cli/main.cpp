@@ -14,6 +14,8 @@ void usage() {
       "commands:\n"
       "  plan       --scene S.json --request R.json [--out result.json] [--quiet]\n"
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
+      "  ports      --scene S.json --request P.json [--surface skin.stl] [--out ports.json] "
+      "[--quiet]\n"
       "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] "
       "[--request-out R.json]\n"
       "  scene-import --manifest M.json [--scene-out S.json] [--report R.json] [--quiet]\n"
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   mirsplan::cli::Arguments args(argc - 2, argv + 2);
   if (command == "plan") return mirsplan::cli::run_plan(args);
   if (command == "evaluate") return mirsplan::cli::run_evaluate(args);
+  if (command == "ports") return mirsplan::cli::run_ports(args);
   if (command == "scene-gen") return mirsplan::cli::run_scene_gen(args);
   if (command == "scene-import") return mirsplan::cli::run_scene_import(args);
   if (command == "bench") return mirsplan::cli::run_bench(args);

@@ -108,6 +108,66 @@ TEST_F(Cli, InvalidRequestPrintsEveryErrorExitsTwoAndWritesNothing) {
   EXPECT_EQ(r.out, "");
 }
 
+// A port search over the top of a box above the scene (written as an STL and
+// given with --surface): the ports' plans are what `mirsplan plan` gives for
+// the plan requests in the answer.
+TEST_F(Cli, PortsRanksTheWallAndEachPortIsThePlanOfItsRequest) {
+  small_scene();
+  const api::json plan_request = api::parse_json_text(test::read_file(path("r.json")));
+  const Scene scene = api::build_scene(api::parse_scene(api::parse_json_text(test::read_file(path("s.json")))));
+  const Box bounds = scene.bounds();
+  // The wall: a slab whose top is 20 mm above the scene (its starts, 15 mm
+  // in, lie inside the default box: the scene bounds + 10 mm).
+  const Vec3 lo(bounds.min.x(), bounds.min.y(), bounds.max.z() + 15);
+  const Vec3 hi(bounds.max.x(), bounds.max.y(), bounds.max.z() + 20);
+  write("wall.stl", testing_support::binary_stl(testing_support::box_mesh(lo, hi)));
+  api::json request = {{"goal", plan_request["goal"]},
+                       {"candidates", {{"spacing", 20}}},
+                       {"top", 2},
+                       {"degree", 3},
+                       {"steps", 20},
+                       {"optimizer", {{"max_evaluations", 150}}}};
+  write("p.json", request.dump());
+  const CommandRun r = run("ports --scene s.json --request p.json --surface wall.stl --out ports.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("done: "), std::string::npos) << r.err;
+  const api::json answer = api::parse_json_text(test::read_file(path("ports.json")));
+  EXPECT_EQ(answer["status"], "succeeded");
+  const api::json& counts = answer["counts"];
+  const int candidates = counts["candidates"];
+  EXPECT_EQ(static_cast<std::size_t>(candidates), answer["candidates"].size());
+  int rejected = 0;
+  for (const auto& [reason, n] : counts["rejected"].items()) rejected += n.get<int>();
+  EXPECT_EQ(counts["planned"].get<int>() + counts["pruned"].get<int>() + rejected, candidates);
+  // The bottom of the slab faces the scene: its way in runs against the
+  // inward normal, so it is rejected by angle.
+  EXPECT_GT(counts["rejected"]["angle"].get<int>(), 0);
+  ASSERT_EQ(answer["ports"].size(), 2u);
+  for (const api::json& port : answer["ports"]) {
+    write("port.json", port["plan_request"].dump());
+    const CommandRun p = run("plan --scene s.json --request port.json --out plan.json --quiet");
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+    const api::json planned = api::parse_json_text(test::read_file(path("plan.json")));
+    EXPECT_EQ(planned["control_points"], port["control_points"]);
+    EXPECT_EQ(planned["cost"], port["cost"]);
+  }
+}
+
+TEST_F(Cli, PortsWithABadRequestExitsTwoNamingEachFieldAndWritesNothing) {
+  small_scene();
+  write("bad.json", R"({"candidates": {"points": [[0, 0, 0]], "spacing": 5}, "top": 0})");
+  const CommandRun r = run("ports --scene s.json --request bad.json --out ports.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/goal: is required"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/candidates/spacing: belongs to a"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/top:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("ports.json")));
+  const CommandRun s = run("ports --scene s.json --request bad.json --surface missing.stl");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("--surface: "), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("missing.stl"), std::string::npos) << s.err;
+}
+
 // Two organs as STL files beside a manifest (paths relative to its folder).
 void write_import(const std::function<void(const std::string&, const std::string&)>& write) {
   write("meshes/box.stl",
