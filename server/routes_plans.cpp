@@ -118,7 +118,6 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
       s.plans.wait(id, std::chrono::steady_clock::now() +
                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                std::chrono::duration<double>(*wait)));
-  // The plan may be gone already if another client removed it meanwhile.
   std::optional<std::string> text;
   try {
     text = s.plans.resource_text(id);
@@ -127,7 +126,10 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
     // record as submitted tells the client where to look once the store is back.
     return send_json(res, 202, api::plan_resource_to_json(plan).dump());
   }
-  if (!text) return plan_not_found(res, id);
+  // Another client may have removed it meanwhile (so it had ended): this
+  // call still created it, so the answer is the record as submitted, as
+  // without wait, not a 404 for the plan it just made (soak finding).
+  if (!text) return send_json(res, 202, api::plan_resource_to_json(plan).dump());
   send_json(res, ended ? 200 : 202, *text);
 }
 
