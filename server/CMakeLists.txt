@@ -47,6 +47,7 @@ add_library(mirsplan_server STATIC
   heap.cpp
   machine_memory.cpp
   scene_registry.cpp
+  socket_lookup.cpp
   sqlite_store.cpp
   web_assets.cpp
   worker_priority.cpp

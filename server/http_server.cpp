@@ -6,15 +6,21 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/socket.h>
+
 #include "server/compression.h"
 #include "server/ids.h"
 #include "server/lingering_close.h"
 #include "server/log.h"
+#include "server/socket_lookup.h"
 #include "server/store.h"
 #include "server/web_assets.h"
 
 namespace mirsplan::server {
 namespace {
+
+// Pending connections the kernel queues before accept (capped by net.core.somaxconn).
+constexpr int kListenBacklog = 512;
 
 const std::regex kRequestId("[A-Za-z0-9._-]{1,128}");
 const char* const kMethods[] = {"GET", "POST", "PUT", "PATCH", "DELETE"};
@@ -295,8 +301,17 @@ void HttpServer::install_hooks() {
 }
 
 int HttpServer::bind() {
-  if (s_.config.port == 0) return server_->bind_to_any_port(s_.config.host);
-  return server_->bind_to_port(s_.config.host, s_.config.port) ? s_.config.port : -1;
+  const int port =
+      s_.config.port == 0
+          ? server_->bind_to_any_port(s_.config.host)
+          : (server_->bind_to_port(s_.config.host, s_.config.port) ? s_.config.port : -1);
+  // cpp-httplib 0.11 listens with a backlog of 5: a burst of new connections
+  // beyond it waits out a SYN retransmit (1 s; the soak saw 1,023 ms). Linux
+  // takes a second listen() on the socket as a new backlog.
+  if (port > 0) {
+    if (const auto fd = listening_socket(port)) ::listen(*fd, kListenBacklog);
+  }
+  return port;
 }
 
 void HttpServer::serve() {

@@ -1,17 +1,16 @@
 #include "server/lingering_close.h"
 
+#include <chrono>
+#include <optional>
+#include <string>
+
 #include <arpa/inet.h>
-#include <dirent.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdlib>
-#include <cstring>
-#include <optional>
-#include <string>
+#include "server/socket_lookup.h"
 
 namespace mirsplan::server {
 
@@ -48,28 +47,16 @@ bool same_endpoint(const sockaddr_storage& a, const std::string& address, int po
 // httplib (0.11) shows a handler neither the socket nor the stream, only the
 // two endpoints, and its per-connection function is private. A TCP
 // connection is one pair of endpoints, so its socket is the open descriptor
-// with both: found among the process's descriptors, on this rare path only.
+// with both.
 std::optional<int> socket_of(const httplib::Request& req) {
-  DIR* fds = opendir("/proc/self/fd");
-  if (!fds) return std::nullopt;
-  std::optional<int> found;
-  while (const dirent* entry = readdir(fds)) {
-    char* end = nullptr;
-    const long fd = std::strtol(entry->d_name, &end, 10);
-    if (end == entry->d_name || *end != '\0' || fd == dirfd(fds)) continue;
+  return find_descriptor([&req](int fd) {
     sockaddr_storage peer{}, local{};
     socklen_t peer_size = sizeof peer, local_size = sizeof local;
-    if (getpeername(static_cast<int>(fd), reinterpret_cast<sockaddr*>(&peer), &peer_size) != 0 ||
-        getsockname(static_cast<int>(fd), reinterpret_cast<sockaddr*>(&local), &local_size) != 0)
-      continue;
-    if (same_endpoint(peer, req.remote_addr, req.remote_port) &&
-        same_endpoint(local, req.local_addr, req.local_port)) {
-      found = static_cast<int>(fd);
-      break;
-    }
-  }
-  closedir(fds);
-  return found;
+    return getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &peer_size) == 0 &&
+           getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_size) == 0 &&
+           same_endpoint(peer, req.remote_addr, req.remote_port) &&
+           same_endpoint(local, req.local_addr, req.local_port);
+  });
 }
 
 }  // namespace
@@ -86,7 +73,7 @@ bool end_abandoned_connection(const httplib::Request& req) {
   char discard[16384];
   while (std::chrono::steady_clock::now() < deadline) {
     pollfd fd{*sock, POLLIN, 0};
-    if (::poll(&fd, 1, kDrainIdleMs) <= 0) break;                // silent for a second
+    if (::poll(&fd, 1, kDrainIdleMs) <= 0) break;               // silent for a second
     if (::recv(*sock, discard, sizeof discard, 0) <= 0) break;  // the client closed
   }
   // Whatever arrives from here on is never parsed: httplib's next read sees

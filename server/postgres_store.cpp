@@ -144,7 +144,8 @@ class PostgresStore final : public Store {
                 " kept AS (INSERT INTO plan_tombstones (id, status) SELECT id, status FROM gone"
                 " ON CONFLICT (id) DO UPDATE SET status = EXCLUDED.status, deleted_at = now()"
                 " RETURNING id),"
-                " pruned AS (DELETE FROM plan_tombstones WHERE deleted_at < now() - $2::float8 * interval"
+                " pruned AS (DELETE FROM plan_tombstones WHERE deleted_at < now() - $2::float8 * "
+                "interval"
                 " '1 second') SELECT id FROM kept",
                 {id, std::to_string(kTombstoneSeconds)})
                .rows() > 0;

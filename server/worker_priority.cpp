@@ -1,11 +1,11 @@
 #include "server/worker_priority.h"
 
+#include <algorithm>
+#include <cerrno>
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
 
 namespace mirsplan::server {
 

@@ -1446,6 +1446,19 @@ class LimitsTest(ServerTestCase):
         self.assertLess(sent, 16 << 20, "sent %d bytes before the 413" % sent)
         self.assert_healthy()
 
+    def test_the_listen_backlog_takes_a_burst_of_connections(self):
+        # cpp-httplib 0.11 listens with a backlog of 5; past it a new
+        # connection waits out a SYN retransmit (1 s). ss shows a listening
+        # socket's backlog as its Send-Q.
+        if not shutil.which("ss"):
+            self.fail("ss (iproute2) is needed to read the listen backlog")
+        out = subprocess.run(["ss", "-ltnH", "sport = :%d" % self.http.port], capture_output=True,
+                             text=True, timeout=30, check=True).stdout.split()
+        with open("/proc/sys/net/core/somaxconn") as f:
+            cap = int(f.read())
+        self.assertEqual(out[0], "LISTEN", out)
+        self.assertEqual(int(out[2]), min(512, cap), out)
+
     def test_the_rest_of_a_refused_body_is_never_read_as_requests(self):
         # A chunked body over the 1 MB limit whose bytes are themselves
         # requests. The server stops reading at the limit; whatever it left
