@@ -114,8 +114,8 @@ void check_inside(const std::optional<Vec3>& p, const std::string& pointer, cons
 }
 
 const std::vector<std::string>& plan_setting_fields() {
-  static const std::vector<std::string> fields = {"degree", "steps",  "bounding_box",
-                                                  "probe",  "optimizer", "engine",
+  static const std::vector<std::string> fields = {"degree",        "steps",        "bounding_box",
+                                                  "probe",         "optimizer",    "engine",
                                                   "safety_margin", "length_weight"};
   return fields;
 }

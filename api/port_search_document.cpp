@@ -50,7 +50,8 @@ std::optional<TriangleMesh> read_surface(const json& value, const std::string& p
   TriangleMesh mesh;
   const std::size_t before = errors.count();
   if (const json* v = reader.require("vertices"))
-    mesh.vertices = read_points(*v, reader.pointer_to("vertices"), errors, kMaxSurfaceVertices, "vertices");
+    mesh.vertices =
+        read_points(*v, reader.pointer_to("vertices"), errors, kMaxSurfaceVertices, "vertices");
   const json* t = reader.require("triangles");
   if (t && read_array(*t, reader.pointer_to("triangles"), errors)) {
     const std::string list = reader.pointer_to("triangles");
@@ -98,13 +99,15 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
   std::vector<PortCandidate> out;
   if (points) {
     for (const char* name : {"spacing", "near", "radius"}) {
-      if (reader.get(name)) errors.add(reader.pointer_to(name), "belongs to a \"surface\", not to \"points\"");
+      if (reader.get(name))
+        errors.add(reader.pointer_to(name), "belongs to a \"surface\", not to \"points\"");
     }
     const std::vector<Vec3> entries =
         read_points(*points, reader.pointer_to("points"), errors, kMaxPortCandidates, "points");
     std::vector<Vec3> normals;
     if (const json* n = reader.get("normals")) {
-      normals = read_points(*n, reader.pointer_to("normals"), errors, kMaxPortCandidates, "normals");
+      normals =
+          read_points(*n, reader.pointer_to("normals"), errors, kMaxPortCandidates, "normals");
       if (!entries.empty() && !normals.empty() && normals.size() != entries.size()) {
         errors.add(reader.pointer_to("normals"), std::to_string(normals.size()) + " normals for " +
                                                      std::to_string(entries.size()) + " points");
@@ -126,7 +129,8 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
     return out;
   }
   if (reader.get("normals"))
-    errors.add(reader.pointer_to("normals"), "belongs to \"points\"; a surface's normals come from its triangles");
+    errors.add(reader.pointer_to("normals"),
+               "belongs to \"points\"; a surface's normals come from its triangles");
   const auto mesh = read_surface(*surface, reader.pointer_to("surface"), errors);
   double spacing = kDefaultPortSpacing;
   bool spacing_ok = true;
@@ -141,7 +145,8 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
   if (const json* v = reader.get("radius"))
     radius = read_number(*v, reader.pointer_to("radius"), errors, greater_than(0.0));
   if (reader.get("near") && !reader.get("radius"))
-    errors.add(reader.pointer_to("near"), "needs \"radius\" (mm): the region is the sphere around it");
+    errors.add(reader.pointer_to("near"),
+               "needs \"radius\" (mm): the region is the sphere around it");
   if (reader.get("radius") && !reader.get("near"))
     errors.add(reader.pointer_to("radius"), "needs \"near\", the centre of the region");
   if (!mesh || !spacing_ok || (reader.get("near") && (!near || !radius)) ||
@@ -153,13 +158,14 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
     out.push_back({p.point, p.normal});
   }
   if (out.empty()) {
-    errors.add(pointer, region ? "the surface has no point within radius " + format_number(*radius) +
-                                     " mm of near " + format_vec3(*near)
+    errors.add(pointer, region ? "the surface has no point within radius " +
+                                     format_number(*radius) + " mm of near " + format_vec3(*near)
                                : std::string("the surface has no triangle of non-zero area"));
   } else if (out.size() > kMaxPortCandidates) {
-    errors.add(reader.pointer_to("spacing"),
-               "gives " + std::to_string(out.size()) + " candidates, more than " +
-                   std::to_string(kMaxPortCandidates) + ": take a larger spacing or a smaller radius");
+    errors.add(reader.pointer_to("spacing"), "gives " + std::to_string(out.size()) +
+                                                 " candidates, more than " +
+                                                 std::to_string(kMaxPortCandidates) +
+                                                 ": take a larger spacing or a smaller radius");
     out.clear();
   }
   return out;
@@ -185,15 +191,16 @@ json candidate_to_json(const PortCandidateResult& c, const std::optional<Vec3>& 
 PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
                                             const std::vector<std::string>& extra_fields) {
   ErrorList errors;
-  std::vector<std::string> fields = {"goal", "candidates", "start_depth", "max_angle",
-                                     "max_length", "top", "prune"};
+  std::vector<std::string> fields = {"goal",       "candidates", "start_depth", "max_angle",
+                                     "max_length", "top",        "prune"};
   fields.insert(fields.end(), plan_setting_fields().begin(), plan_setting_fields().end());
   ObjectReader reader(doc, "", errors, fields, extra_fields);
   PortSearchRequest request;
   std::optional<Vec3> goal;
   if (const json* v = reader.require("goal")) goal = read_vec3(*v, "/goal", errors);
   if (goal) request.goal = *goal;
-  if (const json* v = reader.require("candidates")) request.candidates = read_candidates(*v, errors);
+  if (const json* v = reader.require("candidates"))
+    request.candidates = read_candidates(*v, errors);
   if (const json* v = reader.get("start_depth")) {
     if (auto d = read_number(*v, "/start_depth", errors, at_least(0.0))) request.start_depth = *d;
   }
@@ -206,7 +213,8 @@ PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
     if (auto l = read_number(*v, "/max_length", errors, greater_than(0.0))) request.max_length = *l;
   }
   if (const json* v = reader.get("top")) {
-    if (auto t = read_integer(*v, "/top", errors, 1, kMaxPortsReturned)) request.top = static_cast<int>(*t);
+    if (auto t = read_integer(*v, "/top", errors, 1, kMaxPortsReturned))
+      request.top = static_cast<int>(*t);
   }
   if (const json* v = reader.get("prune")) {
     if (v->is_boolean()) {
@@ -216,7 +224,8 @@ PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
     }
   }
   const TrajectoryAndBox read = read_trajectory_and_box(reader, scene, errors, request.plan);
-  if (read.box_valid) check_inside(goal, "/goal", request.plan.bounding_box, read.default_box, errors);
+  if (read.box_valid)
+    check_inside(goal, "/goal", request.plan.bounding_box, read.default_box, errors);
   if (read_terms_probe_optimizer_engine(reader, errors, request.plan)) {
     errors.add("/optimizer/initial",
                "a port search plans each port from its own start: give \"random\" or \"straight\"");

@@ -93,9 +93,9 @@ int run_ports(Arguments& args) {
         return 2;  // an input that cannot be read, as for --scene and --request
       }
     }
-    const PortSearchRequest request =
-        validated("port search request '" + request_path + "'",
-                  [&] { return api::parse_port_search_request(doc, scene); });
+    const PortSearchRequest request = validated("port search request '" + request_path + "'", [&] {
+      return api::parse_port_search_request(doc, scene);
+    });
     CancellationToken interrupt;
     std::optional<InterruptCancels> ctrl_c(std::in_place, interrupt);
     if (!quiet)
@@ -110,13 +110,14 @@ int run_ports(Arguments& args) {
     const PortSearchResult result = search_ports(scene, request, control);
     ctrl_c.reset();
     emit_document(out, api::port_search_result_to_json(result, request, scene));
-    std::fprintf(stderr,
-                 "%s: %zu candidates: %d planned, %d pruned, %d cancelled; rejected %d by angle, %d "
-                 "by length, %d too close, %d by box; %.2f s\n",
-                 result.status == PlanStatus::cancelled ? "cancelled" : "done",
-                 result.candidates.size(), result.planned, result.pruned, result.cancelled,
-                 result.rejected_angle, result.rejected_length, result.rejected_too_close,
-                 result.rejected_box, result.elapsed_ms / 1000);
+    std::fprintf(
+        stderr,
+        "%s: %zu candidates: %d planned, %d pruned, %d cancelled; rejected %d by angle, %d "
+        "by length, %d too close, %d by box; %.2f s\n",
+        result.status == PlanStatus::cancelled ? "cancelled" : "done", result.candidates.size(),
+        result.planned, result.pruned, result.cancelled, result.rejected_angle,
+        result.rejected_length, result.rejected_too_close, result.rejected_box,
+        result.elapsed_ms / 1000);
     for (std::size_t k = 0; k < result.top.size(); ++k) {
       const PortCandidateResult& c = result.candidates[result.top[k].candidate];
       std::fprintf(stderr, "  #%zu  entry [%.2f, %.2f, %.2f]  cost %.6g  %s\n", k + 1,

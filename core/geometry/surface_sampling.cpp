@@ -1,5 +1,3 @@
-#include <mirsplan/surface_sampling.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <mirsplan/surface_sampling.h>
 
 namespace mirsplan {
 
@@ -51,8 +51,8 @@ void for_each_sample(const TriangleMesh& mesh, double step, double orientation,
     if (!(twice_area > 0.0) || !std::isfinite(twice_area)) continue;
     if (region) {
       const Vec3 centroid = (a + b + c) / 3.0;
-      const double reach = std::max({(a - centroid).norm(), (b - centroid).norm(),
-                                     (c - centroid).norm()});
+      const double reach =
+          std::max({(a - centroid).norm(), (b - centroid).norm(), (c - centroid).norm()});
       if ((centroid - region->center).norm() > region->radius + reach) continue;
     }
     const Vec3 normal = orientation * cross / twice_area;
@@ -61,7 +61,8 @@ void for_each_sample(const TriangleMesh& mesh, double step, double orientation,
     const double weight = 0.5 * twice_area / ((n + 1) * (n + 2) / 2);
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {
-        const Vec3 p = a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a);
+        const Vec3 p =
+            a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a);
         if (region && (p - region->center).norm() > region->radius) continue;
         visit(p, weight, normal);
       }

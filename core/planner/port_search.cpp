@@ -1,10 +1,10 @@
-#include <mirsplan/port_search.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+
+#include <mirsplan/port_search.h>
 
 namespace mirsplan {
 
@@ -35,7 +35,8 @@ EndPoses end_poses(const Scene& scene, const PlanRequest& r, const PenetrationEn
   std::vector<double> by_object(scene.objects().size());
   for (const Vec3& tip : {r.start, r.goal}) {
     out.lower_bound += cost.pose_cost(tip, by_object.data());
-    if (r.terms.safety_margin > 0.0) out.lower_bound += cost.pose_terms(tip, r.terms.safety_margin).margin;
+    if (r.terms.safety_margin > 0.0)
+      out.lower_bound += cost.pose_terms(tip, r.terms.safety_margin).margin;
     for (std::size_t o = 0; o < by_object.size(); ++o) {
       const auto& limit = scene.objects()[o].max_penetration;
       if (limit && by_object[o] > *limit * (1 + kRelativeSlack) + 1e-12) out.infeasible = true;
@@ -86,7 +87,8 @@ PlanRequest port_plan_request(const PortSearchRequest& request, const Vec3& entr
   r.goal = request.goal;
   const Vec3 towards = request.goal - entry_point;
   const double length = towards.norm();
-  r.start = length > 0.0 ? Vec3(entry_point + (request.start_depth / length) * towards) : entry_point;
+  r.start =
+      length > 0.0 ? Vec3(entry_point + (request.start_depth / length) * towards) : entry_point;
   r.initial_control_points.clear();  // each port starts from its own start
   return r;
 }
@@ -145,9 +147,8 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
     result.rejected_too_close += c.outcome == PortOutcome::too_close;
     result.rejected_box += c.outcome == PortOutcome::box;
   }
-  std::stable_sort(viable.begin(), viable.end(), [&](int a, int b) {
-    return ends[a].lower_bound < ends[b].lower_bound;
-  });
+  std::stable_sort(viable.begin(), viable.end(),
+                   [&](int a, int b) { return ends[a].lower_bound < ends[b].lower_bound; });
 
   int settled = total - static_cast<int>(viable.size());
   std::vector<int> ranked;  // planned candidates, best first, at most `top`
@@ -215,7 +216,8 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
       out.feasible = done[k].feasible;
       // Into the ranking, which keeps the best `top`.
       std::size_t at = 0;
-      while (at < ranked.size() && ranks_before(result.candidates[ranked[at]], ranked[at], out, i)) ++at;
+      while (at < ranked.size() && ranks_before(result.candidates[ranked[at]], ranked[at], out, i))
+        ++at;
       if (static_cast<int>(at) >= request.top) continue;
       ranked.insert(ranked.begin() + static_cast<long>(at), i);
       ranked_plans.insert(ranked_plans.begin() + static_cast<long>(at), std::move(done[k]));

@@ -108,7 +108,8 @@ TEST_F(PortSearchDocument, ASurfaceIsSampledAtItsSpacingWithinTheRegion) {
   r = parse_port_search_request(doc, scene);
   EXPECT_FALSE(r.candidates.empty());
   EXPECT_LT(r.candidates.size(), 12u);
-  for (const PortCandidate& c : r.candidates) EXPECT_LE((c.entry_point - Vec3(15, 5, 18)).norm(), 6.0);
+  for (const PortCandidate& c : r.candidates)
+    EXPECT_LE((c.entry_point - Vec3(15, 5, 18)).norm(), 6.0);
 }
 
 TEST_F(PortSearchDocument, EveryBadFieldIsNamed) {
@@ -119,11 +120,14 @@ TEST_F(PortSearchDocument, EveryBadFieldIsNamed) {
   EXPECT_TRUE(has_error(errors_with("/colour", 1), "/colour", "unknown"));
   EXPECT_TRUE(has_error(errors_with("/goal", {15, 5, 50}), "/goal", "outside the default box"));
   EXPECT_TRUE(has_error(errors_with("/candidates", json::object()), "/candidates", "either"));
-  EXPECT_TRUE(has_error(errors_with("/candidates/surface", square_surface()), "/candidates", "either"));
-  EXPECT_TRUE(has_error(errors_with("/candidates/spacing", 5), "/candidates/spacing", "belongs to a"));
+  EXPECT_TRUE(
+      has_error(errors_with("/candidates/surface", square_surface()), "/candidates", "either"));
+  EXPECT_TRUE(
+      has_error(errors_with("/candidates/spacing", 5), "/candidates/spacing", "belongs to a"));
   EXPECT_TRUE(has_error(errors_with("/candidates/points/1", {1, 2, "x"}), "/candidates/points/1/2",
                         "must be a number"));
-  EXPECT_TRUE(has_error(errors_with("/candidates/points", json::array()), "/candidates/points", "0 points"));
+  EXPECT_TRUE(has_error(errors_with("/candidates/points", json::array()), "/candidates/points",
+                        "0 points"));
   EXPECT_TRUE(has_error(errors_with("/candidates/normals", {{0, 0, 1}}), "/candidates/normals",
                         "1 normals for 2 points"));
   EXPECT_TRUE(has_error(errors_with("/candidates/normals", {{0, 0, 1}, {0, 0, 0}}),
@@ -135,8 +139,9 @@ TEST_F(PortSearchDocument, EveryBadFieldIsNamed) {
   EXPECT_TRUE(has_error(errors_with("/top", 101), "/top", "from 1 to 100"));
   EXPECT_TRUE(has_error(errors_with("/prune", "yes"), "/prune", "true or false"));
   EXPECT_TRUE(has_error(errors_with("/degree", 0), "/degree", "from 1 to 15"));
-  EXPECT_TRUE(has_error(errors_with("/optimizer/initial", {{"control_points", {{1, 1, 1}, {15, 5, 5}}}}),
-                        "/optimizer/initial", "own start"));
+  EXPECT_TRUE(
+      has_error(errors_with("/optimizer/initial", {{"control_points", {{1, 1, 1}, {15, 5, 5}}}}),
+                "/optimizer/initial", "own start"));
 }
 
 TEST_F(PortSearchDocument, EveryBadSurfaceFieldIsNamed) {
@@ -151,18 +156,21 @@ TEST_F(PortSearchDocument, EveryBadSurfaceFieldIsNamed) {
   EXPECT_TRUE(has_error(with_surface(bad), "/candidates/surface/triangles/0/2", "from 0 to 3"));
   bad = square_surface();
   bad["triangles"][1] = {0, 1};
-  EXPECT_TRUE(has_error(with_surface(bad), "/candidates/surface/triangles/1", "three vertex indices"));
+  EXPECT_TRUE(
+      has_error(with_surface(bad), "/candidates/surface/triangles/1", "three vertex indices"));
   bad = square_surface();
   bad.erase("vertices");
   EXPECT_TRUE(has_error(with_surface(bad), "/candidates/surface/vertices", "is required"));
-  EXPECT_TRUE(has_error(with_surface(square_surface(), {{"spacing", 0.5}}), "/candidates/spacing", ""));
+  EXPECT_TRUE(
+      has_error(with_surface(square_surface(), {{"spacing", 0.5}}), "/candidates/spacing", ""));
   EXPECT_TRUE(has_error(with_surface(square_surface(), {{"near", {1, 1, 18}}}), "/candidates/near",
                         "needs \"radius\""));
-  EXPECT_TRUE(has_error(with_surface(square_surface(), {{"radius", 5}}), "/candidates/radius", "needs \"near\""));
+  EXPECT_TRUE(has_error(with_surface(square_surface(), {{"radius", 5}}), "/candidates/radius",
+                        "needs \"near\""));
   EXPECT_TRUE(has_error(with_surface(square_surface(), {{"near", {100, 100, 100}}, {"radius", 5}}),
                         "/candidates", "no point within radius 5 mm"));
-  EXPECT_TRUE(has_error(with_surface(square_surface(), {{"normals", {{0, 0, 1}}}}), "/candidates/normals",
-                        "come from its triangles"));
+  EXPECT_TRUE(has_error(with_surface(square_surface(), {{"normals", {{0, 0, 1}}}}),
+                        "/candidates/normals", "come from its triangles"));
 }
 
 TEST_F(PortSearchDocument, TheAnswerRanksPortsAndReproducesEachPlan) {

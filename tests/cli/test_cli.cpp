@@ -114,7 +114,8 @@ TEST_F(Cli, InvalidRequestPrintsEveryErrorExitsTwoAndWritesNothing) {
 TEST_F(Cli, PortsRanksTheWallAndEachPortIsThePlanOfItsRequest) {
   small_scene();
   const api::json plan_request = api::parse_json_text(test::read_file(path("r.json")));
-  const Scene scene = api::build_scene(api::parse_scene(api::parse_json_text(test::read_file(path("s.json")))));
+  const Scene scene =
+      api::build_scene(api::parse_scene(api::parse_json_text(test::read_file(path("s.json")))));
   const Box bounds = scene.bounds();
   // The wall: a slab whose top is 20 mm above the scene (its starts, 15 mm
   // in, lie inside the default box: the scene bounds + 10 mm).
@@ -128,7 +129,8 @@ TEST_F(Cli, PortsRanksTheWallAndEachPortIsThePlanOfItsRequest) {
                        {"steps", 20},
                        {"optimizer", {{"max_evaluations", 150}}}};
   write("p.json", request.dump());
-  const CommandRun r = run("ports --scene s.json --request p.json --surface wall.stl --out ports.json");
+  const CommandRun r =
+      run("ports --scene s.json --request p.json --surface wall.stl --out ports.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("done: "), std::string::npos) << r.err;
   const api::json answer = api::parse_json_text(test::read_file(path("ports.json")));

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/port_search.h>
 
@@ -153,7 +153,8 @@ TEST(PortSearch, PrunedEqualsExhaustiveAndEachPortIsAPlainPlan) {
     EXPECT_EQ(pruned.top[k].candidate, full.top[k].candidate) << k;
     expect_same_plan(pruned.top[k].plan, full.top[k].plan);
     // Bit for bit the plan of a plain request with that entry, start and seed.
-    const PlanRequest alone = port_plan_request(request, full.candidates[full.top[k].candidate].entry_point);
+    const PlanRequest alone =
+        port_plan_request(request, full.candidates[full.top[k].candidate].entry_point);
     expect_same_plan(full.top[k].plan, plan(scene, alone));
   }
   // What the full search found for each pruned candidate ranks after the last port.
@@ -182,7 +183,8 @@ TEST(PortSearch, TheSameOnAnyNumberOfThreads) {
     EXPECT_EQ(serial.candidates[i].cost, parallel.candidates[i].cost) << i;
   }
   ASSERT_EQ(serial.top.size(), parallel.top.size());
-  for (std::size_t k = 0; k < serial.top.size(); ++k) expect_same_plan(serial.top[k].plan, parallel.top[k].plan);
+  for (std::size_t k = 0; k < serial.top.size(); ++k)
+    expect_same_plan(serial.top[k].plan, parallel.top[k].plan);
 }
 
 TEST(PortSearch, ProgressAndCancelKeepTheFinishedPlans) {
@@ -206,7 +208,8 @@ TEST(PortSearch, ProgressAndCancelKeepTheFinishedPlans) {
   EXPECT_EQ(r.planned, 8);
   EXPECT_EQ(r.cancelled, 17);
   ASSERT_EQ(r.top.size(), 3u);
-  for (const RankedPort& port : r.top) EXPECT_EQ(r.candidates[port.candidate].outcome, PortOutcome::planned);
+  for (const RankedPort& port : r.top)
+    EXPECT_EQ(r.candidates[port.candidate].outcome, PortOutcome::planned);
   EXPECT_EQ(*seen[1].best_cost, *r.candidates[r.top[0].candidate].objective);
 }
 

@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include <mirsplan/surface_sampling.h>
 
@@ -21,7 +21,8 @@ TriangleMesh square() {
 // The cube [0, 40]^3 as 12 triangles, wound inward (clockwise seen from outside).
 TriangleMesh inward_cube() {
   TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back(Vec3(i & 1 ? 40 : 0, i & 2 ? 40 : 0, i & 4 ? 40 : 0));
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(Vec3(i & 1 ? 40 : 0, i & 2 ? 40 : 0, i & 4 ? 40 : 0));
   // Outward faces, then flipped.
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};

@@ -25,10 +25,10 @@ struct PortCandidate {
 struct PortSearchRequest {
   Vec3 goal = Vec3::Zero();
   std::vector<PortCandidate> candidates;
-  double start_depth = 15.0;   // mm from E towards the goal
-  double max_angle = 60.0;     // degrees between E -> goal and the inward normal
-  double max_length = 300.0;   // mm, |goal - E|
-  int top = 5;                 // ports returned with their plans
+  double start_depth = 15.0;  // mm from E towards the goal
+  double max_angle = 60.0;    // degrees between E -> goal and the inward normal
+  double max_length = 300.0;  // mm, |goal - E|
+  int top = 5;                // ports returned with their plans
   // Skip a candidate whose lower bound (its objective at the two end poses
   // alone) shows it cannot enter the top; never changes the top.
   bool prune = true;
@@ -38,12 +38,12 @@ struct PortSearchRequest {
 
 enum class PortOutcome {
   planned,
-  pruned,        // its lower bound could not reach the top
-  cancelled,     // the search was cancelled before its plan finished
-  angle,         // rejected: E -> goal is steeper than max_angle to the inward normal
-  length,        // rejected: |goal - E| > max_length
-  too_close,     // rejected: |goal - E| <= start_depth, no room for the start
-  box,           // rejected: the start lies outside the bounding box
+  pruned,     // its lower bound could not reach the top
+  cancelled,  // the search was cancelled before its plan finished
+  angle,      // rejected: E -> goal is steeper than max_angle to the inward normal
+  length,     // rejected: |goal - E| > max_length
+  too_close,  // rejected: |goal - E| <= start_depth, no room for the start
+  box,        // rejected: the start lies outside the bounding box
 };
 const char* port_outcome_name(PortOutcome outcome);
 bool is_rejection(PortOutcome outcome);
@@ -79,8 +79,8 @@ struct PortSearchResult {
 };
 
 struct PortSearchProgress {
-  int done = 0;   // candidates settled: planned, pruned or rejected
-  int total = 0;  // all candidates
+  int done = 0;                     // candidates settled: planned, pruned or rejected
+  int total = 0;                    // all candidates
   std::optional<double> best_cost;  // the objective of the best port so far
   bool best_feasible = false;
   double elapsed_ms = 0.0;
