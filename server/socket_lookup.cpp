@@ -1,11 +1,11 @@
 #include "server/socket_lookup.h"
 
+#include <cstdlib>
+
 #include <arpa/inet.h>
 #include <dirent.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-
-#include <cstdlib>
 
 namespace mirsplan::server {
 
