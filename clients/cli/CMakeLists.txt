@@ -9,6 +9,7 @@ add_executable(mirsplan
   cmd_bench_ingest.cpp
   cmd_bench_optimum.cpp
   cmd_bench_pd.cpp
+  cmd_bench_ports.cpp
   cmd_bench_replan.cpp
   cmd_evaluate.cpp
   cmd_plan.cpp
@@ -21,8 +22,10 @@ add_executable(mirsplan
   main.cpp
   method_spec.cpp
   optima.cpp
-  summary.cpp)
+  png.cpp
+  summary.cpp
+  surface_file.cpp)
 # Its own headers are included as "clients/cli/...".
 target_include_directories(mirsplan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mirsplan PRIVATE mirsplan::api mirsplan::core mirsplan::import mirsplan::synthetic
-                      mirsplan::thread_pool mirsplan_pd_baseline)
+                      mirsplan::thread_pool mirsplan_pd_baseline ZLIB::ZLIB)

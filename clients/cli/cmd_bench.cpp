@@ -127,6 +127,7 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "replan") return bench_replan(args);
   if (!words.empty() && words[0] == "optimum") return bench_optimum(args);
   if (!words.empty() && words[0] == "ingest") return bench_ingest(args);
+  if (!words.empty() && words[0] == "ports") return bench_ports(args);
   std::fprintf(stderr,
                "usage: mirsplan bench table1 [--scene S.json --request R.json] "
                "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
@@ -139,7 +140,9 @@ int run_bench(Arguments& args) {
                "       mirsplan bench replan [--scene S.json --request R.json] [--seeds N] "
                "[--moves M] [--json]\n"
                "       mirsplan bench ingest [--scene S.json | --points P] [--repeats K] "
-               "[--json]\n");
+               "[--json]\n"
+               "       mirsplan bench ports [--anatomy DIR] [--near x,y,z] [--radius R] "
+               "[--spacing S] [--png-dir D] [--json]\n");
   return 2;
 }
 

@@ -48,6 +48,8 @@ int bench_replan(Arguments& args);
 // mirsplan bench ingest (cmd_bench_ingest.cpp): parse, hulls, broad phase and stored text of a
 // large scene, the old way and the new way.
 int bench_ingest(Arguments& args);
+// mirsplan bench ports (cmd_bench_ports.cpp): the port search on a real abdomen.
+int bench_ports(Arguments& args);
 struct Workload;
 struct MethodSpec;
 struct Optima;

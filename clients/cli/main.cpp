@@ -29,6 +29,8 @@ void usage() {
       "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"
       "  bench      replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n"
       "  bench      ingest [--scene S.json | --points P] [--repeats K] [--json]\n"
+      "  bench      ports [--anatomy DIR] [--near x,y,z] [--radius R] [--spacing S] "
+      "[--png-dir D] [--json]\n"
       "\n"
       "Exit codes: 0 success, 1 failure, 2 invalid input or usage.\n",
       stderr);
