@@ -6,8 +6,9 @@
 #include <mirsplan/planner.h>
 #include <mirsplan/random.h>
 
+#include "planner/engine_for.h"
+
 namespace mirsplan {
-namespace {
 
 std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShape shape) {
   auto engine = make_engine(name);
@@ -17,6 +18,8 @@ std::unique_ptr<PenetrationEngine> engine_for(const std::string& name, ProbeShap
                                 probe_shape_name(shape) + " probe");
   return engine;
 }
+
+namespace {
 
 // The interior control points P_1..P_{d-1} are the 3(d-1) variables (item 5).
 std::vector<double> as_variables(const std::vector<Vec3>& interior) {

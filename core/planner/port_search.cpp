@@ -6,6 +6,8 @@
 
 #include <mirsplan/port_search.h>
 
+#include "planner/engine_for.h"
+
 namespace mirsplan {
 
 namespace {
@@ -101,11 +103,7 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
   if (!(request.max_angle >= 0.0 && request.max_angle <= 180.0))
     throw std::invalid_argument("max_angle must be within [0, 180] degrees");
   if (!(request.max_length > 0.0)) throw std::invalid_argument("max_length must be > 0");
-  const auto engine = make_engine(request.plan.engine);
-  if (!engine) throw std::invalid_argument("unknown engine '" + request.plan.engine + "'");
-  if (!engine->supports(request.plan.probe.shape))
-    throw std::invalid_argument("engine '" + request.plan.engine + "' does not support the " +
-                                probe_shape_name(request.plan.probe.shape) + " probe");
+  const auto engine = engine_for(request.plan.engine, request.plan.probe.shape);
 
   PortSearchResult result;
   const int total = static_cast<int>(request.candidates.size());
