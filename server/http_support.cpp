@@ -67,6 +67,10 @@ std::string media_type(const httplib::Request& req) {
 
 bool read_body(httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader,
                std::size_t max_bytes, bool multipart) {
+  // RFC 9112 section 6.3: a request with neither Content-Length nor
+  // Transfer-Encoding has no body. httplib would read one until the client
+  // closes (or its read timeout), holding the client's answer back that long.
+  if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) return true;
   std::size_t bytes = 0;
   bool too_large = false;
   const auto take = [&](std::size_t n) {

@@ -44,6 +44,9 @@ struct RequestContext {
   std::chrono::steady_clock::time_point start;
   bool accepts_gzip = false;  // from Accept-Encoding, which httplib does not see (compression.h)
   std::string token_id;       // the caller's token, as logs name it (auth.h)
+  // The body bytes a content provider (an event stream) wrote: such an
+  // answer has no res.body, and the provider runs on the request's thread.
+  std::size_t streamed_bytes = 0;
 };
 RequestContext& current_request();
 

@@ -280,6 +280,7 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
         if (text.empty())
           text = plans.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
         if (!sink.write(text.data(), text.size())) return false;
+        current_request().streamed_bytes += text.size();
         state->last_sent = clock::now();
         if (end) sink.done();
         return true;

@@ -58,10 +58,16 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # baseline engines) to the accuracy figures the README quotes for the GCC
 # build, where CTest checks them; built by clang, the floating point of their
 # support callbacks rounds differently (18 of 60 poses off where GCC has 12).
+# The four sweeps of the synthetic-abdomen generator (a benchmark tool, over
+# 5 seeds and up to 100 organs each) take 2.5 minutes of CPU here, where
+# clang with ASan inlines little of Eigen; they run in CTest, and the
+# generator's code runs here in its other tests.
 # Every other test runs here.
+sweeps='SyntheticAbdomen.StartAndGoalLieInTheBoxAndOutsideEveryHull:SyntheticAbdomen.StraightLineCrossesSeveralOrgansButNotTheVessel'
+sweeps+=':SyntheticAbdomen.RequestUsesPlanDefaultsAndFifteenMillimetreTrocar:SyntheticAbdomen.SceneBuildsForSmallAndLargeCounts'
 for layer in core api server; do
   filter=()
-  [[ $layer == core ]] && filter=(--gtest_filter=-PenetrationAccuracy.SampledSphereSixtyPoses)
+  [[ $layer == core ]] && filter=(--gtest_filter=-PenetrationAccuracy.SampledSphereSixtyPoses:$sweeps)
   run_sharded "build-asan/tests/${layer}_tests" "${filter[@]}"
 done
 

@@ -1498,6 +1498,31 @@ class LimitsTest(ServerTestCase):
         self.assertTrue(ended, "the connection stayed open after the 413")
         self.assert_healthy()
 
+    def test_a_request_without_a_length_has_no_body(self):
+        # RFC 9112 6.3: neither Content-Length nor Transfer-Encoding means no
+        # body. The server used to wait for one until the client closed or its
+        # 30-second read timeout, so the answer did not come within 10 s.
+        def answer_to(sock, head):
+            sock.sendall(head)
+            answer = b""
+            while b"\r\n\r\n" not in answer or len(answer) < answer.index(b"\r\n\r\n") + 4 + int(
+                    re.search(rb"Content-Length: (\d+)", answer).group(1)):
+                data_in = sock.recv(65536)
+                self.assertTrue(data_in, answer)
+                answer += data_in
+            return answer
+
+        with socket.create_connection((self.http.host, self.http.port), timeout=10) as sock:
+            first = answer_to(sock, b"POST /v1/scenes HTTP/1.1\r\nHost: x\r\n"
+                                    b"Content-Type: application/json\r\n\r\n")
+            self.assertTrue(first.startswith(b"HTTP/1.1 400 Bad Request\r\n"), first)
+            self.assertIn(b"urn:mirsplan:problem:malformed-json", first)
+            self.assertIn(b"unexpected end of input", first)
+            # The same connection goes on: the next bytes are the next request.
+            second = answer_to(sock, b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+            self.assertTrue(second.startswith(b"HTTP/1.1 200 OK\r\n"), second)
+            self.assertTrue(second.endswith(b'{"status":"ok"}'), second)
+
 
 # ====================================================================== auth
 
@@ -1806,6 +1831,36 @@ class ConfigTest(ServerTestCase):
                 if fmt == "json":
                     for line in lines:
                         json.loads(line)
+
+    def test_the_log_counts_the_bytes_of_an_event_stream(self):
+        # An event stream has no body but the one its provider writes: the
+        # request's log line counts those bytes, as it does for a plain answer.
+        server = self.start_server("--log-format", "json")
+        self.http = Http(server.base_url)
+        scene = self.upload(read_bytes(abdomen_scene_path()))
+        _, plan = self.submit(scene["id"], long_request(), cleanup=False)
+        self.wait_running(plan["id"])
+        conn, resp = self.http.open_stream("/v1/plans/%s/events" % plan["id"], headers={"X-Request-Id": "log-sse"})
+        try:
+            self.assertEqual(resp.status, 200)
+            stream = b""
+            while b"event: progress\n" not in stream or not stream.endswith(b"\n\n"):
+                line = resp.readline()
+                self.assertTrue(line, stream)
+                stream += line
+            self.call("DELETE", "/v1/plans/{id}", id=plan["id"], expect=202)
+            stream += resp.read()
+        finally:
+            conn.close()
+        self.assertIn(b"event: end\n", stream)
+        resp = self.http.request("GET", "/v1/plans/" + plan["id"], headers={"X-Request-Id": "log-get"})
+        self.assertEqual(resp.status, 200)
+        self.assertEqual(server.stop(), 0)
+        with open(server.log_path, "rb") as f:
+            entries = [json.loads(l) for l in f.read().decode("utf-8").splitlines() if l.strip()]
+        by_id = {e["log"].get("request_id"): e["log"] for e in entries if e["log"].get("event") == "request"}
+        self.assertEqual(by_id["log-sse"]["bytes"], len(stream))
+        self.assertEqual(by_id["log-get"]["bytes"], len(resp.body))
 
 
 # =================================================================== restart
