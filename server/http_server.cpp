@@ -292,8 +292,7 @@ void HttpServer::install_hooks() {
     const std::string method = known_method(req.method) ? req.method : "other";
     s_.metrics.observe(context.route, method, res.status, seconds);
     log_request(context.request_id, method, parsed ? req.path : "-", res.status,
-                res.body.size() + context.streamed_bytes,
-                seconds * 1000.0, context.token_id);
+                res.body.size() + context.streamed_bytes, seconds * 1000.0, context.token_id);
     context = RequestContext{};
     // httplib calls this once the answer is written: the moment to end a
     // connection whose body was left unread.
