@@ -7,6 +7,15 @@
 #                                        the same, but each harness (default all)
 #                                        runs until N executions (the long runs
 #                                        the README reports)
+#   tests/fuzz/run.sh --runs N --resume [harness...]
+#                                        the long runs in segments: each harness
+#                                        goes on from its last segment's corpus
+#                                        (work/<harness>/) until its segments add
+#                                        up to N executions. Stop a segment with
+#                                        SIGINT (Ctrl-C, or kill -INT -- -<pgid>):
+#                                        its executions are counted and the
+#                                        corpus kept. work/<harness>/segments
+#                                        lists them (one line each).
 #   tests/fuzz/run.sh <harness> file...  run those inputs once (a reproducer)
 # Builds in build-fuzz/ (MIRSPLAN_FUZZ_BUILD to use another directory). Exits
 # non-zero on any finding (crash, sanitizer report, leak, timeout, out of
@@ -52,13 +61,24 @@ if [[ $# -ge 1 && "$1" != --runs && ! "$1" =~ ^[0-9]+$ ]]; then
 fi
 limit=(-max_total_time="${1:-60}")
 what="${1:-60}s"
+runs=0 resume=0
 if [[ "${1:-}" == --runs ]]; then
-  [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "usage: $0 --runs N [harness...]" >&2; exit 2; }
-  limit=(-runs="$2")
-  what="$2 runs"
+  [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "usage: $0 --runs N [--resume] [harness...]" >&2; exit 2; }
+  runs="$2"
+  limit=(-runs="$runs")
+  what="$runs runs"
   shift 2
+  if [[ "${1:-}" == --resume ]]; then
+    resume=1
+    what="$runs runs over resumed segments"
+    shift
+  fi
   [[ $# -gt 0 ]] && harnesses=("$@")
 fi
+# SIGINT reaches the fuzzers too; they print their counts and exit 72. The
+# script waits for them and reports, then starts no further harness.
+interrupted=0
+trap 'interrupted=1' INT TERM
 
 status=0
 echo "== regressions"
@@ -79,32 +99,72 @@ done
 # One harness until `limit`: its corpus copied to work/<harness>/corpus, new
 # inputs written there, findings (crash-*, leak-*, timeout-*, oom-*) to
 # work/<harness>/.
+# With --resume, work/<harness>/ is kept: `executions` holds the segments'
+# sum so far, and this segment runs for the rest.
 fuzz_one() {
   local harness="$1" work="$build/work/$1"
-  rm -rf "$work"
-  mkdir -p "$work/corpus"
-  cp -r "tests/fuzz/corpus/$harness/." "$work/corpus/"
+  trap '' TERM  # the fuzzer below ends the segment; this shell records it
+  trap 'true' INT
+  local run_limit=("${limit[@]}") before=0
+  if [[ $resume -eq 1 && -d "$work/corpus" ]]; then
+    before="$(cat "$work/executions" 2>/dev/null || echo 0)"
+    rm -f "$work/rc"
+  else
+    rm -rf "$work"
+    mkdir -p "$work/corpus"
+    cp -r "tests/fuzz/corpus/$harness/." "$work/corpus/"
+  fi
+  if [[ $resume -eq 1 ]]; then
+    if ((before >= runs)); then
+      echo "complete" >"$work/rc"
+      return 0
+    fi
+    run_limit=(-runs=$((runs - before)))
+  fi
   local started=$SECONDS rc=0
   "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") -max_len="$(max_len "$harness")" \
-    "${limit[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
+    "${run_limit[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
     >"$work/log" 2>&1 || rc=$?
   echo $((SECONDS - started)) >"$work/seconds"
+  if [[ $resume -eq 1 ]]; then
+    local ran
+    ran="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
+    echo $((before + ${ran:-0})) >"$work/executions"
+    printf '%s %s s, %s runs, exit %s, %s\n' "$(date -u +%FT%TZ)" "$(cat "$work/seconds")" "${ran:-0}" "$rc" \
+      "$(git -C "$repo" rev-parse --short HEAD)" >>"$work/segments"
+  fi
+  echo "$rc" >"$work/rc"
   return "$rc"
 }
 
 report() {  # <harness> <exit status>
   local harness="$1" work="$build/work/$1" found
   found="$(find "$work" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -1)"
+  if [[ "$2" == complete ]]; then
+    echo "fuzz_$harness: already $(cat "$work/executions") of $runs runs, over $(wc -l <"$work/segments") segment(s)"
+    return
+  fi
+  # 72: libFuzzer's exit status after SIGINT, which ends a resumable segment.
+  if [[ $resume -eq 1 && "$2" -eq 72 && -z "$found" ]] && grep -q 'libFuzzer: run interrupted' "$work/log"; then
+    echo "fuzz_$harness: segment stopped after $(tail -1 "$work/segments" | cut -d' ' -f4) runs" \
+      "in $(cat "$work/seconds")s; $(cat "$work/executions") of $runs in all"
+    return
+  fi
   if [[ "$2" -ne 0 || -n "$found" ]]; then
     echo "FINDING: fuzz_$harness: ${found:-no input file written} (log: $work/log)"
     grep -E 'ERROR|FUZZ FINDING|runtime error|==[0-9]+==' "$work/log" | head -5 || true
     status=1
     return
   fi
-  local done_line runs
+  local done_line ran
   done_line="$(grep -E '^#[0-9]+[[:space:]]+DONE' "$work/log" | tail -1)"
-  runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
-  echo "fuzz_$harness: ${runs:-?} runs in $(cat "$work/seconds")s; ${done_line#*DONE   }"
+  ran="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
+  if [[ $resume -eq 1 ]]; then
+    echo "fuzz_$harness: $(cat "$work/executions") of $runs runs in all, over $(wc -l <"$work/segments") segment(s);" \
+      "this one ${done_line#*DONE   }"
+  else
+    echo "fuzz_$harness: ${ran:-?} runs in $(cat "$work/seconds")s; ${done_line#*DONE   }"
+  fi
 }
 
 echo "== fuzzing each harness for $what, two at a time"
@@ -120,10 +180,11 @@ for ((i = 0; i < ${#available[@]}; i += 2)); do
     pids+=("$!")
   done
   for j in "${!batch[@]}"; do
-    rc=0
-    wait "${pids[$j]}" || rc=$?
-    report "${batch[$j]}" "$rc"
+    # A trapped signal ends `wait` early: wait until the harness has ended.
+    while kill -0 "${pids[$j]}" 2>/dev/null; do wait "${pids[$j]}" || true; done
+    report "${batch[$j]}" "$(cat "$build/work/${batch[$j]}/rc" 2>/dev/null || echo 1)"
   done
+  [[ $interrupted -eq 1 ]] && break
 done
 if [[ $status -ne 0 ]]; then
   echo "== fuzz: findings (copy the input under tests/fuzz/regressions/<harness>/ once fixed)"
