@@ -55,7 +55,6 @@ find_package(Qhull REQUIRED)
 find_package(NLopt 2.7 REQUIRED)  # libnlopt-dev ships NLoptConfig.cmake
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(assimp REQUIRED)  # libassimp-dev ships assimpConfig.cmake
 find_package(ZLIB REQUIRED)
 # nifticlib (libnifti2-dev): Debian's NIFTIConfig.cmake names lib/ instead of
 # lib/x86_64-linux-gnu and tools that are not installed, so it cannot be used;

@@ -63,20 +63,22 @@ target_compile_features(mirsplan_core PUBLIC cxx_std_17)
 # Eigen is in the public headers (Vec3, Box); libccd, qhull and NLopt are not.
 target_link_libraries(mirsplan_core PUBLIC Eigen3::Eigen PRIVATE ccd Qhull::qhull_r NLopt::nlopt)
 
-# The anatomy-file readers (anatomy_files.h): Assimp for STL/OBJ/PLY,
-# nifticlib and zlib for NIfTI, none of them in a public header.
+# The anatomy-file readers (anatomy_files.h): the project's own for STL, OBJ
+# and PLY, nifticlib and zlib for NIfTI, none of them in a public header.
 add_library(mirsplan_import
   import/gzip.cpp
   import/mesh_reader.cpp
   import/nifti_reader.cpp
   import/nifti_voxels.cpp
+  import/obj_reader.cpp
   import/ply_reader.cpp
-  import/space_note.cpp)
+  import/space_note.cpp
+  import/stl_reader.cpp)
 add_library(mirsplan::import ALIAS mirsplan_import)
 set_target_properties(mirsplan_import PROPERTIES EXPORT_NAME import)
 target_include_directories(mirsplan_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${NIFTI_INCLUDE_DIR})
 target_link_libraries(mirsplan_import PUBLIC mirsplan_core
-                      PRIVATE assimp::assimp ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
+                      PRIVATE ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
 
 add_library(mirsplan_synthetic
   synthetic/portable_random.cpp

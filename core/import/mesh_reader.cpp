@@ -1,22 +1,18 @@
-// read_mesh: STL and OBJ through Assimp, PLY through the project's own reader
-// (ply_reader.h). Assimp logs nothing unless a DefaultLogger is
-// created (it is not: the default is its NullLogger), so it stays silent.
+// read_mesh: STL, OBJ and PLY through the project's own readers
+// (stl_reader.h, obj_reader.h, ply_reader.h), then identical corners joined.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
 
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <mirsplan/anatomy_files.h>
 
+#include "import/obj_reader.h"
 #include "import/ply_reader.h"
 #include "import/space_note.h"
 #include "import/stl_layout.h"
+#include "import/stl_reader.h"
 
 namespace mirsplan {
 namespace {
@@ -63,8 +59,7 @@ void check_stl_layout(const std::string& bytes) {
       " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated?)");
 }
 
-// Joins vertices by their exact float position across all meshes of the
-// scene (Assimp's JoinIdenticalVertices works within one mesh only).
+// Joins vertices by their exact float position.
 class VertexJoiner {
  public:
   int id(float x, float y, float z) {
@@ -96,45 +91,30 @@ class VertexJoiner {
   std::unordered_map<Key, int, Hash> ids_;
 };
 
-TriangleMesh merged_triangles(const aiScene& scene) {
+void check_finite(const Corner& p) {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    throw AnatomyFileError("a vertex has a non-finite coordinate (NaN or infinite)");
+}
+
+// The corners joined into vertices in the order they first appear, as
+// Assimp's JoinIdenticalVertices did before these readers replaced it.
+TriangleMesh joined(const TriangleSoup& soup) {
+  for (const auto& triangle : soup)
+    for (const Corner& p : triangle) check_finite(p);
   VertexJoiner joiner;
   TriangleMesh mesh;
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-    const aiMesh& part = *scene.mMeshes[m];
-    for (unsigned v = 0; v < part.mNumVertices; ++v) {
-      const aiVector3D& p = part.mVertices[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-        throw AnatomyFileError("a vertex has a non-finite coordinate (NaN or infinite)");
-      }
-    }
-    std::vector<int> ids(part.mNumVertices);
-    for (unsigned v = 0; v < part.mNumVertices; ++v) {
-      const aiVector3D& p = part.mVertices[v];
-      ids[v] = joiner.id(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < part.mNumFaces; ++f) {
-      const aiFace& face = part.mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines bound no volume
-      // Assimp does not validate (aiProcess_ValidateDataStructure is off), and
-      // its readers may pass on indices past the vertices (found by tests/fuzz).
-      for (unsigned c = 0; c < 3; ++c) {
-        if (face.mIndices[c] >= part.mNumVertices) {
-          throw AnatomyFileError("a face refers to vertex " + std::to_string(face.mIndices[c]) +
-                                 " of " + std::to_string(part.mNumVertices));
-        }
-      }
-      const std::array<int, 3> t = {ids[face.mIndices[0]], ids[face.mIndices[1]],
-                                    ids[face.mIndices[2]]};
-      // A triangle with a repeated corner has no area and no volume.
-      if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
-      mesh.triangles.push_back(t);
-    }
+  for (const auto& triangle : soup) {
+    std::array<int, 3> t;
+    for (int c = 0; c < 3; ++c) t[c] = joiner.id(triangle[c][0], triangle[c][1], triangle[c][2]);
+    // A triangle with a repeated corner has no area and no volume.
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    mesh.triangles.push_back(t);
   }
   mesh.vertices = std::move(joiner.vertices);
   return mesh;
 }
 
-// The PLY reader's mesh, its corners joined as Assimp's meshes are.
+// The PLY reader's mesh, its vertices joined in the file's order.
 TriangleMesh joined(const PlyMesh& ply) {
   VertexJoiner joiner;
   std::vector<int> ids(ply.vertices.size());
@@ -174,24 +154,8 @@ MeshFile read_mesh(const std::string& bytes, MeshFormat format) {
     return file;
   }
 
-  Assimp::Importer importer;
-  // Only positions matter; dropping the per-face normals STL gives every
-  // corner lets JoinIdenticalVertices join the corners of adjacent faces.
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  const aiScene* scene = importer.ReadFileFromMemory(
-      bytes.data(), bytes.size(),
-      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices,
-      hint(format));
-  if (scene == nullptr) {
-    throw AnatomyFileError("not a readable " + upper_name(format) +
-                           " file: " + importer.GetErrorString());
-  }
   MeshFile file;
-  file.mesh = merged_triangles(*scene);
+  file.mesh = joined(format == MeshFormat::stl ? read_stl(bytes) : read_obj(bytes));
   if (file.mesh.triangles.empty()) {
     throw AnatomyFileError("the " + upper_name(format) + " file has no triangles");
   }

@@ -247,6 +247,101 @@ TEST(MeshReader, PlyCountsAndIndicesAreCheckedAgainstTheFile) {
             "a vertex has a non-finite coordinate (NaN or infinite)");
 }
 
+TEST(MeshReader, AsciiStlMaySplitTheSurfaceIntoSolidsAndWriteNumbersAnyWay) {
+  // The cube's triangles in two solids, keywords in capitals, numbers with a
+  // sign and an exponent: the same mesh as the binary file.
+  std::string text = ascii_stl("top");
+  const std::size_t half = text.find("  facet", text.find("endfacet", text.find("endfacet") + 1));
+  text.insert(half, "endsolid top\nSOLID bottom\n");
+  std::size_t at = 0;
+  while ((at = text.find("vertex 1 ", at)) != std::string::npos)
+    text.replace(at, 9, "VERTEX +0.1e1 ");
+  const MeshFile file = read_mesh(text, MeshFormat::stl);
+  expect_cube(file.mesh);
+  EXPECT_EQ(file.mesh.vertices, read_mesh(binary_stl("x"), MeshFormat::stl).mesh.vertices);
+}
+
+TEST(MeshReader, AsciiStlErrorsNameTheLine) {
+  const std::string cube = ascii_stl("cube");
+  std::string four = cube;
+  four.insert(four.find("    endloop"), "      vertex 0 0 0\n");
+  EXPECT_EQ(error_of(four, MeshFormat::stl),
+            "not a readable STL file: line 7: expected 'endloop', found 'vertex'");
+  std::string bad = cube;
+  bad.replace(bad.find("vertex 1 2 3"), 12, "vertex 1 2 x3");
+  EXPECT_EQ(error_of(bad, MeshFormat::stl),
+            "not a readable STL file: line 4: expected a number, found 'x3'");
+  EXPECT_EQ(error_of(cube.substr(0, cube.rfind("endsolid")), MeshFormat::stl),
+            "not a readable STL file: line 85: expected 'facet' or 'endsolid', found the end of "
+            "the file");
+  EXPECT_EQ(error_of(cube + "garbage", MeshFormat::stl),
+            "not a readable STL file: line 87: expected 'solid', found 'garbage'");
+  EXPECT_EQ(error_of("solid x\n  facet normal 0 0 nan\n", MeshFormat::stl),
+            "not a readable STL file: line 2: expected 'outer', found the end of the file");
+  EXPECT_EQ(error_of("solid x\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 "
+                     "inf 0 endloop endfacet endsolid\n",
+                     MeshFormat::stl),
+            "a vertex has a non-finite coordinate (NaN or infinite)");
+}
+
+TEST(MeshReader, ObjTakesEveryCornerFormNegativeIndicesAndContinuedLines) {
+  // The cube again: colours after the coordinates, texture and normal
+  // indices on the corners, relative indices, a statement over two lines,
+  // comments, and statements that are skipped.
+  std::ostringstream out;
+  out << "mtllib cube.mtl\no cube\n";
+  for (int c = 0; c < 8; ++c) {
+    const auto p = corner(c);
+    out << "v " << p[0] << " " << p[1] << " " << p[2] << " 0.5 0.5 0.5  # corner " << c << "\n";
+  }
+  out << "vt 0 0\nvn 0 0 1\ng faces\nusemtl skin\ns 1\nl 1 2\n";
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  out << "f " << quads[0][0] + 1 << "/1/1 " << quads[0][1] + 1 << "/1/1 " << quads[0][2] + 1
+      << "/1/1 " << quads[0][3] + 1 << "/1/1\n";
+  out << "f " << quads[1][0] + 1 << "//1 " << quads[1][1] + 1 << "//1 \\\n  " << quads[1][2] + 1
+      << "//1 " << quads[1][3] + 1 << "//1\n";
+  for (int q = 2; q < 6; ++q) {
+    out << "f";
+    for (int k = 0; k < 4; ++k) out << " " << quads[q][k] - 8 << "/1";
+    out << "\n";
+  }
+  const MeshFile file = read_mesh(out.str(), MeshFormat::obj);
+  expect_cube(file.mesh);
+  const MeshFile plain = read_mesh(obj(""), MeshFormat::obj);
+  EXPECT_EQ(file.mesh.vertices, plain.mesh.vertices);
+  EXPECT_EQ(file.mesh.triangles, plain.mesh.triangles);
+}
+
+TEST(MeshReader, ObjVerticesComeInTheOrderTheFacesUseThem) {
+  // Unused vertices are left out; the first face's corners come first.
+  const MeshFile file =
+      read_mesh("v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 4 3 2\nf 2 3 5\n", MeshFormat::obj);
+  EXPECT_EQ(file.mesh.vertices, (std::vector<Vec3>{{0, 1, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0, 1}}));
+  EXPECT_EQ(file.mesh.triangles, (std::vector<std::array<int, 3>>{{0, 1, 2}, {2, 1, 3}}));
+}
+
+TEST(MeshReader, ObjErrorsNameTheLine) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(error_of(v + "f 1 2 4\n", MeshFormat::obj),
+            "not a readable OBJ file: line 4: a face refers to vertex 4 of 3");
+  EXPECT_EQ(error_of(v + "f 1 2 -4\n", MeshFormat::obj),
+            "not a readable OBJ file: line 4: a face refers to vertex 0 of 3");
+  EXPECT_EQ(error_of(v + "f 1 0 2\n", MeshFormat::obj),
+            "not a readable OBJ file: line 4: vertex number 0 (OBJ counts vertices from 1)");
+  EXPECT_EQ(error_of(v + "f 1 2\n", MeshFormat::obj),
+            "not a readable OBJ file: line 4: a face needs at least three corners");
+  EXPECT_EQ(error_of(v + "f 1 two 3\n", MeshFormat::obj),
+            "not a readable OBJ file: line 4: 'two' is not a vertex number");
+  EXPECT_EQ(error_of("v 0 0\n", MeshFormat::obj),
+            "not a readable OBJ file: line 1: a vertex needs three coordinates");
+  EXPECT_EQ(error_of("# a\nv 0 \\\n 0 z\n", MeshFormat::obj),
+            "not a readable OBJ file: line 2: 'z' is not a coordinate");
+  EXPECT_EQ(error_of(v + "v nan 0 0\nf 1 2 4\n", MeshFormat::obj),
+            "a vertex has a non-finite coordinate (NaN or infinite)");
+  EXPECT_EQ(error_of(v, MeshFormat::obj), "the OBJ file has no triangles");
+}
+
 TEST(MeshReader, TheSpaceNoteIsFoundWhereSlicerWritesIt) {
   EXPECT_EQ(read_mesh(binary_stl("3D Slicer output. SPACE=RAS"), MeshFormat::stl).space, "RAS");
   EXPECT_EQ(read_mesh(ascii_stl("liver SPACE=RAS"), MeshFormat::stl).space, "RAS");

@@ -50,8 +50,6 @@ cmake --build "$build" -j"$(nproc)" --target fuzzers >/dev/null
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:print_stacktrace=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}"
-# Leaks inside Assimp 5.2.5 itself (see the file) are not ours to free.
-export LSAN_OPTIONS="suppressions=$repo/tests/fuzz/lsan.supp:${LSAN_OPTIONS:-}"
 common=(-timeout=10 -rss_limit_mb=2048)
 
 if [[ $# -ge 1 && "$1" != --runs && ! "$1" =~ ^[0-9]+$ ]]; then
