@@ -8,7 +8,7 @@
 #   planner/           plan() and evaluate(): request -> optimiser -> result
 #   decomposition/     organ meshes -> convex parts, with excess and coverage measured
 #   import/            mesh and NIfTI files -> TriangleMesh, Labelmap (its own target:
-#                      Assimp, nifticlib and zlib stay out of the core)
+#                      nifticlib and zlib stay out of the core)
 #   synthetic/         the synthetic abdomen generator (its own target)
 #   thread_pool/       a TaskRunner with threads (its own target: the core has none)
 #   baseline/          the plain-libccd benchmark baseline (not installed)

@@ -1,6 +1,6 @@
 // Wavefront OBJ, read by the project itself rather than by Assimp (whose
 // 5.2.5 reader leaks memory on some malformed files, which a server taking
-// uploads cannot afford; see tests/fuzz/lsan.supp's history). Only "v" and
+// uploads cannot afford; tests/fuzz/README.md). Only "v" and
 // "f" statements matter: a face's corners may be "i", "i/t", "i//n" or
 // "i/t/n", negative indices count back from the last vertex, and a polygon
 // is fanned from its first corner. Every other statement (vt, vn, g, o, s,

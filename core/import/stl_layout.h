@@ -1,6 +1,6 @@
 // The binary STL layout (an 80-byte header, a uint32 triangle count, 50 bytes
 // a triangle), which tells a binary STL from an ASCII one and a truncated
-// binary STL from a whole one before Assimp parses it.
+// binary STL from a whole one before stl_reader.h parses it.
 #pragma once
 
 #include <cstddef>
@@ -21,8 +21,8 @@ inline std::uint64_t stl_announced_triangles(const std::string& bytes) {
          std::uint64_t{p[3]} << 24;
 }
 
-// Binary exactly when the size matches the announced count, as Assimp decides
-// it too: a binary header may itself begin with "solid".
+// Binary exactly when the size matches the announced count (as Assimp decided
+// it too): a binary header may itself begin with "solid".
 inline bool stl_is_binary(const std::string& bytes) {
   return bytes.size() >= kStlHeaderBytes + 4 &&
          bytes.size() == kStlHeaderBytes + 4 + kStlTriangleBytes * stl_announced_triangles(bytes);

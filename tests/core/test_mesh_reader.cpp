@@ -39,7 +39,7 @@ std::string binary_stl(const std::string& header_text, float poison = 0.0f) {
   put_u32(out, static_cast<std::uint32_t>(kCubeTriangles.size()));
   bool poisoned = false;
   for (const auto& t : kCubeTriangles) {
-    for (int n = 0; n < 3; ++n) put_float(out, 0.0f);  // normal: Assimp's to recompute or drop
+    for (int n = 0; n < 3; ++n) put_float(out, 0.0f);  // normal: not used
     for (int c : t) {
       std::array<float, 3> p = corner(c);
       if (poison != 0.0f && !poisoned) {
@@ -75,7 +75,7 @@ std::string obj(const std::string& comments) {
     const auto p = corner(c);
     out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
   }
-  // Quads, as OBJ writers like: Assimp triangulates them.
+  // Quads, as OBJ writers like: the reader fans them.
   const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {

@@ -1,5 +1,5 @@
 // Readers for the files a patient's anatomy comes in: organ surfaces (STL,
-// OBJ, PLY, through Assimp) and CT labelmaps (NIfTI-1 and NIfTI-2, plain or
+// OBJ, PLY, read by mirsplan itself) and CT labelmaps (NIfTI-1 and NIfTI-2, plain or
 // gzip-compressed, through nifticlib). Both read from bytes in memory, so the
 // CLI (files on disk) and the server (multipart uploads) share them. Link
 // mirsplan::import. Coordinates are returned as the file has them: the caller
