@@ -93,11 +93,9 @@ TriangleSoup read_obj(const std::string& bytes) {
   const auto count = static_cast<std::int64_t>(vertices.size());
   for (const Face& face : faces) {
     for (const std::int64_t i : face.corners) {
-      if (i < 1 || i > count) {
-        throw AnatomyFileError("not a readable OBJ file: line " + std::to_string(face.line) +
-                               ": a face refers to vertex " + std::to_string(i) + " of " +
-                               std::to_string(count));
-      }
+      if (i < 1 || i > count)
+        fail(face.line,
+             "a face refers to vertex " + std::to_string(i) + " of " + std::to_string(count));
     }
     for (std::size_t k = 2; k < face.corners.size(); ++k) {
       soup.push_back({vertices[face.corners[0] - 1], vertices[face.corners[k - 1] - 1],
