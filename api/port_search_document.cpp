@@ -2,6 +2,8 @@
 // target, the candidate trocar positions (points, or a surface sampled here
 // with core's sample_surface), the rules that reject candidates, and the plan
 // settings, read as a plan request reads them.
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -114,9 +116,12 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
         normals.clear();
       }
       for (std::size_t i = 0; i < normals.size(); ++i) {
-        if (!(normals[i].norm() > 0.0)) {
+        const double squared = normals[i].squaredNorm();
+        if (!(squared > 0.0)) {
           errors.add(child_pointer(reader.pointer_to("normals"), i), "must not be [0, 0, 0]");
-        } else {
+        } else if (std::abs(squared - 1.0) > 8 * std::numeric_limits<double>::epsilon()) {
+          // A unit normal is kept as given, so that a request written back by
+          // port_search_request_to_json reads as the same request, bit for bit.
           normals[i].normalize();
         }
       }
@@ -233,6 +238,28 @@ PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
   request.plan.goal = request.goal;
   errors.throw_if_any();
   return request;
+}
+
+json port_search_request_to_json(const PortSearchRequest& request) {
+  json doc = plan_request_to_json(request.plan);
+  doc.erase("entry_point");  // per candidate
+  doc.erase("start");
+  std::vector<Vec3> points, normals;
+  for (const PortCandidate& c : request.candidates) {
+    points.push_back(c.entry_point);
+    if (c.normal) normals.push_back(*c.normal);
+  }
+  json candidates = {{"points", vec3_list_to_json(points)}};
+  // Normals come for every candidate or for none (parse_port_search_request).
+  if (!normals.empty()) candidates["normals"] = vec3_list_to_json(normals);
+  doc["goal"] = vec3_to_json(request.goal);
+  doc["candidates"] = std::move(candidates);
+  doc["start_depth"] = request.start_depth;
+  doc["max_angle"] = request.max_angle;
+  doc["max_length"] = request.max_length;
+  doc["top"] = request.top;
+  doc["prune"] = request.prune;
+  return doc;
 }
 
 json port_search_result_to_json(const PortSearchResult& result, const PortSearchRequest& request,

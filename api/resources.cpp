@@ -43,9 +43,24 @@ json scene_summary_to_json(const std::string& id, const std::string& created_at,
           {"bounds", box_to_json(scene.bounds())}};
 }
 
-json progress_to_json(const PlanProgress& p) {
+JobKind job_kind_of_id(const std::string& id) {
+  return id.compare(0, 3, "ps_") == 0 ? JobKind::port_search : JobKind::plan;
+}
+
+const char* job_kind_name(JobKind kind) {
+  return kind == JobKind::port_search ? "port_search" : "plan";
+}
+
+json progress_to_json(const PlanProgress& p, JobKind kind) {
+  const json best = p.best_cost ? json(*p.best_cost) : json(nullptr);
+  if (kind == JobKind::port_search)
+    return {{"candidates_done", p.candidates_done},
+            {"candidates_total", p.candidates_total},
+            {"best_cost", best},
+            {"best_feasible", p.best_feasible},
+            {"elapsed_ms", p.elapsed_ms}};
   return {{"evaluations", p.evaluations},
-          {"best_cost", p.best_cost ? json(*p.best_cost) : json(nullptr)},
+          {"best_cost", best},
           {"restarts", p.restarts},
           {"elapsed_ms", p.elapsed_ms}};
 }
@@ -84,7 +99,7 @@ json plan_resource_to_json(const PlanResource& p) {
           {"status", plan_state_name(p.status)},
           {"attempts", p.attempts},
           {"request", p.request},
-          {"progress", progress_to_json(p.progress)},
+          {"progress", progress_to_json(p.progress, p.kind)},
           {"created_at", p.created_at},
           {"started_at", optional_text(p.started_at)},
           {"finished_at", optional_text(p.finished_at)},
@@ -97,6 +112,7 @@ PlanResource plan_resource_from_json(const json& doc) {
   try {
     PlanResource p;
     p.id = doc.at("id").get<std::string>();
+    p.kind = job_kind_of_id(p.id);
     p.scene_id = doc.at("scene_id").get<std::string>();
     const auto status = parse_plan_state(doc.at("status").get<std::string>());
     if (!status) throw std::runtime_error("unknown status");
@@ -104,10 +120,16 @@ PlanResource plan_resource_from_json(const json& doc) {
     p.attempts = doc.value("attempts", 0);  // records from before attempts were counted
     p.request = doc.at("request");
     const json& progress = doc.at("progress");
-    p.progress.evaluations = progress.at("evaluations").get<long>();
+    if (p.kind == JobKind::port_search) {
+      p.progress.candidates_done = progress.at("candidates_done").get<int>();
+      p.progress.candidates_total = progress.at("candidates_total").get<int>();
+      p.progress.best_feasible = progress.at("best_feasible").get<bool>();
+    } else {
+      p.progress.evaluations = progress.at("evaluations").get<long>();
+      p.progress.restarts = progress.at("restarts").get<int>();
+    }
     if (!progress.at("best_cost").is_null())
       p.progress.best_cost = progress.at("best_cost").get<double>();
-    p.progress.restarts = progress.at("restarts").get<int>();
     p.progress.elapsed_ms = progress.at("elapsed_ms").get<double>();
     p.created_at = doc.at("created_at").get<std::string>();
     const auto text = [&](const char* key) -> std::optional<std::string> {

@@ -37,6 +37,7 @@ add_library(mirsplan_server STATIC
   pg_connection.cpp
   plan_service.cpp
   plan_worker.cpp
+  port_search_job.cpp
   postgres_store.cpp
   routes_operations.cpp
   routes_plans.cpp

@@ -19,7 +19,7 @@ namespace {
 
 StoredPlan record_of(const api::PlanResource& r) {
   return {r.id,       0,     r.scene_id, r.status, api::plan_resource_to_json(r).dump(),
-          r.attempts, false, {}};
+          r.attempts, false, {},         r.kind};
 }
 
 // How long a claimed plan's lease may go unrenewed before another replica
@@ -235,6 +235,8 @@ void PlanService::run(LivePlan& plan) {
   // now was deleted, and the deletion cancelled this plan: the heartbeat may
   // not have brought that cancel here yet (found by tests/soak).
   if (!scene || plan.cancel.cancelled()) return end(PlanState::cancelled, std::nullopt);
+  if (api::job_kind_of_id(id) == api::JobKind::port_search)
+    return run_port_search(plan, *scene, request_doc);
   // The request as stored: every replica, and every attempt, runs the same one.
   PlanRequest request = api::parse_plan_request(request_doc, *scene, {});
   // The server's cap bounds every plan's wall time, whatever the request says.

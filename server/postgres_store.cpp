@@ -21,7 +21,7 @@ namespace {
 constexpr int kPoolSize = 16;                       // connections per replica, the listener's aside
 constexpr long long kMigrationLock = 0x6d69727370;  // pg_advisory_xact_lock key ("mirsp")
 constexpr const char* kPlanColumns =
-    "id, seq, scene_id, status, resource, attempt, cancel_requested";
+    "id, seq, scene_id, status, resource, attempt, cancel_requested, kind";
 
 // Versioned schema: each runs once, in order, recorded in mirsplan_schema.
 constexpr const char* kMigrations[] = {
@@ -42,6 +42,9 @@ constexpr const char* kMigrations[] = {
     "CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
     " deleted_at TIMESTAMPTZ NOT NULL DEFAULT now());"
     "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);",
+    // 4: port searches share the queue (store.h PlanFilter).
+    "ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
+    "CREATE INDEX plans_by_kind ON plans (kind, seq);",
 };
 
 api::PlanState stored_state(const std::string& name) {
@@ -53,7 +56,9 @@ StoredPlan plan_row(const PgResult& r, int row) {
   return {r.text(row, 0),    r.integer(row, 1),
           r.text(row, 2),    stored_state(r.text(row, 3)),
           r.text(row, 4),    static_cast<int>(r.integer(row, 5)),
-          r.boolean(row, 6), {}};  // token_id: only counted, never read back
+          r.boolean(row, 6), {},  // token_id: only counted, never read back
+          r.text(row, 7) == api::job_kind_name(api::JobKind::port_search) ? api::JobKind::port_search
+                                                                           : api::JobKind::plan};
 }
 
 std::string seconds_text(double seconds) { return std::to_string(seconds); }
@@ -106,11 +111,12 @@ class PostgresStore final : public Store {
   bool insert_plan(StoredPlan& p) override {
     const PgResult r =
         exec("insert_plan",
-             "WITH i AS (INSERT INTO plans (id, scene_id, status, resource, token_id)"
-             " SELECT $1, $2, $3, $4, NULLIF($5, '') WHERE EXISTS (SELECT 1 FROM scenes"
+             "WITH i AS (INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
+             " SELECT $1, $2, $3, $4, NULLIF($5, ''), $6 WHERE EXISTS (SELECT 1 FROM scenes"
              " WHERE id = $2) RETURNING seq, id) SELECT seq, pg_notify('mirsplan', 'q ' || id)"
              " FROM i",
-             {p.id, p.scene_id, api::plan_state_name(p.status), p.resource, p.token_id});
+             {p.id, p.scene_id, api::plan_state_name(p.status), p.resource, p.token_id,
+              api::job_kind_name(p.kind)});
     if (r.rows() == 0) return false;
     p.seq = r.integer(0, 0);
     return true;
@@ -128,10 +134,11 @@ class PostgresStore final : public Store {
         exec("list_plans",
              std::string("SELECT ") + kPlanColumns +
                  " FROM plans WHERE ($1::bigint = 0 OR seq < $1) AND ($2::text IS NULL OR"
-                 " scene_id = $2) AND ($3::text IS NULL OR status = $3) ORDER BY seq DESC LIMIT $4",
+                 " scene_id = $2) AND ($3::text IS NULL OR status = $3) AND ($5::text IS NULL OR"
+                 " kind = $5) ORDER BY seq DESC LIMIT $4",
              {std::to_string(before), f.scene_id,
               f.status ? PgParam(api::plan_state_name(*f.status)) : std::nullopt,
-              std::to_string(limit)});
+              std::to_string(limit), f.kind ? PgParam(api::job_kind_name(*f.kind)) : std::nullopt});
     return rows(r);
   }
 

@@ -1,5 +1,7 @@
-// /v1/plans: submit (optionally waiting), list, read, cancel or remove, and
-// the server-sent event stream of a plan's progress.
+// The jobs on the plan queue, /v1/plans and /v1/port-searches (issue 14):
+// submit (optionally waiting), list, read, cancel or remove, and the
+// server-sent event stream of a job's progress. The two kinds share every
+// route but the reading of their request.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -15,7 +17,27 @@
 namespace mirsplan::server {
 namespace {
 
-constexpr const char* kPlan = R"(/v1/plans/(pl_[0-9a-f]{32}))";
+// What tells the two kinds of job apart on the wire.
+struct JobRoutes {
+  api::JobKind kind;
+  const char* collection;  // "/v1/plans"
+  const char* id_prefix;   // "pl_"
+  const char* noun;        // "plan", in messages
+  // The request as run, from the body (its scene already found).
+  api::json (*request_as_run)(const api::json& doc, const Scene& scene);
+};
+
+api::json plan_as_run(const api::json& doc, const Scene& scene) {
+  return api::plan_request_to_json(api::parse_plan_request(doc, scene, {"scene_id"}));
+}
+
+api::json port_search_as_run(const api::json& doc, const Scene& scene) {
+  return api::port_search_request_to_json(api::parse_port_search_request(doc, scene, {"scene_id"}));
+}
+
+const JobRoutes kPlans{api::JobKind::plan, "/v1/plans", "pl_", "plan", plan_as_run};
+const JobRoutes kPortSearches{api::JobKind::port_search, "/v1/port-searches", "ps_",
+                              "port search", port_search_as_run};
 
 // ?wait= calls and event streams each hold an HTTP thread (64 in the pool);
 // past this many, /healthz and everything else would queue behind them.
@@ -39,8 +61,9 @@ class LongRequestSlot {
   bool held_;
 };
 
-void plan_not_found(httplib::Response& res, const std::string& id) {
-  send_problem(res, 404, "not-found", "Not found", "no plan with id '" + id + "'");
+void job_not_found(const JobRoutes& k, httplib::Response& res, const std::string& id) {
+  send_problem(res, 404, "not-found", "Not found",
+               std::string("no ") + k.noun + " with id '" + id + "'");
 }
 
 // ?wait=SECONDS: a non-negative number, capped by the server.
@@ -58,7 +81,8 @@ std::optional<double> wait_parameter(Services& s, const httplib::Request& req,
   return std::min(value, s.config.max_wait_seconds);
 }
 
-void create_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+void create_job(const JobRoutes& k, Services& s, const httplib::Request& req,
+                httplib::Response& res) {
   const auto wait = wait_parameter(s, req, res);
   if (!wait) return;
   const auto doc = json_body(req, res);
@@ -82,11 +106,12 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
         api::ValidationError(std::vector<api::FieldError>{{"/scene_id", "no scene with this id"}}));
   api::PlanResource plan;
   try {
-    plan.request = api::plan_request_to_json(api::parse_plan_request(*doc, *scene, {"scene_id"}));
+    plan.request = k.request_as_run(*doc, *scene);
   } catch (const api::ValidationError& e) {
     return send_validation_problem(res, e);
   }
-  const std::string id = random_id("pl_");
+  const std::string id = random_id(k.id_prefix);
+  plan.kind = k.kind;
   plan.id = id;
   plan.scene_id = scene_id;
   plan.status = api::PlanState::queued;
@@ -96,21 +121,24 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
       res.set_header("Retry-After", "5");
       return send_problem(
           res, 429, "queue-full", "Too many plans queued",
-          "the queue holds " + std::to_string(s.config.queue_limit) + " plans; retry later");
+          "the queue holds " + std::to_string(s.config.queue_limit) +
+              " plans and port searches; retry later");
     case PlanService::Submitted::token_full:
       res.set_header("Retry-After", "5");
       return send_problem(res, 429, "token-limit", "Too many plans for this token",
                           "this token has " + std::to_string(s.config.max_plans_per_token) +
-                              " plans queued or running (--max-plans-per-token); retry later");
+                              " plans and port searches queued or running"
+                              " (--max-plans-per-token); retry later");
     case PlanService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
     case PlanService::Submitted::scene_gone:
       return send_problem(res, 409, "conflict", "Conflict",
-                          "scene '" + scene_id + "' was deleted while the plan was submitted");
+                          "scene '" + scene_id + "' was deleted while the " + k.noun +
+                              " was submitted");
     case PlanService::Submitted::ok:
       break;
   }
-  res.set_header("Location", "/v1/plans/" + id);
+  res.set_header("Location", std::string(k.collection) + "/" + id);
   // With every slot taken the call answers at once (202), as without wait.
   const LongRequestSlot slot;
   const bool ended =
@@ -133,13 +161,15 @@ void create_plan(Services& s, const httplib::Request& req, httplib::Response& re
   send_json(res, ended ? 200 : 202, *text);
 }
 
-void list_plans(Services& s, const httplib::Request& req, httplib::Response& res) {
+void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
+               httplib::Response& res) {
   const auto limit = integer_parameter(req, res, "limit", 50, 1, 200);
   if (!limit) return;
   const auto before =
       integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
   if (!before) return;
   PlanFilter filter;
+  filter.kind = k.kind;
   if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
   if (req.has_param("status")) {
     filter.status = api::parse_plan_state(req.get_param_value("status"));
@@ -167,23 +197,25 @@ void list_plans(Services& s, const httplib::Request& req, httplib::Response& res
                        more ? api::json(std::to_string(plans.back().seq)) : api::json(nullptr)}});
 }
 
-void get_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+void get_job(const JobRoutes& k, Services& s, const httplib::Request& req,
+             httplib::Response& res) {
   const std::string id = req.matches[1];
   const auto text = s.plans.resource_text(id);
-  if (!text) return plan_not_found(res, id);
+  if (!text) return job_not_found(k, res, id);
   send_json(res, 200, *text);
 }
 
-void delete_plan(Services& s, const httplib::Request& req, httplib::Response& res) {
+void delete_job(const JobRoutes& k, Services& s, const httplib::Request& req,
+                httplib::Response& res) {
   const std::string id = req.matches[1];
   const auto outcome = s.plans.cancel(id);
   switch (outcome.kind) {
     case PlanService::Cancelled::not_found:
-      return plan_not_found(res, id);
+      return job_not_found(k, res, id);
     case PlanService::Cancelled::cancelling:
       return send_json(res, 202, outcome.resource);
     case PlanService::Cancelled::finished:
-      if (!s.store.delete_finished_plan(id)) return plan_not_found(res, id);  // another DELETE won
+      if (!s.store.delete_finished_plan(id)) return job_not_found(k, res, id);  // another DELETE won
       res.status = 204;
       return;
   }
@@ -198,10 +230,11 @@ std::string sse_event(const std::string& name, const api::json& data) {
 // or the store's, which the replica running it updates every heartbeat), and
 // sleeps on the plan's change feed in between; writes happen outside any lock,
 // so a slow client never holds up a worker.
-void plan_events(Services& s, const httplib::Request& req, httplib::Response& res) {
+void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
+                httplib::Response& res) {
   const std::string id = req.matches[1];
   const auto first = s.plans.resource_text(id);
-  if (!first) return plan_not_found(res, id);
+  if (!first) return job_not_found(k, res, id);
   const auto final_event = [id](api::PlanState status) {
     return sse_event("end", {{"id", id}, {"status", api::plan_state_name(status)}});
   };
@@ -287,24 +320,32 @@ void plan_events(Services& s, const httplib::Request& req, httplib::Response& re
       });
 }
 
+std::vector<Route> job_routes(const JobRoutes& k, Services& s) {
+  using R = const httplib::Request&;
+  using W = httplib::Response&;
+  const std::string one = std::string(k.collection) + "/(" + k.id_prefix + "[0-9a-f]{32})";
+  const std::string shown = std::string(k.collection) + "/{id}";
+  return {
+      {k.collection,
+       k.collection,
+       {{"POST", [&k, &s](R req, W res) { create_job(k, s, req, res); }},
+        {"GET", [&k, &s](R req, W res) { list_jobs(k, s, req, res); }}}},
+      {one,
+       shown,
+       {{"GET", [&k, &s](R req, W res) { get_job(k, s, req, res); }},
+        {"DELETE", [&k, &s](R req, W res) { delete_job(k, s, req, res); }}}},
+      {one + "/events",
+       shown + "/events",
+       {{"GET", [&k, &s](R req, W res) { job_events(k, s, req, res); }}}},
+  };
+}
+
 }  // namespace
 
 std::vector<Route> plan_routes(Services& s) {
-  using R = const httplib::Request&;
-  using W = httplib::Response&;
-  return {
-      {"/v1/plans",
-       "/v1/plans",
-       {{"POST", [&s](R req, W res) { create_plan(s, req, res); }},
-        {"GET", [&s](R req, W res) { list_plans(s, req, res); }}}},
-      {kPlan,
-       "/v1/plans/{id}",
-       {{"GET", [&s](R req, W res) { get_plan(s, req, res); }},
-        {"DELETE", [&s](R req, W res) { delete_plan(s, req, res); }}}},
-      {std::string(kPlan) + "/events",
-       "/v1/plans/{id}/events",
-       {{"GET", [&s](R req, W res) { plan_events(s, req, res); }}}},
-  };
+  std::vector<Route> routes = job_routes(kPlans, s);
+  for (Route& r : job_routes(kPortSearches, s)) routes.push_back(std::move(r));
+  return routes;
 }
 
 }  // namespace mirsplan::server

@@ -54,13 +54,15 @@ api::PlanState stored_state(const std::string& name) {
 }
 
 constexpr const char* kPlanColumns =
-    "id, seq, scene_id, status, resource, attempt, cancel_requested";
+    "id, seq, scene_id, status, resource, attempt, cancel_requested, kind";
 
 StoredPlan plan_row(const Statement& q) {
   return {q.text(0),         q.integer(1),
           q.text(2),         stored_state(q.text(3)),
           q.text(4),         static_cast<int>(q.integer(5)),
-          q.integer(6) != 0, {}};  // token_id: only counted, never read back
+          q.integer(6) != 0, {},  // token_id: only counted, never read back
+          q.text(7) == api::job_kind_name(api::JobKind::port_search) ? api::JobKind::port_search
+                                                                      : api::JobKind::plan};
 }
 
 double unix_seconds() {
@@ -92,6 +94,9 @@ constexpr const char* kMigrations[] = {
     ("CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
      " deleted_at REAL NOT NULL);"
      "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);"),
+    // 5: port searches share the queue (store.h PlanFilter).
+    ("ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
+     "CREATE INDEX plans_by_kind ON plans (kind, seq);"),
 };
 
 class SqliteStore final : public Store {
@@ -166,14 +171,15 @@ class SqliteStore final : public Store {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "insert_plan");
     Statement(db_,
-              "INSERT INTO plans (id, scene_id, status, resource, token_id)"
-              " SELECT ?, ?, ?, ?, NULLIF(?, '') WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
+              "INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
+              " SELECT ?, ?, ?, ?, NULLIF(?, ''), ? WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
         .bind(1, p.id)
         .bind(2, p.scene_id)
         .bind(3, api::plan_state_name(p.status))
         .bind(4, p.resource)
         .bind(5, p.token_id)
-        .bind(6, p.scene_id)
+        .bind(6, api::job_kind_name(p.kind))
+        .bind(7, p.scene_id)
         .step();
     if (sqlite3_changes(db_) == 0) return false;
     p.seq = sqlite3_last_insert_rowid(db_);
@@ -194,12 +200,14 @@ class SqliteStore final : public Store {
     LatencyTimer timer(latency_, "list_plans");
     Statement q(db_, (std::string("SELECT ") + kPlanColumns +
                       " FROM plans WHERE (? = 0 OR seq < ?) AND (? = '' OR scene_id = ?)"
-                      " AND (? = '' OR status = ?) ORDER BY seq DESC LIMIT ?")
+                      " AND (? = '' OR status = ?) AND (? = '' OR kind = ?)"
+                      " ORDER BY seq DESC LIMIT ?")
                          .c_str());
     const std::string scene = f.scene_id.value_or("");
     const std::string status = f.status ? api::plan_state_name(*f.status) : "";
+    const std::string kind = f.kind ? api::job_kind_name(*f.kind) : "";
     q.bind(1, before).bind(2, before).bind(3, scene).bind(4, scene).bind(5, status).bind(6, status);
-    q.bind(7, static_cast<std::int64_t>(limit));
+    q.bind(7, kind).bind(8, kind).bind(9, static_cast<std::int64_t>(limit));
     std::vector<StoredPlan> out;
     while (q.step()) out.push_back(plan_row(q));
     return out;

@@ -49,11 +49,15 @@ struct StoredPlan {
   int attempt = 0;                                 // the fence: claims so far
   bool cancel_requested = false;                   // DELETE reached a running plan
   std::string token_id{};  // who submitted it (auth.h token_id()); empty without auth
+  api::JobKind kind = api::JobKind::plan;  // stored as job_kind_name()
 };
 
+// Plans and port searches share the table and the queue (and so its
+// limits); a list is of one kind, or of both without `kind`.
 struct PlanFilter {
   std::optional<std::string> scene_id;
   std::optional<api::PlanState> status;
+  std::optional<api::JobKind> kind;
 };
 
 // What a claim makes of the plan it took: `plan` arrives as stored (attempt

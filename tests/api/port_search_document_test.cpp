@@ -112,6 +112,44 @@ TEST_F(PortSearchDocument, ASurfaceIsSampledAtItsSpacingWithinTheRegion) {
     EXPECT_LE((c.entry_point - Vec3(15, 5, 18)).norm(), 6.0);
 }
 
+// The server stores the request as run and parses it again on each attempt:
+// that must give the same request, bit for bit, sampled surface included.
+TEST_F(PortSearchDocument, TheRequestAsRunReadsBackUnchanged) {
+  json doc = minimal_request();
+  doc["candidates"] = {{"surface", square_surface()}, {"spacing", 5}};
+  doc["start_depth"] = 4;
+  doc["top"] = 3;
+  doc["prune"] = false;
+  doc["probe"] = {{"shape", "cylinder"}, {"radius", 1.5}};
+  doc["optimizer"] = {{"seed", 9}, {"max_evaluations", 700}};
+  doc["length_weight"] = 0.1;
+  const PortSearchRequest r = parse_port_search_request(doc, scene);
+  const json stored = port_search_request_to_json(r);
+  EXPECT_FALSE(stored.contains("entry_point"));
+  EXPECT_FALSE(stored.contains("start"));
+  EXPECT_FALSE(stored["candidates"].contains("surface"));
+  EXPECT_EQ(stored["candidates"]["points"].size(), 12u);
+  const PortSearchRequest back = parse_port_search_request(stored, scene);
+  ASSERT_EQ(back.candidates.size(), r.candidates.size());
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    EXPECT_EQ(back.candidates[i].entry_point, r.candidates[i].entry_point);
+    ASSERT_TRUE(back.candidates[i].normal);
+    EXPECT_EQ(*back.candidates[i].normal, *r.candidates[i].normal) << i;
+  }
+  EXPECT_EQ(port_search_request_to_json(back), stored);
+  EXPECT_EQ(back.goal, r.goal);
+  EXPECT_EQ(back.start_depth, 4.0);
+  EXPECT_EQ(back.top, 3);
+  EXPECT_FALSE(back.prune);
+  EXPECT_EQ(back.plan.probe.radius, 1.5);
+  EXPECT_EQ(back.plan.optimizer.seed, 9u);
+  EXPECT_EQ(back.plan.terms.length_weight, 0.1);
+  // Without normals, none come back.
+  const json plain = port_search_request_to_json(parse_port_search_request(minimal_request(), scene));
+  EXPECT_FALSE(plain["candidates"].contains("normals"));
+  EXPECT_EQ(plain["candidates"]["points"], minimal_request()["candidates"]["points"]);
+}
+
 TEST_F(PortSearchDocument, EveryBadFieldIsNamed) {
   auto errors = errors_for(json::object());
   EXPECT_TRUE(has_error(errors, "/goal", "is required"));

@@ -80,8 +80,8 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   EXPECT_EQ(store_->get_plan("pl_1")->resource, p.resource);
   EXPECT_EQ(store_->get_plan("pl_1")->attempt, 0);
   EXPECT_EQ(store_->queued_count(), 2);
-  EXPECT_EQ(store_->list_plans({std::string("sc_b"), std::nullopt}, 0, 10).size(), 1u);
-  EXPECT_EQ(store_->list_plans({std::nullopt, PlanState::queued}, 0, 10)[0].id, "pl_2");
+  EXPECT_EQ(store_->list_plans({std::string("sc_b"), std::nullopt, std::nullopt}, 0, 10).size(), 1u);
+  EXPECT_EQ(store_->list_plans({std::nullopt, PlanState::queued, std::nullopt}, 0, 10)[0].id, "pl_2");
   EXPECT_EQ(store_->list_plans({}, q.seq, 10)[0].id, "pl_1");
   EXPECT_EQ(store_->plan_counts()[PlanState::queued], 2);
   // A queued plan is not removable; a finished one is, once.
@@ -186,6 +186,37 @@ TEST_P(StoreContract, AClaimEditMayEndThePlanInsteadOfRunningIt) {
 // --------------------------------------------------------------- backends
 
 std::unique_ptr<Store> open_sqlite_memory() { return open_sqlite_store(":memory:"); }
+
+// Port searches share the table and the queue: a list is of one kind, the
+// queue's counts and claims take both, and a row keeps its kind.
+TEST_P(StoreContract, PlansAndPortSearchesShareTheQueueAndListApart) {
+  insert(*store_, queued("pl_1"));
+  StoredPlan search = queued("ps_1");
+  search.kind = api::JobKind::port_search;
+  insert(*store_, search);
+  insert(*store_, queued("pl_2"));
+  const auto ids = [&](std::optional<api::JobKind> kind) {
+    std::vector<std::string> out;
+    for (const StoredPlan& p : store_->list_plans({std::nullopt, std::nullopt, kind}, 0, 10))
+      out.push_back(p.id);
+    return out;
+  };
+  EXPECT_EQ(ids(api::JobKind::plan), (std::vector<std::string>{"pl_2", "pl_1"}));
+  EXPECT_EQ(ids(api::JobKind::port_search), (std::vector<std::string>{"ps_1"}));
+  EXPECT_EQ(ids(std::nullopt), (std::vector<std::string>{"pl_2", "ps_1", "pl_1"}));
+  EXPECT_EQ(store_->queued_count(), 3);
+  EXPECT_EQ(store_->get_plan("ps_1")->kind, api::JobKind::port_search);
+  EXPECT_EQ(store_->get_plan("pl_1")->kind, api::JobKind::plan);
+  // Oldest first, whatever the kind.
+  std::vector<std::string> claimed;
+  for (int i = 0; i < 3; ++i) {
+    const auto c = store_->claim("here", 30, start);
+    ASSERT_TRUE(c);
+    claimed.push_back(c->id);
+    EXPECT_EQ(c->kind, c->id == "ps_1" ? api::JobKind::port_search : api::JobKind::plan);
+  }
+  EXPECT_EQ(claimed, (std::vector<std::string>{"pl_1", "ps_1", "pl_2"}));
+}
 
 INSTANTIATE_TEST_SUITE_P(Sqlite, StoreContract,
                          ::testing::Values(Backend{"sqlite", open_sqlite_memory}),

@@ -65,6 +65,10 @@ json evaluate_request_to_json(const EvaluateRequest& request);
 // within "radius" of "near"), the rules, and the plan request's settings.
 PortSearchRequest parse_port_search_request(const json& doc, const Scene& scene,
                                             const std::vector<std::string>& extra_fields = {});
+// The request as run: every default explicit, the candidates as points with
+// their normals (a surface as sampled), so that parsing it gives the same
+// request bit for bit; the server stores and serves this form.
+json port_search_request_to_json(const PortSearchRequest& request);
 // The answer: counts, the ranked ports (each with the plain plan request that
 // reproduces its plan), and every candidate's outcome for a heat map.
 json port_search_result_to_json(const PortSearchResult& result, const PortSearchRequest& request,

@@ -23,13 +23,23 @@ json scene_summary_to_json(const std::string& id, const std::string& created_at,
 // "points" too. Compact, keys sorted.
 std::string scene_geometry_text(const std::string& id, const Scene& scene, const SceneSpec* spec);
 
+// The jobs on the queue: plans, and port searches (issue 14), which run many
+// plans. Their ids say which: "pl_..." and "ps_...".
+enum class JobKind { plan, port_search };
+JobKind job_kind_of_id(const std::string& id);
+const char* job_kind_name(JobKind kind);  // "plan" | "port_search", as the store spells it
+
 struct PlanProgress {
-  long evaluations = 0;
-  std::optional<double> best_cost;
-  int restarts = 0;
+  long evaluations = 0;             // plans
+  std::optional<double> best_cost;  // a port search: the best port's objective so far
+  int restarts = 0;                 // plans
   double elapsed_ms = 0.0;
+  int candidates_done = 0, candidates_total = 0;  // port searches
+  bool best_feasible = false;                     // port searches
 };
-json progress_to_json(const PlanProgress& progress);
+// A plan's {evaluations, best_cost, restarts, elapsed_ms}; a port search's
+// {candidates_done, candidates_total, best_cost, best_feasible, elapsed_ms}.
+json progress_to_json(const PlanProgress& progress, JobKind kind = JobKind::plan);
 
 struct PlanError {
   std::string reason;  // interrupted | internal (scene_deleted: earlier versions' plans)
@@ -45,7 +55,10 @@ std::optional<PlanState> parse_plan_state(const std::string& name);
 // succeeded, failed and cancelled: the job will not change again.
 bool is_final(PlanState state);
 
+// A job on the queue: a plan, or a port search (then `request` is
+// port_search_request_to_json and `result` port_search_result_to_json).
 struct PlanResource {
+  JobKind kind = JobKind::plan;  // from the id when read back
   std::string id, scene_id;
   PlanState status = PlanState::queued;
   int attempts = 0;  // times a worker started it (a re-run after a crash counts again)

@@ -1,0 +1,69 @@
+// A port search on the plan queue (issue 14): the worker side of a job whose
+// request is a port search. It runs as a plan does (claim, lease, fence,
+// heartbeat in plan_worker.cpp); only what it computes and reports differs.
+#include <algorithm>
+
+#include <mirsplan/api/documents.h>
+#include <mirsplan/port_search.h>
+
+#include "server/clock.h"
+#include "server/plan_service.h"
+
+namespace mirsplan::server {
+
+using api::PlanState;
+
+void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
+                                  const api::json& request_doc) {
+  const std::string id = plan.resource.id;  // fixed once claimed
+  // The request as stored: every replica, and every attempt, runs the same one.
+  PortSearchRequest request = api::parse_port_search_request(request_doc, scene, {});
+  // The server's cap bounds each plan and the whole search: a search holds
+  // a worker as long as a plan may.
+  const double cap_ms = options_.max_plan_seconds * 1000.0;
+  request.plan.optimizer.time_limit_ms =
+      std::min(request.plan.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  bool timed_out = false;  // on this thread only: progress runs on the calling thread
+  PortSearchControl control;
+  control.cancel = &plan.cancel;
+  control.runner = pool_.get();  // idle workers take plans of the batch
+  control.progress = [&](const PortSearchProgress& p) {
+    {
+      std::lock_guard lock(plan.mutex);
+      api::PlanProgress& progress = plan.resource.progress;
+      progress.candidates_done = p.done;
+      progress.candidates_total = p.total;
+      progress.best_cost = p.best_cost;
+      progress.best_feasible = p.best_feasible;
+      progress.elapsed_ms = p.elapsed_ms;
+    }
+    feed_.plan_changed(id);
+    if (p.elapsed_ms > cap_ms && !plan.cancel.cancelled()) {
+      timed_out = true;
+      plan.cancel.cancel();
+    }
+  };
+  const PortSearchResult result = search_ports(scene, request, control);
+  std::lock_guard lock(plan.mutex);
+  plan.resource.finished_at = now_rfc3339();
+  // Cancelled or out of time, the answer keeps the ports planned so far.
+  plan.resource.result = api::port_search_result_to_json(result, request, scene);
+  plan.resource.status = result.status != PlanStatus::cancelled ? PlanState::succeeded
+                         : timed_out                            ? PlanState::failed
+                                                                : PlanState::cancelled;
+  if (timed_out && result.status == PlanStatus::cancelled)
+    plan.resource.error = api::PlanError{
+        "time_limit", "the search ran past the server's limit of " +
+                          std::to_string(static_cast<long>(options_.max_plan_seconds)) +
+                          " s (--max-plan-seconds); result holds the ports planned by then"};
+  plan.resource.progress.candidates_total = static_cast<int>(result.candidates.size());
+  plan.resource.progress.candidates_done =
+      static_cast<int>(result.candidates.size()) - result.cancelled;
+  if (!result.top.empty()) {
+    plan.resource.progress.best_cost = result.top.front().plan.objective;
+    plan.resource.progress.best_feasible = result.top.front().plan.feasible;
+  }
+  plan.resource.progress.elapsed_ms = result.elapsed_ms;
+}
+
+}  // namespace mirsplan::server
