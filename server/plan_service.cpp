@@ -43,15 +43,9 @@ PlanService::Submitted PlanService::submit(const api::PlanResource& plan,
     log_job(plan.id, "rejected", "token " + token_id + " has its plans queued or running");
     return Submitted::token_full;
   }
-  StoredPlan record{plan.id,
-                    0,
-                    plan.scene_id,
-                    PlanState::queued,
-                    api::plan_resource_to_json(plan).dump(),
-                    0,
-                    false,
-                    token_id,
-                    plan.kind};
+  StoredPlan record{
+      plan.id, 0,     plan.scene_id, PlanState::queued, api::plan_resource_to_json(plan).dump(),
+      0,       false, token_id,      plan.kind};
   if (!store_.insert_plan(record)) {
     log_job(plan.id, "rejected", "its scene was deleted meanwhile");
     return Submitted::scene_gone;

@@ -53,12 +53,17 @@ api::PlanState stored_state(const std::string& name) {
 }
 
 StoredPlan plan_row(const PgResult& r, int row) {
-  return {r.text(row, 0),    r.integer(row, 1),
-          r.text(row, 2),    stored_state(r.text(row, 3)),
-          r.text(row, 4),    static_cast<int>(r.integer(row, 5)),
-          r.boolean(row, 6), {},  // token_id: only counted, never read back
-          r.text(row, 7) == api::job_kind_name(api::JobKind::port_search) ? api::JobKind::port_search
-                                                                           : api::JobKind::plan};
+  return {r.text(row, 0),
+          r.integer(row, 1),
+          r.text(row, 2),
+          stored_state(r.text(row, 3)),
+          r.text(row, 4),
+          static_cast<int>(r.integer(row, 5)),
+          r.boolean(row, 6),
+          {},  // token_id: only counted, never read back
+          r.text(row, 7) == api::job_kind_name(api::JobKind::port_search)
+              ? api::JobKind::port_search
+              : api::JobKind::plan};
 }
 
 std::string seconds_text(double seconds) { return std::to_string(seconds); }

@@ -36,8 +36,8 @@ api::json port_search_as_run(const api::json& doc, const Scene& scene) {
 }
 
 const JobRoutes kPlans{api::JobKind::plan, "/v1/plans", "pl_", "plan", plan_as_run};
-const JobRoutes kPortSearches{api::JobKind::port_search, "/v1/port-searches", "ps_",
-                              "port search", port_search_as_run};
+const JobRoutes kPortSearches{api::JobKind::port_search, "/v1/port-searches", "ps_", "port search",
+                              port_search_as_run};
 
 // ?wait= calls and event streams each hold an HTTP thread (64 in the pool);
 // past this many, /healthz and everything else would queue behind them.
@@ -119,10 +119,9 @@ void create_job(const JobRoutes& k, Services& s, const httplib::Request& req,
   switch (s.plans.submit(plan, current_request().token_id)) {
     case PlanService::Submitted::queue_full:
       res.set_header("Retry-After", "5");
-      return send_problem(
-          res, 429, "queue-full", "Too many plans queued",
-          "the queue holds " + std::to_string(s.config.queue_limit) +
-              " plans and port searches; retry later");
+      return send_problem(res, 429, "queue-full", "Too many plans queued",
+                          "the queue holds " + std::to_string(s.config.queue_limit) +
+                              " plans and port searches; retry later");
     case PlanService::Submitted::token_full:
       res.set_header("Retry-After", "5");
       return send_problem(res, 429, "token-limit", "Too many plans for this token",
@@ -132,9 +131,9 @@ void create_job(const JobRoutes& k, Services& s, const httplib::Request& req,
     case PlanService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
     case PlanService::Submitted::scene_gone:
-      return send_problem(res, 409, "conflict", "Conflict",
-                          "scene '" + scene_id + "' was deleted while the " + k.noun +
-                              " was submitted");
+      return send_problem(
+          res, 409, "conflict", "Conflict",
+          "scene '" + scene_id + "' was deleted while the " + k.noun + " was submitted");
     case PlanService::Submitted::ok:
       break;
   }
@@ -197,8 +196,7 @@ void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
                        more ? api::json(std::to_string(plans.back().seq)) : api::json(nullptr)}});
 }
 
-void get_job(const JobRoutes& k, Services& s, const httplib::Request& req,
-             httplib::Response& res) {
+void get_job(const JobRoutes& k, Services& s, const httplib::Request& req, httplib::Response& res) {
   const std::string id = req.matches[1];
   const auto text = s.plans.resource_text(id);
   if (!text) return job_not_found(k, res, id);
@@ -215,7 +213,8 @@ void delete_job(const JobRoutes& k, Services& s, const httplib::Request& req,
     case PlanService::Cancelled::cancelling:
       return send_json(res, 202, outcome.resource);
     case PlanService::Cancelled::finished:
-      if (!s.store.delete_finished_plan(id)) return job_not_found(k, res, id);  // another DELETE won
+      if (!s.store.delete_finished_plan(id))
+        return job_not_found(k, res, id);  // another DELETE won
       res.status = 204;
       return;
   }

@@ -57,12 +57,16 @@ constexpr const char* kPlanColumns =
     "id, seq, scene_id, status, resource, attempt, cancel_requested, kind";
 
 StoredPlan plan_row(const Statement& q) {
-  return {q.text(0),         q.integer(1),
-          q.text(2),         stored_state(q.text(3)),
-          q.text(4),         static_cast<int>(q.integer(5)),
-          q.integer(6) != 0, {},  // token_id: only counted, never read back
+  return {q.text(0),
+          q.integer(1),
+          q.text(2),
+          stored_state(q.text(3)),
+          q.text(4),
+          static_cast<int>(q.integer(5)),
+          q.integer(6) != 0,
+          {},  // token_id: only counted, never read back
           q.text(7) == api::job_kind_name(api::JobKind::port_search) ? api::JobKind::port_search
-                                                                      : api::JobKind::plan};
+                                                                     : api::JobKind::plan};
 }
 
 double unix_seconds() {
@@ -170,9 +174,10 @@ class SqliteStore final : public Store {
   bool insert_plan(StoredPlan& p) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "insert_plan");
-    Statement(db_,
-              "INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
-              " SELECT ?, ?, ?, ?, NULLIF(?, ''), ? WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
+    Statement(
+        db_,
+        "INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
+        " SELECT ?, ?, ?, ?, NULLIF(?, ''), ? WHERE EXISTS (SELECT 1 FROM scenes WHERE id = ?)")
         .bind(1, p.id)
         .bind(2, p.scene_id)
         .bind(3, api::plan_state_name(p.status))

@@ -145,7 +145,8 @@ TEST_F(PortSearchDocument, TheRequestAsRunReadsBackUnchanged) {
   EXPECT_EQ(back.plan.optimizer.seed, 9u);
   EXPECT_EQ(back.plan.terms.length_weight, 0.1);
   // Without normals, none come back.
-  const json plain = port_search_request_to_json(parse_port_search_request(minimal_request(), scene));
+  const json plain =
+      port_search_request_to_json(parse_port_search_request(minimal_request(), scene));
   EXPECT_FALSE(plain["candidates"].contains("normals"));
   EXPECT_EQ(plain["candidates"]["points"], minimal_request()["candidates"]["points"]);
 }

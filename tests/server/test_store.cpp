@@ -80,8 +80,10 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   EXPECT_EQ(store_->get_plan("pl_1")->resource, p.resource);
   EXPECT_EQ(store_->get_plan("pl_1")->attempt, 0);
   EXPECT_EQ(store_->queued_count(), 2);
-  EXPECT_EQ(store_->list_plans({std::string("sc_b"), std::nullopt, std::nullopt}, 0, 10).size(), 1u);
-  EXPECT_EQ(store_->list_plans({std::nullopt, PlanState::queued, std::nullopt}, 0, 10)[0].id, "pl_2");
+  EXPECT_EQ(store_->list_plans({std::string("sc_b"), std::nullopt, std::nullopt}, 0, 10).size(),
+            1u);
+  EXPECT_EQ(store_->list_plans({std::nullopt, PlanState::queued, std::nullopt}, 0, 10)[0].id,
+            "pl_2");
   EXPECT_EQ(store_->list_plans({}, q.seq, 10)[0].id, "pl_1");
   EXPECT_EQ(store_->plan_counts()[PlanState::queued], 2);
   // A queued plan is not removable; a finished one is, once.
