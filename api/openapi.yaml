@@ -27,7 +27,8 @@ info:
     - Times are RFC 3339 UTC strings with milliseconds,
       e.g. `2026-12-13T07:28:55.123Z`.
     - Ids are 128 random bits: scenes `sc_` + 32 lowercase hex characters,
-      plans `pl_` + 32 lowercase hex characters.
+      plans `pl_` + 32 lowercase hex characters, port searches `ps_` + 32
+      lowercase hex characters.
     - Errors are `application/problem+json` (RFC 9457), see the `Problem`
       schema. An unknown path is a 404 problem; a known path with a method it
       does not have is a 405 problem with an `Allow` header listing the
@@ -129,6 +130,11 @@ tags:
     description: Uploaded scenes; hulls are built once, at upload.
   - name: plans
     description: Asynchronous planning jobs.
+  - name: port-searches
+    description: >-
+      Asynchronous port placement jobs: every candidate trocar position on
+      the wall gets a plan, and the best are ranked. They share the plans'
+      queue, workers, limits and lifecycle.
   - name: operations
     description: Health, readiness, metrics and this document.
 paths:
@@ -749,6 +755,251 @@ paths:
           $ref: '#/components/responses/ShuttingDown'
         default:
           $ref: '#/components/responses/UnexpectedProblem'
+  /v1/port-searches:
+    post:
+      tags: [port-searches]
+      operationId: createPortSearch
+      summary: Submit a port search job
+      description: |
+        Validates the port search request against the scene `scene_id` (a
+        `surface` is sampled here, so the stored request lists the
+        candidates) and queues the job on the plans' queue: the same
+        `--queue-limit`, `--max-plans-per-token`, leases and attempts. Every
+        candidate that no rule rejects gets a plan, run as `POST /v1/plans`
+        would run its `plan_request`; the whole search, like each plan, is
+        capped at `--max-plan-seconds`. Answers 202 with the port search
+        and `Location: /v1/port-searches/{id}`; with `?wait=SECONDS`, 200
+        once it ended within the wait.
+      parameters:
+        - name: wait
+          in: query
+          required: false
+          description: As for `POST /v1/plans`.
+          schema:
+            type: number
+            minimum: 0
+            maximum: 60
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PortSearchCreateRequest'
+      responses:
+        '200':
+          description: (`wait` only) the port search ended within the wait.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FinishedPortSearch'
+        '202':
+          description: The port search was accepted (and, with `wait`, has not ended yet).
+          headers:
+            Location:
+              $ref: '#/components/headers/PortSearchLocation'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PortSearch'
+        '400':
+          description: Malformed JSON (`malformed-json`) or a bad `wait` (`bad-request`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '409':
+          description: >-
+            The scene was deleted between the request's check and the
+            insert (`conflict`); nothing was stored.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
+        '429':
+          description: >-
+            The job queue is full (`queue-full`), or the caller's token has
+            `--max-plans-per-token` jobs queued or running (`token-limit`).
+          headers:
+            Retry-After:
+              description: Seconds to wait before retrying (an integer).
+              required: true
+              schema:
+                type: string
+                pattern: '^[0-9]+$'
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    get:
+      tags: [port-searches]
+      operationId: listPortSearches
+      summary: List port searches, newest first, without their results
+      parameters:
+        - name: scene_id
+          in: query
+          required: false
+          description: Only the port searches on this scene.
+          schema:
+            type: string
+        - name: status
+          in: query
+          required: false
+          description: Only the port searches with this status.
+          schema:
+            $ref: '#/components/schemas/PlanStatus'
+        - $ref: '#/components/parameters/Limit'
+        - $ref: '#/components/parameters/PageToken'
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: One page of port searches.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PortSearchList'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/port-searches/{id}:
+    parameters:
+      - $ref: '#/components/parameters/PortSearchId'
+    get:
+      tags: [port-searches]
+      operationId: getPortSearch
+      summary: A port search, with its result once it has one
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The port search.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PortSearch'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+    delete:
+      tags: [port-searches]
+      operationId: cancelOrDeletePortSearch
+      summary: Cancel a queued or running port search; remove a finished one
+      description: |
+        As for plans: a queued search is `cancelled` at once (result
+        `null`); a running one becomes `cancelled` within one cost
+        evaluation, and its result keeps the ports planned so far (the
+        candidates not reached are `cancelled`). A finished one is removed
+        (204).
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '202':
+          description: The port search is being cancelled (or was, if it was queued).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PortSearch'
+        '204':
+          description: The finished port search was removed. No body.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/port-searches/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/PortSearchId'
+    get:
+      tags: [port-searches]
+      operationId: followPortSearch
+      summary: Live progress of a port search as server-sent events
+      description: |
+        As for plans, with the port search's progress: after each batch of
+        plans
+
+            event: progress
+            data: {"candidates_done": 96, "candidates_total": 291, "best_cost": 25.5, "best_feasible": true, "elapsed_ms": 812.0, "status": "running"}
+
+        then exactly one `end` event, `{"id": "ps_...", "status": ...}`.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The event stream.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            text/event-stream:
+              schema:
+                type: string
+              x-sse-events:
+                progress:
+                  $ref: '#/components/schemas/PortSearchProgressEvent'
+                end:
+                  $ref: '#/components/schemas/PortSearchEndEvent'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
   /healthz:
     get:
       tags: [operations]
@@ -880,6 +1131,14 @@ components:
       schema:
         type: string
         examples: [pl_0b9a7e5c3d1f6a8e2c4d7b5e9a0c1f3e]
+    PortSearchId:
+      name: id
+      in: path
+      required: true
+      description: The port search's id.
+      schema:
+        type: string
+        examples: [ps_5c1e3a7b9d0f2e4a6c8b1d3f5a7e9c0b]
     Limit:
       name: limit
       in: query
@@ -922,6 +1181,12 @@ components:
       schema:
         type: string
         pattern: '^/v1/plans/pl_[0-9a-f]{32}$'
+    PortSearchLocation:
+      description: The port search, `/v1/port-searches/{id}`.
+      required: true
+      schema:
+        type: string
+        pattern: '^/v1/port-searches/ps_[0-9a-f]{32}$'
   responses:
     MalformedJson:
       description: The body is not JSON (`malformed-json`, `errors` with pointer `""`).
@@ -1061,6 +1326,9 @@ components:
     PlanIdValue:
       type: string
       pattern: '^pl_[0-9a-f]{32}$'
+    PortSearchIdValue:
+      type: string
+      pattern: '^ps_[0-9a-f]{32}$'
     Name:
       type: string
       pattern: '^[A-Za-z0-9_.-]{1,64}$'
@@ -2280,6 +2548,513 @@ components:
       properties:
         id:
           $ref: '#/components/schemas/PlanIdValue'
+        status:
+          type: string
+          enum: [succeeded, failed, cancelled]
+    # ------------------------------------------------------------ port searches
+    PortCandidates:
+      type: object
+      description: |
+        The candidate trocar positions: either `points` (with optional unit
+        or non-zero `normals`, outward, one per point; without them no
+        angle test) or a triangle `surface` (the skin or the abdominal
+        wall) sampled every `spacing` mm, optionally only within `radius`
+        mm of `near`. At most 10,000 candidates.
+      additionalProperties: false
+      properties:
+        points:
+          type: array
+          minItems: 1
+          maxItems: 10000
+          items:
+            $ref: '#/components/schemas/Vec3'
+        normals:
+          type: array
+          minItems: 1
+          maxItems: 10000
+          items:
+            $ref: '#/components/schemas/Vec3'
+        surface:
+          type: object
+          additionalProperties: false
+          required: [vertices, triangles]
+          properties:
+            vertices:
+              type: array
+              minItems: 1
+              items:
+                $ref: '#/components/schemas/Vec3'
+            triangles:
+              type: array
+              minItems: 1
+              items:
+                type: array
+                minItems: 3
+                maxItems: 3
+                items:
+                  type: integer
+                  minimum: 0
+        spacing:
+          type: number
+          minimum: 1
+          default: 10
+        near:
+          $ref: '#/components/schemas/Vec3'
+        radius:
+          type: number
+          exclusiveMinimum: 0
+      oneOf:
+        - required: [points]
+        - required: [surface]
+    PortSearchCreateRequest:
+      type: object
+      description: |
+        The body of `POST /v1/port-searches`: the request `mirsplan ports
+        --request` reads, plus `scene_id`. The plan settings mean what they
+        mean in a plan request and are the same for every candidate;
+        `optimizer.initial` may not be a list of control points.
+      additionalProperties: false
+      required: [scene_id, goal, candidates]
+      properties:
+        scene_id:
+          type: string
+          description: The scene to search on; an unknown one is a 422 at `/scene_id`.
+        candidates:
+          $ref: '#/components/schemas/PortCandidates'
+        goal:
+          $ref: '#/components/schemas/Vec3'
+          description: The target; the last control point of every plan.
+        start_depth:
+          type: number
+          minimum: 0
+          default: 15
+          description: mm from a candidate E towards the goal, its plan's start.
+        max_angle:
+          type: number
+          minimum: 0
+          maximum: 180
+          default: 60
+          description: >-
+            Degrees: a candidate whose line E -> goal makes more with the
+            surface's inward normal is rejected (`angle`).
+        max_length:
+          type: number
+          exclusiveMinimum: 0
+          default: 300
+          description: mm; a candidate farther from the goal is rejected (`length`).
+        top:
+          type: integer
+          minimum: 1
+          maximum: 100
+          default: 5
+          description: How many ports the answer ranks, with their plans.
+        prune:
+          type: boolean
+          default: true
+          description: >-
+            Skip a candidate whose lower bound shows it cannot enter the top;
+            never changes the top.
+        degree:
+          $ref: '#/components/schemas/Degree'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+        probe:
+          $ref: '#/components/schemas/Probe'
+        optimizer:
+          $ref: '#/components/schemas/Optimizer'
+        engine:
+          $ref: '#/components/schemas/Engine'
+        safety_margin:
+          $ref: '#/components/schemas/SafetyMargin'
+        length_weight:
+          $ref: '#/components/schemas/LengthWeight'
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    PortSearchRequestAsRun:
+      type: object
+      description: >-
+        The request as run: every default explicit, and the candidates as
+        points with their normals (a surface as it was sampled).
+      additionalProperties: false
+      required: [goal, candidates, start_depth, max_angle, max_length, top, prune, degree, steps,
+                 bounding_box, probe, optimizer, engine]
+      properties:
+        candidates:
+          type: object
+          additionalProperties: false
+          required: [points]
+          properties:
+            points:
+              type: array
+              items:
+                $ref: '#/components/schemas/Vec3'
+            normals:
+              type: array
+              items:
+                $ref: '#/components/schemas/Vec3'
+        goal:
+          $ref: '#/components/schemas/Vec3'
+          description: The target; the last control point of every plan.
+        start_depth:
+          type: number
+          minimum: 0
+          default: 15
+          description: mm from a candidate E towards the goal, its plan's start.
+        max_angle:
+          type: number
+          minimum: 0
+          maximum: 180
+          default: 60
+          description: >-
+            Degrees: a candidate whose line E -> goal makes more with the
+            surface's inward normal is rejected (`angle`).
+        max_length:
+          type: number
+          exclusiveMinimum: 0
+          default: 300
+          description: mm; a candidate farther from the goal is rejected (`length`).
+        top:
+          type: integer
+          minimum: 1
+          maximum: 100
+          default: 5
+          description: How many ports the answer ranks, with their plans.
+        prune:
+          type: boolean
+          default: true
+          description: >-
+            Skip a candidate whose lower bound shows it cannot enter the top;
+            never changes the top.
+        degree:
+          $ref: '#/components/schemas/Degree'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+        probe:
+          $ref: '#/components/schemas/ProbeAsRun'
+        optimizer:
+          $ref: '#/components/schemas/OptimizerAsRun'
+        engine:
+          $ref: '#/components/schemas/Engine'
+        safety_margin:
+          $ref: '#/components/schemas/SafetyMargin'
+        length_weight:
+          $ref: '#/components/schemas/LengthWeight'
+    PortCandidateOutcome:
+      type: object
+      additionalProperties: false
+      required: [entry_point, outcome, length]
+      properties:
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        outcome:
+          type: string
+          enum: [planned, pruned, cancelled, angle, length, too_close, box]
+          description: >-
+            `planned`; `pruned` (its lower bound could not reach the top);
+            `cancelled` (the search stopped first); or the rule that rejected
+            it: `angle`, `length`, `too_close` (no room for the start), `box`
+            (its start is outside the bounding box).
+        normal:
+          $ref: '#/components/schemas/Vec3'
+        length:
+          type: number
+          minimum: 0
+          description: mm from E to the goal.
+        angle:
+          type: number
+          minimum: 0
+          maximum: 180
+          description: Degrees between E -> goal and the inward normal (with a normal only).
+        lower_bound:
+          type: number
+          minimum: 0
+          description: Not rejected; no path from this port costs less.
+        cost:
+          type: number
+          minimum: 0
+          description: (planned) its plan's G.
+        objective:
+          type: number
+          minimum: 0
+        feasible:
+          type: boolean
+    RankedPort:
+      type: object
+      additionalProperties: false
+      required: [rank, candidate, entry_point, start, length, cost, cost_per_step, objective,
+                 feasible, max_penetration_by_object, control_points, evaluations, plan_request]
+      properties:
+        rank:
+          type: integer
+          minimum: 1
+        candidate:
+          type: integer
+          minimum: 0
+          description: Index into `candidates`.
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        start:
+          $ref: '#/components/schemas/Vec3'
+        length:
+          type: number
+        angle:
+          type: number
+        cost:
+          type: number
+          minimum: 0
+        cost_per_step:
+          type: number
+          minimum: 0
+        objective:
+          type: number
+          minimum: 0
+        feasible:
+          type: boolean
+        max_penetration_by_object:
+          $ref: '#/components/schemas/PerObject'
+        control_points:
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+        evaluations:
+          type: integer
+          minimum: 0
+        plan_request:
+          $ref: '#/components/schemas/PlanRequestAsRun'
+          description: The plain plan request that gives this port's plan, bit for bit.
+    PortSearchResult:
+      type: object
+      additionalProperties: false
+      required: [status, goal, counts, ports, candidates, elapsed_ms]
+      properties:
+        status:
+          type: string
+          enum: [succeeded, cancelled]
+          description: cancelled (by DELETE or the time cap) keeps the ports planned so far.
+        goal:
+          $ref: '#/components/schemas/Vec3'
+        counts:
+          type: object
+          additionalProperties: false
+          required: [candidates, planned, pruned, cancelled, rejected]
+          properties:
+            candidates:
+              type: integer
+            planned:
+              type: integer
+            pruned:
+              type: integer
+            cancelled:
+              type: integer
+            rejected:
+              type: object
+              additionalProperties: false
+              required: [angle, length, too_close, box]
+              properties:
+                angle:
+                  type: integer
+                length:
+                  type: integer
+                too_close:
+                  type: integer
+                box:
+                  type: integer
+        ports:
+          type: array
+          description: The best `top` ports, feasible first, then by objective.
+          items:
+            $ref: '#/components/schemas/RankedPort'
+        candidates:
+          type: array
+          description: Every candidate's outcome, in request order (a heat map).
+          items:
+            $ref: '#/components/schemas/PortCandidateOutcome'
+        elapsed_ms:
+          type: number
+          minimum: 0
+    PortSearchProgress:
+      type: object
+      additionalProperties: false
+      required: [candidates_done, candidates_total, best_cost, best_feasible, elapsed_ms]
+      properties:
+        candidates_done:
+          type: integer
+          minimum: 0
+          description: Candidates settled (planned, pruned or rejected).
+        candidates_total:
+          type: integer
+          minimum: 0
+          description: 0 until the search starts.
+        best_cost:
+          type: [number, 'null']
+          description: The best port's objective so far; null before the first plan ends.
+        best_feasible:
+          type: boolean
+        elapsed_ms:
+          type: number
+          minimum: 0
+    PortSearchError:
+      type: object
+      additionalProperties: false
+      required: [reason, message]
+      properties:
+        reason:
+          type: string
+          enum: [interrupted, time_limit, internal]
+          description: >-
+            `interrupted` as for plans; `time_limit`: the search ran past
+            `--max-plan-seconds`, and `result` holds the ports planned by then.
+        message:
+          type: string
+    PortSearchFields:
+      description: The fields every port search representation has (all but `result`).
+      type: object
+      required: [id, scene_id, status, attempts, request, progress, created_at, started_at, finished_at, error]
+      properties:
+        id:
+          $ref: '#/components/schemas/PortSearchIdValue'
+        scene_id:
+          $ref: '#/components/schemas/SceneIdValue'
+        status:
+          $ref: '#/components/schemas/PlanStatus'
+        attempts:
+          type: integer
+          minimum: 0
+        request:
+          $ref: '#/components/schemas/PortSearchRequestAsRun'
+        progress:
+          $ref: '#/components/schemas/PortSearchProgress'
+        created_at:
+          $ref: '#/components/schemas/Timestamp'
+        started_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        finished_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        result:
+          oneOf:
+            - $ref: '#/components/schemas/PortSearchResult'
+            - type: 'null'
+        error:
+          oneOf:
+            - $ref: '#/components/schemas/PortSearchError'
+            - type: 'null'
+      allOf:
+        - if:
+            properties:
+              status:
+                enum: [queued, running]
+          then:
+            properties:
+              finished_at:
+                type: 'null'
+              result:
+                type: 'null'
+              error:
+                type: 'null'
+          else:
+            properties:
+              finished_at:
+                $ref: '#/components/schemas/Timestamp'
+        - if:
+            properties:
+              status:
+                const: succeeded
+          then:
+            properties:
+              error:
+                type: 'null'
+              result:
+                $ref: '#/components/schemas/PortSearchResult'
+                properties:
+                  status:
+                    const: succeeded
+        - if:
+            properties:
+              status:
+                const: cancelled
+          then:
+            properties:
+              error:
+                type: 'null'
+        - if:
+            properties:
+              status:
+                const: failed
+          then:
+            properties:
+              error:
+                $ref: '#/components/schemas/PortSearchError'
+    PortSearch:
+      description: |
+        A port search job: its request as run, live progress, times, and
+        once finished its result (succeeded; cancelled or out of time with
+        the ports so far) or its error.
+      allOf:
+        - $ref: '#/components/schemas/PortSearchFields'
+      required: [result]
+      unevaluatedProperties: false
+    FinishedPortSearch:
+      description: A port search that has ended.
+      allOf:
+        - $ref: '#/components/schemas/PortSearch'
+      properties:
+        status:
+          enum: [succeeded, failed, cancelled]
+    PortSearchListItem:
+      description: A port search in a list, without `result` (absent).
+      allOf:
+        - $ref: '#/components/schemas/PortSearchFields'
+      not:
+        required: [result]
+      unevaluatedProperties: false
+    PortSearchList:
+      type: object
+      additionalProperties: false
+      required: [items, next_page_token]
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/PortSearchListItem'
+        next_page_token:
+          type: [string, 'null']
+    PortSearchProgressEvent:
+      description: The data of a port search's SSE `progress` event, its progress and status.
+      type: object
+      additionalProperties: false
+      required: [candidates_done, candidates_total, best_cost, best_feasible, elapsed_ms, status]
+      properties:
+        candidates_done:
+          type: integer
+          minimum: 0
+        candidates_total:
+          type: integer
+          minimum: 0
+        best_cost:
+          type: [number, 'null']
+        best_feasible:
+          type: boolean
+        elapsed_ms:
+          type: number
+          minimum: 0
+        status:
+          type: string
+          enum: [queued, running]
+    PortSearchEndEvent:
+      type: object
+      additionalProperties: false
+      required: [id, status]
+      properties:
+        id:
+          $ref: '#/components/schemas/PortSearchIdValue'
         status:
           type: string
           enum: [succeeded, failed, cancelled]

@@ -29,6 +29,17 @@ std::chrono::milliseconds heartbeat_interval(double lease_seconds) {
       std::clamp(static_cast<long>(lease_seconds * 1000 / 3), 50L, 500L));
 }
 
+// The log's word on a result: a plan's cost; a port search's best port.
+std::string result_summary(api::JobKind kind, const api::json& result) {
+  if (kind == api::JobKind::plan) return "cost " + std::to_string(result.at("cost").get<double>());
+  const api::json& ports = result.at("ports");
+  std::string text =
+      std::to_string(result.at("counts").at("planned").get<int>()) + " ports planned";
+  if (!ports.empty())
+    text += ", the best at cost " + std::to_string(ports.front().at("cost").get<double>());
+  return text;
+}
+
 }  // namespace
 
 std::optional<StoredPlan> PlanService::claim_next() {
@@ -277,7 +288,7 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
     if (plan->resource.error)
       detail = plan->resource.error->reason + ": " + plan->resource.error->message;
     else if (plan->resource.result)
-      detail = "cost " + std::to_string((*plan->resource.result)["cost"].get<double>());
+      detail = result_summary(plan->resource.kind, *plan->resource.result);
   }
   bool written = false;
   {

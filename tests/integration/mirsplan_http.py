@@ -490,9 +490,9 @@ class Contract:
     def check_component_response(self, resp, name, what):
         return self.check_response(resp, self.doc["components"]["responses"][name], what)
 
-    def check_event(self, name, data):
+    def check_event(self, name, data, route="/v1/plans/{id}/events"):
         """An SSE event's data against its schema (x-sse-events of the events route)."""
-        media = self.response_spec("/v1/plans/{id}/events", "GET", 200)["content"]["text/event-stream"]
+        media = self.response_spec(route, "GET", 200)["content"]["text/event-stream"]
         schema = media["x-sse-events"].get(name)
         if schema is None:
             raise AssertionError("unknown SSE event %r" % name)
