@@ -4,11 +4,13 @@
 import { api, ApiError, getToken, setToken, type PlanWithRaw } from "./lib/api";
 import { gradientCss, niceMax } from "./lib/colors";
 import { download, fmt, h } from "./lib/dom";
+import { portSearchBody } from "./lib/ports";
 import { boxOf, buildRequest, defaultForm, pointOf, requestToForm, setPoint, type FormState, type PointName } from "./lib/request";
 import { parseRoute, routeHash, type Route } from "./lib/router";
-import type { SceneGeometry, SceneSummary, Vec3 } from "./lib/types";
+import type { RankedPort, SceneGeometry, SceneSummary, Vec3 } from "./lib/types";
 import { ComparePanel, COMPARE_COLORS } from "./panels/compare";
 import { HistoryPanel } from "./panels/history";
+import { PortsPanel } from "./panels/ports";
 import { Legend } from "./panels/legend";
 import { ResultPanel } from "./panels/result";
 import { RunPanel } from "./panels/run";
@@ -30,6 +32,7 @@ export class App {
   private setup: SetupForm;
   private run: RunPanel;
   private history: HistoryPanel;
+  private ports: PortsPanel;
   private result: ResultPanel;
   private compare: ComparePanel;
   private legend: Legend;
@@ -141,6 +144,13 @@ export class App {
       defaultForm({ min: [-100, -100, -100], max: [100, 100, 100] }),
     );
     this.run = new RunPanel({ run: () => void this.runPlan(), ended: (id) => void this.planEnded(id), error: (e) => this.error(e) });
+    this.ports = new PortsPanel({
+      request: (surface, options) => (this.scene ? portSearchBody(this.setup.value, this.scene.id, surface, options) : null),
+      entryPoint: () => pointOf(this.setup.value, "entry_point"),
+      showMap: (map) => this.viewer.setPorts(map),
+      openPlan: (port) => void this.openPort(port),
+      error: (e) => this.error(e),
+    });
     this.history = new HistoryPanel({
       open: (id) => this.go({ kind: "plan", id }),
       compare: (a, b) => this.go({ kind: "compare", a, b }),
@@ -154,8 +164,8 @@ export class App {
       this.viewer,
     );
     this.compare = new ComparePanel({ open: (id) => this.go({ kind: "plan", id }) }, (n) => this.viewer.organColor(n));
-    side.append(this.scenes.el, this.setup.el, this.run.el, this.history.el);
-    this.sceneBlocks = [this.setup.el, this.run.el, this.history.el];
+    side.append(this.scenes.el, this.setup.el, this.run.el, this.ports.el, this.history.el);
+    this.sceneBlocks = [this.setup.el, this.run.el, this.ports.el, this.history.el];
 
     window.addEventListener("hashchange", () => void this.route(false));
     void this.scenes.refresh();
@@ -318,6 +328,7 @@ export class App {
       return;
     }
     this.viewer.clearScene();
+    this.ports.reset();
     this.legend.set([]);
     this.pointsBtn.setAttribute("aria-pressed", "false");
     this.pointsBtn.textContent = "Show raw points";
@@ -419,6 +430,20 @@ export class App {
     const body = buildRequest(this.setup.value, this.scene.id);
     try {
       const plan = await api.createPlan(body);
+      this.run.show(plan);
+      this.go({ kind: "plan", id: plan.id });
+      void this.history.refresh();
+    } catch (e) {
+      this.error(e);
+    }
+  }
+
+  /** A ranked port's plan: its plan_request run as a plain plan (the same plan, bit for bit), then opened. */
+  private async openPort(port: RankedPort): Promise<void> {
+    if (!this.scene) return;
+    this.clearError();
+    try {
+      const plan = await api.createPlan({ ...port.plan_request, scene_id: this.scene.id });
       this.run.show(plan);
       this.go({ kind: "plan", id: plan.id });
       void this.history.refresh();

@@ -3,7 +3,7 @@
 
 import { parseWithRaw, type RawJson } from "./json-raw";
 import { SseParser, type SseEvent } from "./sse";
-import type { Page, Plan, PlanStatus, Problem, SceneGeometry, SceneSummary } from "./types";
+import type { Page, Plan, PlanStatus, PortSearch, Problem, SceneGeometry, SceneSummary } from "./types";
 
 const TOKEN_KEY = "mirsplan.token";
 
@@ -117,14 +117,18 @@ export const api = {
   },
   /** DELETE: cancels a queued or running plan (202), removes a finished one (204). */
   cancelPlan: (id: string) => json<Plan | undefined>("DELETE", `/v1/plans/${enc(id)}`),
+  createPortSearch: (request: Record<string, unknown>) => json<PortSearch>("POST", "/v1/port-searches", request),
+  getPortSearch: (id: string) => json<PortSearch>("GET", `/v1/port-searches/${enc(id)}`),
+  /** DELETE: cancels a queued or running port search (202), removes a finished one (204). */
+  cancelPortSearch: (id: string) => json<PortSearch | undefined>("DELETE", `/v1/port-searches/${enc(id)}`),
 };
 
 /**
- * Follows /v1/plans/{id}/events with fetch (so the Authorization header can be
+ * Follows /v1/plans/{id}/events (or another job collection's) with fetch (so the Authorization header can be
  * sent), calling onEvent per event until the stream ends or `signal` aborts.
  */
-export async function followPlanEvents(id: string, onEvent: (ev: SseEvent) => void, signal: AbortSignal): Promise<void> {
-  const res = await fetch(`/v1/plans/${enc(id)}/events`, { headers: headers({ Accept: "text/event-stream" }), signal });
+export async function followPlanEvents(id: string, onEvent: (ev: SseEvent) => void, signal: AbortSignal, collection = "/v1/plans"): Promise<void> {
+  const res = await fetch(`${collection}/${enc(id)}/events`, { headers: headers({ Accept: "text/event-stream" }), signal });
   if (!res.ok) throw await problemOf(res);
   if (!res.body) throw new ApiError(0, null, "The event stream has no body.");
   const reader = res.body.pipeThrough(new TextDecoderStream()).getReader();

@@ -113,6 +113,72 @@ export interface EndEvent {
   status: "succeeded" | "failed" | "cancelled";
 }
 
+export interface PortSearchProgress {
+  candidates_done: number;
+  candidates_total: number;
+  best_cost: number | null;
+  best_feasible: boolean;
+  elapsed_ms: number;
+}
+
+export interface PortCandidate {
+  entry_point: Vec3;
+  outcome: "planned" | "pruned" | "cancelled" | "angle" | "length" | "too_close" | "box";
+  length: number;
+  normal?: Vec3;
+  angle?: number;
+  lower_bound?: number;
+  cost?: number;
+  objective?: number;
+  feasible?: boolean;
+}
+
+export interface RankedPort {
+  rank: number;
+  candidate: number;
+  entry_point: Vec3;
+  start: Vec3;
+  length: number;
+  angle?: number;
+  cost: number;
+  objective: number;
+  feasible: boolean;
+  max_penetration_by_object: Record<string, number>;
+  control_points: Vec3[];
+  evaluations: number;
+  /** The plain plan request whose plan this port's is, bit for bit. */
+  plan_request: Record<string, unknown>;
+}
+
+export interface PortSearchResult {
+  status: "succeeded" | "cancelled";
+  goal: Vec3;
+  counts: {
+    candidates: number;
+    planned: number;
+    pruned: number;
+    cancelled: number;
+    rejected: { angle: number; length: number; too_close: number; box: number };
+  };
+  ports: RankedPort[];
+  candidates: PortCandidate[];
+  elapsed_ms: number;
+}
+
+export interface PortSearch {
+  id: string;
+  scene_id: string;
+  status: PlanStatus;
+  attempts: number;
+  request: Record<string, unknown>;
+  progress: PortSearchProgress;
+  created_at: string;
+  started_at: string | null;
+  finished_at: string | null;
+  result?: PortSearchResult | null;
+  error: { reason: string; message: string } | null;
+}
+
 export interface FieldError {
   pointer: string;
   message: string;

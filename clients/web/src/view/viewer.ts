@@ -12,7 +12,9 @@ import {
   DirectionalLight,
   DoubleSide,
   Group,
+  InstancedMesh,
   Line,
+  Matrix4,
   LineDashedMaterial,
   LineSegments,
   Mesh,
@@ -35,6 +37,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { organColor, pdColor, rgbHex, type Rgb } from "../lib/colors";
 import { boxCenter, boxSize, decodeParts, decodePoints, toBufferGeometry } from "../lib/geometry";
 import { tubeArrays } from "../lib/tube";
+import type { HeatMap } from "../lib/ports";
 import type { Box, PlanResult, SceneGeometry, Vec3 } from "../lib/types";
 import { makeAxes } from "./axes";
 import { composePng } from "./snapshot";
@@ -79,6 +82,7 @@ export class Viewer {
   private decor = new Group(); // axes and box
   private markerGroup = new Group();
   private curveGroup = new Group();
+  private portGroup = new Group(); // a port search's candidates on the wall
   private probeMesh: Mesh | null = null;
   private markers = new Map<MarkerName, Mesh>();
   private bounds: Box | null = null;
@@ -111,7 +115,7 @@ export class Viewer {
     const key = new DirectionalLight(0xffffff, 1.6);
     key.position.set(0.3, -1, 0.6);
     this.camera.add(key);
-    this.scene.add(this.camera, this.organGroup, this.decor, this.markerGroup, this.curveGroup);
+    this.scene.add(this.camera, this.organGroup, this.decor, this.markerGroup, this.curveGroup, this.portGroup);
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.listenToKeyEvents(container);
     this.controls.addEventListener("change", () => this.requestRender());
@@ -199,6 +203,7 @@ export class Viewer {
     this.setCurves([]);
     this.setProbe(null);
     this.setMarkers({});
+    this.setPorts(null);
     this.requestRender();
   }
 
@@ -438,6 +443,38 @@ export class Viewer {
         m.raycast = () => {};
         this.curveGroup.add(m);
       }
+    }
+    this.requestRender();
+  }
+
+  /**
+   * A port search's heat map: a disc-like sphere per candidate in its colour
+   * and size, and a white ring around each ranked port. null clears it.
+   */
+  setPorts(map: HeatMap | null): void {
+    this.clearGroup(this.portGroup);
+    delete this.container.dataset.ports;
+    if (map && map.points.length) {
+      const r = this.markerRadius * 1.3;
+      const dots = new InstancedMesh(new SphereGeometry(r, 12, 8), new MeshPhongMaterial({ shininess: 20 }), map.points.length);
+      const m = new Matrix4();
+      map.points.forEach((p, i) => {
+        m.makeScale(map.sizes[i], map.sizes[i], map.sizes[i]).setPosition(p[0], p[1], p[2]);
+        dots.setMatrixAt(i, m);
+        dots.setColorAt(i, new Color(map.colors[i][0] / 255, map.colors[i][1] / 255, map.colors[i][2] / 255));
+      });
+      dots.raycast = () => {};
+      dots.renderOrder = 3;
+      this.portGroup.add(dots);
+      const ringGeo = new SphereGeometry(r * 1.7, 14, 8);
+      const ringMat = new MeshBasicMaterial({ color: 0xffffff, wireframe: true, transparent: true, opacity: 0.55 });
+      for (const p of map.top) {
+        const ring = new Mesh(ringGeo, ringMat);
+        ring.position.copy(v3(p));
+        ring.raycast = () => {};
+        this.portGroup.add(ring);
+      }
+      this.container.dataset.ports = String(map.points.length);
     }
     this.requestRender();
   }
