@@ -221,6 +221,41 @@ class ClientTest(ServerCase):
                 self.assertIn(self.client.get_plan(e.plan_id)["status"], ("queued", "running"))
                 self.assertEqual(self.client.cancel_plan(e.plan_id, timeout=60)["status"], "cancelled")
 
+    # ----------------------------------------------------- port searches
+
+    def test_port_search_ranks_ports_whose_plans_the_client_reproduces(self):
+        request = example_request()
+        ex, ey, ez = request["entry_point"]
+        search_request = {k: v for k, v in request.items() if k not in ("entry_point", "start")}
+        search_request["candidates"] = {"points": [[ex + dx, ey + dy, ez] for dx in (-10, 0, 10) for dy in (-10, 10)]}
+        search_request["top"] = 2
+        seen = []
+        search = self.client.port_search(self.scene["id"], search_request, on_event=seen.append)
+        self.assertRegex(search["id"], r"^ps_[0-9a-f]{32}$")
+        self.assertEqual(search["status"], "succeeded")
+        self.assertEqual(seen[-1].data, {"id": search["id"], "status": "succeeded"})
+        for e in seen[:-1]:
+            self.assertEqual(set(e.data), {"candidates_done", "candidates_total", "best_cost", "best_feasible",
+                                           "elapsed_ms", "status"})
+        result = search["result"]
+        self.assertEqual(result["counts"]["candidates"], 6)
+        self.assertEqual(len(result["ports"]), 2)
+        best = result["ports"][0]
+        plan = self.client.plan(self.scene["id"], best["plan_request"])
+        self.assertEqual(plan["result"]["cost"], best["cost"])
+        self.assertEqual(plan["result"]["control_points"], best["control_points"])
+        self.assertEqual(self.client.get_port_search(search["id"]), search)
+        listed = [s["id"] for s in self.client.list_port_searches(scene_id=self.scene["id"])["items"]]
+        self.assertIn(search["id"], listed)
+        self.assertNotIn(search["id"], [p["id"] for p in self.client.iter_plans(scene_id=self.scene["id"])])
+        self.assertEqual([e.name for e in self.client.port_search_events(search["id"])], ["end"])
+        self.assertIsNone(self.client.delete_port_search(search["id"]))
+        with self.assertRaises(NotFoundError):
+            self.client.get_port_search(search["id"])
+        with self.assertRaises(ValidationError) as caught:
+            self.client.submit_port_search(self.scene["id"], dict(search_request, top=0))
+        self.assertEqual(caught.exception.pointers, ["/top"])
+
     # ---------------------------------------------------------- evaluate
 
     def test_evaluate_gives_the_cost_of_a_planned_path(self):

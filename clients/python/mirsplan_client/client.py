@@ -23,6 +23,18 @@ FINISHED = ("succeeded", "failed", "cancelled")
 MAX_WAIT_SECONDS = 60.0
 
 
+class _JobKind:
+    """The two kinds of job on the server's queue: where they live, and their name in messages."""
+
+    def __init__(self, path: str, noun: str) -> None:
+        self.path = path
+        self.noun = noun
+
+
+PLANS = _JobKind("/v1/plans", "plan")
+PORT_SEARCHES = _JobKind("/v1/port-searches", "port search")
+
+
 def _segment(value: str) -> str:
     return urllib.parse.quote(str(value), safe="")
 
@@ -103,13 +115,7 @@ class Client:
         (seconds) the server holds the answer until the plan ends or the
         wait runs out; the call's timeout then counts from the end of the
         wait, so a long wait is not cut short by the socket."""
-        body = dict(request, scene_id=scene_id)
-        query = None
-        seconds = self.timeout if timeout is None else float(timeout)
-        if wait is not None:
-            query = {"wait": "%.3f" % max(0.0, float(wait))}
-            seconds += max(0.0, float(wait))
-        return self._http.send_json("POST", "/v1/plans", query=query, body=body, timeout=seconds)
+        return self._submit(PLANS, scene_id, request, wait, timeout)
 
     def plan(self, scene_id: str, request: Document, on_event: Optional[EventCallback] = None,
              timeout: Optional[float] = None) -> Document:
@@ -124,59 +130,30 @@ class Client:
         when it passes, RequestTimeoutError carries `plan_id`, and the plan
         goes on on the server.
         """
-        deadline = None if timeout is None else time.monotonic() + timeout
-        if on_event is None:
-            wait = MAX_WAIT_SECONDS if timeout is None else min(MAX_WAIT_SECONDS, max(0.0, timeout))
-            plan = self.submit_plan(scene_id, request, wait=wait)
-            if plan.get("status") in FINISHED:
-                return plan
-        else:
-            plan = self.submit_plan(scene_id, request)
-        left = None if deadline is None else max(0.0, deadline - time.monotonic())
-        try:
-            self.follow(plan["id"], on_event, timeout=left)
-        except RequestTimeoutError:
-            if deadline is None or time.monotonic() < deadline:
-                raise  # the server fell silent: not the caller's deadline
-            raise RequestTimeoutError("plan %s did not end within %g s; it goes on running on the server"
-                                      % (plan["id"], timeout), seconds=timeout, plan_id=plan["id"]) from None
-        return self.get_plan(plan["id"])
+        return self._run(PLANS, scene_id, request, on_event, timeout)
 
     def events(self, plan_id: str, timeout: Optional[float] = None) -> Iterator[Event]:
         """The plan's server-sent events as they come: `progress` events while
         it is queued or running, then one `end`. A plan that has already
         ended gives just the `end` event. `timeout` bounds the whole stream."""
-        deadline = None if timeout is None else time.monotonic() + timeout
-        late = "plan %s did not end within %g s; it goes on running on the server" % (plan_id, timeout or 0)
-        lines = self._http.stream_lines("/v1/plans/%s/events" % _segment(plan_id), deadline, late)
-        try:
-            for event in parse_events(lines):
-                yield event
-        except RequestTimeoutError as e:
-            raise RequestTimeoutError(str(e), seconds=e.seconds or timeout, plan_id=plan_id) from None
+        return self._events(PLANS, plan_id, timeout)
 
     def follow(self, plan_id: str, on_event: Optional[EventCallback] = None,
                timeout: Optional[float] = None) -> Event:
         """Follows the plan's events until it ends and returns the `end` event
         (its data: `id`, `status`); `on_event` sees every event on the way."""
-        for event in self.events(plan_id, timeout):
-            if on_event is not None:
-                on_event(event)
-            if event.name == "end":
-                return event
-        raise ResponseError("the event stream of plan %s closed before its end event" % plan_id)
+        return self._follow(PLANS, plan_id, on_event, timeout)
 
     def get_plan(self, plan_id: str, timeout: Optional[float] = None) -> Document:
         """The plan: status, request as run, progress, times, result or error."""
-        return self._http.send_json("GET", "/v1/plans/" + _segment(plan_id), timeout=timeout)
+        return self._http.send_json("GET", PLANS.path + "/" + _segment(plan_id), timeout=timeout)
 
     def list_plans(self, scene_id: Optional[str] = None, status: Optional[str] = None,
                    limit: Optional[int] = None, page_token: Optional[str] = None,
                    timeout: Optional[float] = None) -> Document:
         """One page `{"items": [plan without result, ...], "next_page_token"}`,
         newest first, optionally only one scene's or one status's plans."""
-        query = {"scene_id": scene_id, "status": status, "limit": limit, "page_token": page_token}
-        return self._http.send_json("GET", "/v1/plans", query=query, timeout=timeout)
+        return self._list(PLANS, scene_id, status, limit, page_token, timeout)
 
     def iter_plans(self, scene_id: Optional[str] = None, status: Optional[str] = None,
                    limit: Optional[int] = None, timeout: Optional[float] = None) -> Iterator[Document]:
@@ -187,11 +164,7 @@ class Client:
         """The server's DELETE: a queued or running plan is told to stop and
         returned (status as it stands now); a finished plan is removed for
         good and None is returned."""
-        path = "/v1/plans/" + _segment(plan_id)
-        reply = self._http.send("DELETE", path, timeout=timeout)
-        if reply.status == 204:
-            return None
-        return decode_json(reply.body, "DELETE " + self._http.url(path))
+        return self._delete(PLANS, plan_id, timeout)
 
     def cancel_plan(self, plan_id: str, timeout: Optional[float] = None) -> Optional[Document]:
         """Cancels a queued or running plan and returns it once it has
@@ -199,12 +172,117 @@ class Client:
         started). A running plan stops within one cost evaluation. Beware:
         a plan that had already ended is removed instead (DELETE's meaning
         on the server), and None is returned."""
-        plan = self.delete_plan(plan_id, timeout)
-        if plan is None:
+        return self._cancel(PLANS, plan_id, timeout)
+
+    # ------------------------------------------------------ port searches
+
+    def submit_port_search(self, scene_id: str, request: Document, wait: Optional[float] = None,
+                           timeout: Optional[float] = None) -> Document:
+        """Queues a port search (the `mirsplan ports` request without
+        `scene_id`) on the scene's queue of jobs, as submit_plan does."""
+        return self._submit(PORT_SEARCHES, scene_id, request, wait, timeout)
+
+    def port_search(self, scene_id: str, request: Document, on_event: Optional[EventCallback] = None,
+                    timeout: Optional[float] = None) -> Document:
+        """Runs a port search and returns it finished: `result["ports"]` are
+        the ranked ports, each with the `plan_request` that reproduces its
+        plan, `result["candidates"]` every candidate's outcome. `on_event`
+        and `timeout` as for plan(); progress events count candidates."""
+        return self._run(PORT_SEARCHES, scene_id, request, on_event, timeout)
+
+    def port_search_events(self, search_id: str, timeout: Optional[float] = None) -> Iterator[Event]:
+        """The port search's server-sent events, as events() for a plan."""
+        return self._events(PORT_SEARCHES, search_id, timeout)
+
+    def get_port_search(self, search_id: str, timeout: Optional[float] = None) -> Document:
+        """The port search: status, request as run, progress, times, result or error."""
+        return self._http.send_json("GET", PORT_SEARCHES.path + "/" + _segment(search_id), timeout=timeout)
+
+    def list_port_searches(self, scene_id: Optional[str] = None, status: Optional[str] = None,
+                           limit: Optional[int] = None, page_token: Optional[str] = None,
+                           timeout: Optional[float] = None) -> Document:
+        """One page of port searches (without results), newest first."""
+        return self._list(PORT_SEARCHES, scene_id, status, limit, page_token, timeout)
+
+    def delete_port_search(self, search_id: str, timeout: Optional[float] = None) -> Optional[Document]:
+        """DELETE, as delete_plan(): stops a queued or running search, removes a finished one."""
+        return self._delete(PORT_SEARCHES, search_id, timeout)
+
+    def cancel_port_search(self, search_id: str, timeout: Optional[float] = None) -> Optional[Document]:
+        """Cancels a queued or running search and returns it once stopped:
+        `cancelled`, its result keeping the ports planned so far."""
+        return self._cancel(PORT_SEARCHES, search_id, timeout)
+
+    # --------------------------------------------------------------- jobs
+
+    def _submit(self, kind: "_JobKind", scene_id: str, request: Document, wait: Optional[float],
+                timeout: Optional[float]) -> Document:
+        body = dict(request, scene_id=scene_id)
+        query = None
+        seconds = self.timeout if timeout is None else float(timeout)
+        if wait is not None:
+            query = {"wait": "%.3f" % max(0.0, float(wait))}
+            seconds += max(0.0, float(wait))
+        return self._http.send_json("POST", kind.path, query=query, body=body, timeout=seconds)
+
+    def _run(self, kind: "_JobKind", scene_id: str, request: Document, on_event: Optional[EventCallback],
+             timeout: Optional[float]) -> Document:
+        deadline = None if timeout is None else time.monotonic() + timeout
+        if on_event is None:
+            wait = MAX_WAIT_SECONDS if timeout is None else min(MAX_WAIT_SECONDS, max(0.0, timeout))
+            job = self._submit(kind, scene_id, request, wait, None)
+            if job.get("status") in FINISHED:
+                return job
+        else:
+            job = self._submit(kind, scene_id, request, None, None)
+        left = None if deadline is None else max(0.0, deadline - time.monotonic())
+        try:
+            self._follow(kind, job["id"], on_event, left)
+        except RequestTimeoutError:
+            if deadline is None or time.monotonic() < deadline:
+                raise  # the server fell silent: not the caller's deadline
+            raise RequestTimeoutError("%s %s did not end within %g s; it goes on running on the server"
+                                      % (kind.noun, job["id"], timeout), seconds=timeout, plan_id=job["id"]) from None
+        return self._http.send_json("GET", kind.path + "/" + _segment(job["id"]))
+
+    def _events(self, kind: "_JobKind", job_id: str, timeout: Optional[float]) -> Iterator[Event]:
+        deadline = None if timeout is None else time.monotonic() + timeout
+        late = "%s %s did not end within %g s; it goes on running on the server" % (kind.noun, job_id, timeout or 0)
+        lines = self._http.stream_lines("%s/%s/events" % (kind.path, _segment(job_id)), deadline, late)
+        try:
+            for event in parse_events(lines):
+                yield event
+        except RequestTimeoutError as e:
+            raise RequestTimeoutError(str(e), seconds=e.seconds or timeout, plan_id=job_id) from None
+
+    def _follow(self, kind: "_JobKind", job_id: str, on_event: Optional[EventCallback],
+                timeout: Optional[float]) -> Event:
+        for event in self._events(kind, job_id, timeout):
+            if on_event is not None:
+                on_event(event)
+            if event.name == "end":
+                return event
+        raise ResponseError("the event stream of %s %s closed before its end event" % (kind.noun, job_id))
+
+    def _list(self, kind: "_JobKind", scene_id: Optional[str], status: Optional[str], limit: Optional[int],
+              page_token: Optional[str], timeout: Optional[float]) -> Document:
+        query = {"scene_id": scene_id, "status": status, "limit": limit, "page_token": page_token}
+        return self._http.send_json("GET", kind.path, query=query, timeout=timeout)
+
+    def _delete(self, kind: "_JobKind", job_id: str, timeout: Optional[float]) -> Optional[Document]:
+        path = kind.path + "/" + _segment(job_id)
+        reply = self._http.send("DELETE", path, timeout=timeout)
+        if reply.status == 204:
             return None
-        if plan.get("status") not in FINISHED:
-            self.follow(plan_id, timeout=timeout)
-        return self.get_plan(plan_id, timeout)
+        return decode_json(reply.body, "DELETE " + self._http.url(path))
+
+    def _cancel(self, kind: "_JobKind", job_id: str, timeout: Optional[float]) -> Optional[Document]:
+        job = self._delete(kind, job_id, timeout)
+        if job is None:
+            return None
+        if job.get("status") not in FINISHED:
+            self._follow(kind, job_id, None, timeout)
+        return self._http.send_json("GET", kind.path + "/" + _segment(job_id), timeout=timeout)
 
     # ------------------------------------------------------------ helpers
 
