@@ -4,21 +4,24 @@ cancel keeping the ports planned so far, lists apart from plans, and 422s
 with pointers. Run as test_server.py is (its README line)."""
 
 import os
+import signal
 import sys
+import tempfile
 import time
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from mirsplan_http import strict_json  # noqa: E402
+from mirsplan_http import Http  # noqa: E402
 from test_server import (  # noqa: E402
     CONTRACT,
     FINISHED,
     ServerTestCase,
     abdomen_scene_path,
     cholecystectomy,
+    read_bytes,
     read_sse,
-    read_sse_one,
     tiny_request,
     tiny_scene,
 )
@@ -47,6 +50,15 @@ def tiny_search():
     }
 
 
+def budget_search(points=16):
+    """Like slow_search, but each plan stops at its evaluation budget (about
+    0.25 s on the abdomen): deterministic, so a re-run gives the same answer."""
+    search = slow_search()
+    search["candidates"]["points"] = search["candidates"]["points"][:points]
+    search["optimizer"] = {"max_evaluations": 2000}
+    return search
+
+
 def slow_search(plan_ms=300):
     """Forty candidates around the cholecystectomy's entry point, each plan
     running for `plan_ms` (a time limit and an evaluation budget it never
@@ -67,21 +79,8 @@ def slow_search(plan_ms=300):
     }
 
 
-class PortSearchTest(ServerTestCase):
-    """One server, 2 workers, the tiny scene and the real abdomen."""
-
-    @classmethod
-    def setUpClass(cls):
-        super().setUpClass()
-        resp = cls.http.request("POST", "/v1/scenes", body=tiny_scene("port-search-cubes"))
-        if resp.status != 201:
-            raise AssertionError("uploading the tiny scene: %r" % resp)
-        cls.tiny_id = resp.json()["id"]
-        with open(abdomen_scene_path(), "rb") as f:
-            resp = cls.http.request("POST", "/v1/scenes", body=f.read())
-        if resp.status != 201:
-            raise AssertionError("uploading the real abdomen: %r" % resp)
-        cls.abdomen_id = resp.json()["id"]
+class PortSearchCalls:
+    """Submitting, reading and waiting for port searches (self.call and self.http from ServerTestCase)."""
 
     def submit_search(self, scene_id, request, wait=None, expect=(200, 202)):
         body = dict(request, scene_id=scene_id)
@@ -96,15 +95,19 @@ class PortSearchTest(ServerTestCase):
         return resp, search
 
     def cancel_search_quietly(self, search_id):
-        resp = self.http.request("GET", "/v1/port-searches/" + search_id)
-        if resp.status == 200 and resp.json()["status"] not in FINISHED:
-            self.http.request("DELETE", "/v1/port-searches/" + search_id)
-            deadline = time.monotonic() + 15
-            while time.monotonic() < deadline:
-                resp = self.http.request("GET", "/v1/port-searches/" + search_id)
-                if resp.status != 200 or resp.json()["status"] in FINISHED:
-                    break
-                time.sleep(0.05)
+        """Cleanup: a search a test left running must not hold a worker for the next tests."""
+        try:
+            resp = self.http.request("GET", "/v1/port-searches/" + search_id)
+            if resp.status == 200 and resp.json()["status"] not in FINISHED:
+                self.http.request("DELETE", "/v1/port-searches/" + search_id)
+                deadline = time.monotonic() + 15
+                while time.monotonic() < deadline:
+                    resp = self.http.request("GET", "/v1/port-searches/" + search_id)
+                    if resp.status != 200 or resp.json()["status"] in FINISHED:
+                        break
+                    time.sleep(0.05)
+        except Exception:  # the server is gone (restart tests): nothing to clean
+            pass
 
     def get_search(self, search_id, expect=200):
         return self.call("GET", "/v1/port-searches/{id}", id=search_id, expect=expect)[1]
@@ -119,6 +122,28 @@ class PortSearchTest(ServerTestCase):
             time.sleep(0.05)
         self.fail("port search %s: condition not met within %.0f s; last %s"
                   % (search_id, timeout, search and {k: search[k] for k in ("status", "progress")}))
+
+    def get_search_text(self, search_id):
+        resp = self.http.request("GET", "/v1/port-searches/" + search_id)
+        self.assertEqual(resp.status, 200, repr(resp))
+        return resp.body
+
+
+class PortSearchTest(PortSearchCalls, ServerTestCase):
+    """One server, 2 workers, the tiny scene and the real abdomen."""
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        resp = cls.http.request("POST", "/v1/scenes", body=tiny_scene("port-search-cubes"))
+        if resp.status != 201:
+            raise AssertionError("uploading the tiny scene: %r" % resp)
+        cls.tiny_id = resp.json()["id"]
+        with open(abdomen_scene_path(), "rb") as f:
+            resp = cls.http.request("POST", "/v1/scenes", body=f.read())
+        if resp.status != 201:
+            raise AssertionError("uploading the real abdomen: %r" % resp)
+        cls.abdomen_id = resp.json()["id"]
 
     # ------------------------------------------------------------------
 
@@ -277,6 +302,46 @@ class PortSearchTest(ServerTestCase):
         final = self.wait_search(search["id"], lambda s: s["status"] in FINISHED, timeout=15)
         self.assertEqual(final["status"], "cancelled")
         self.assertGreater(final["result"]["counts"]["cancelled"], 0)
+
+
+
+class PortSearchRestartTest(PortSearchCalls, ServerTestCase):
+    """Port searches persist as plans do: byte for byte after a restart, and a
+    search cut off by SIGKILL runs again to the answer it would have given."""
+
+    OWN_SERVER = True
+    START = False
+
+    def test_a_restart_keeps_finished_searches_and_reruns_a_killed_one(self):
+        data = tempfile.mkdtemp(prefix="data-", dir=self.tmp)
+        args = ("--workers", "1", "--lease-seconds", "3")
+        server = self.start_server(*args, data_dir=data)
+        self.http = Http(server.base_url)
+        tiny = self.http.request("POST", "/v1/scenes", body=tiny_scene("kept")).json()
+        abdomen = self.http.request("POST", "/v1/scenes", body=read_bytes(abdomen_scene_path())).json()
+        _, done = self.submit_search(tiny["id"], tiny_search(), wait=30)
+        self.assertEqual(done["status"], "succeeded")
+        before = self.get_search_text(done["id"])
+        _, killed = self.submit_search(abdomen["id"], budget_search())
+        self.wait_search(killed["id"], lambda s: s["status"] == "running" and s["progress"]["candidates_done"] > 0,
+                         timeout=30)
+        server.proc.send_signal(signal.SIGKILL)
+        server.proc.wait(10)
+        server.kill()
+
+        server = self.start_server(*args, data_dir=data)
+        self.http = Http(server.base_url)
+        self.assertEqual(self.get_search_text(done["id"]), before)
+        again = self.wait_search(killed["id"], lambda s: s["status"] in FINISHED, timeout=90)
+        self.assertEqual(again["status"], "succeeded", again.get("error"))
+        self.assertEqual(again["attempts"], 2)
+        self.assertEqual(again["progress"]["candidates_done"], 16)
+        # The re-run answers as a search never interrupted does.
+        _, fresh = self.submit_search(abdomen["id"], budget_search(), wait=60)
+        self.assertEqual(fresh["status"], "succeeded")
+        strip = lambda r: {k: v for k, v in r.items() if k != "elapsed_ms"}  # noqa: E731
+        self.assertEqual(strip(again["result"]), strip(fresh["result"]))
+        self.assertEqual(server.stop(), 0)
 
 
 if __name__ == "__main__":
