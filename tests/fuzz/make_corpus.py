@@ -384,6 +384,13 @@ def http_seeds():
     plan = compact({"scene_id": SCENE, "entry_point": [15, 5, 60], "start": [15, 5, 12], "goal": [25, 5, -5]})
     evaluate = compact({"entry_point": [15, 5, 60], "tips": [[15, 5, 12], [25, 5, -5]]})
     manifest = compact({"name": "imported", "objects": [{"name": "liver", "mesh": "liver.off"}]})
+    ports = compact({"scene_id": SCENE, "goal": [25, 5, 5], "start_depth": 20, "top": 2,
+                     "candidates": {"points": [[25, 5, 40], [5, 5, 40]], "normals": [[0, 0, 1], [0, 0, 2]]}})
+    ports_surface = compact({"scene_id": SCENE, "goal": [25, 5, 5], "start_depth": 20,
+                             "candidates": {"surface": {"vertices": [[0, 0, 30], [30, 0, 30], [30, 10, 30]],
+                                                        "triangles": [[0, 1, 2]]},
+                                            "spacing": 5, "near": [15, 5, 30], "radius": 20}})
+    search = "ps_0123456789abcdef0123456789abcdef"
     cube_obj = obj()
     return {
         "healthz": plain + request("GET", "/healthz"),
@@ -437,6 +444,12 @@ def http_seeds():
         "options-unknown": plain + request("OPTIONS", "/nowhere"),
         "http-1.0": plain + b"GET /healthz HTTP/1.0\r\n\r\n",
         "bad-request-line": plain + b"GARBAGE\r\n\r\n",
+        "ports-create": plain + request("POST", "/v1/port-searches", ports),
+        "ports-create-surface-wait": plain + request("POST", "/v1/port-searches?wait=1", ports_surface),
+        "ports-list": plain + request("GET", "/v1/port-searches?scene_id=%s&status=succeeded&limit=2" % SCENE),
+        "ports-get-unknown": plain + request("GET", "/v1/port-searches/" + search),
+        "ports-events-delete": plain + request("GET", "/v1/port-searches/%s/events" % search)
+        + request("DELETE", "/v1/port-searches/" + search),
         "long-uri": plain + request("GET", "/v1/scenes?" + "a" * 3000),
         "query-escapes": plain + request("GET", "/v1/plans?scene_id=%73c_%00&status=%E2%82&limit=+1"),
     }
