@@ -142,7 +142,7 @@ int run_bench(Arguments& args) {
                "       mirsplan bench ingest [--scene S.json | --points P] [--repeats K] "
                "[--json]\n"
                "       mirsplan bench ports [--anatomy DIR] [--near x,y,z] [--radius R] "
-               "[--spacing S] [--png-dir D] [--json]\n");
+               "[--spacing S] [--max-evaluations N] [--png-dir D] [--json]\n");
   return 2;
 }
 

@@ -154,12 +154,15 @@ int bench_ports(Arguments& args) {
   std::string anatomy, png_dir;
   Vec3 near(-2, 164, 152);
   double radius = 150, spacing = 10;
+  std::optional<long> max_evaluations;  // the ports' plan budget; the shipped entry keeps its own
   bool as_json = false;
   try {
     anatomy = args.value("anatomy").value_or("../shared/anatomy/hubmap-vh-male");
     if (auto v = args.value("near")) near = parse_point(*v, "--near");
     radius = static_cast<double>(args.integer("radius", 150, 1, 1000));
     spacing = static_cast<double>(args.integer("spacing", 10, 1, 100));
+    if (args.value("max-evaluations"))
+      max_evaluations = args.integer("max-evaluations", 0, 1, 10000000);
     png_dir = args.value("png-dir").value_or("");
     as_json = args.flag("json");
     args.finish();
@@ -198,6 +201,7 @@ int bench_ports(Arguments& args) {
       for (const char* field : {"degree", "steps", "bounding_box", "probe", "optimizer", "engine",
                                 "safety_margin", "length_weight"})
         if (shipped_doc.contains(field)) doc[field] = shipped_doc[field];
+      if (max_evaluations) doc["optimizer"]["max_evaluations"] = *max_evaluations;
       const PortSearchRequest request = validated("port search for '" + path.string() + "'", [&] {
         return api::parse_port_search_request(doc, scene);
       });
