@@ -344,5 +344,29 @@ class PortSearchRestartTest(PortSearchCalls, ServerTestCase):
         self.assertEqual(server.stop(), 0)
 
 
+
+class PortSearchTimeCapTest(PortSearchCalls, ServerTestCase):
+    """--max-plan-seconds bounds a whole port search as it bounds one plan."""
+
+    SERVER_ARGS = ("--max-plan-seconds", "1")
+    OWN_SERVER = True
+
+    def test_a_search_past_the_cap_fails_with_the_ports_so_far(self):
+        with open(abdomen_scene_path(), "rb") as f:
+            scene_id = self.http.request("POST", "/v1/scenes", body=f.read()).json()["id"]
+        started = time.monotonic()
+        _, search = self.submit_search(scene_id, slow_search(plan_ms=300))
+        final = self.wait_search(search["id"], lambda s: s["status"] in FINISHED, timeout=30)
+        self.assertLess(time.monotonic() - started, 5, "the cap is 1 s; the search alone would take about 6 s")
+        self.assertEqual(final["status"], "failed")
+        self.assertEqual(final["error"]["reason"], "time_limit")
+        self.assertIn("--max-plan-seconds", final["error"]["message"])
+        result = final["result"]
+        self.assertEqual(result["status"], "cancelled")
+        self.assertGreater(result["counts"]["planned"], 0)
+        self.assertGreater(result["counts"]["cancelled"], 0)
+        self.assertGreaterEqual(len(result["ports"]), 1)
+
+
 if __name__ == "__main__":
     unittest.main()
