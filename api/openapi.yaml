@@ -2682,18 +2682,29 @@ components:
                  bounding_box, probe, optimizer, engine]
       properties:
         candidates:
-          type: object
-          additionalProperties: false
-          required: [points]
-          properties:
-            points:
-              type: array
-              items:
-                $ref: '#/components/schemas/Vec3'
-            normals:
-              type: array
-              items:
-                $ref: '#/components/schemas/Vec3'
+          description: >-
+            The candidates as points with their normals; in the items of a
+            list, only their `count`.
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [points]
+              properties:
+                points:
+                  type: array
+                  items:
+                    $ref: '#/components/schemas/Vec3'
+                normals:
+                  type: array
+                  items:
+                    $ref: '#/components/schemas/Vec3'
+            - type: object
+              additionalProperties: false
+              required: [count]
+              properties:
+                count:
+                  type: integer
+                  minimum: 1
         goal:
           $ref: '#/components/schemas/Vec3'
           description: The target; the last control point of every plan.
@@ -3009,7 +3020,9 @@ components:
         status:
           enum: [succeeded, failed, cancelled]
     PortSearchListItem:
-      description: A port search in a list, without `result` (absent).
+      description: >-
+        A port search in a list, without `result` (absent), its request's
+        candidates as `{"count": N}`.
       allOf:
         - $ref: '#/components/schemas/PortSearchFields'
       not:

@@ -116,13 +116,14 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
         normals.clear();
       }
       for (std::size_t i = 0; i < normals.size(); ++i) {
-        const double squared = normals[i].squaredNorm();
-        if (!(squared > 0.0)) {
+        // stableNorm: no overflow for [1e200, 0, 0], no underflow for [1e-200, 0, 0].
+        if (!(normals[i].stableNorm() > 0.0)) {
           errors.add(child_pointer(reader.pointer_to("normals"), i), "must not be [0, 0, 0]");
-        } else if (std::abs(squared - 1.0) > 8 * std::numeric_limits<double>::epsilon()) {
+        } else if (std::abs(normals[i].squaredNorm() - 1.0) >
+                   8 * std::numeric_limits<double>::epsilon()) {
           // A unit normal is kept as given, so that a request written back by
           // port_search_request_to_json reads as the same request, bit for bit.
-          normals[i].normalize();
+          normals[i].stableNormalize();
         }
       }
     }

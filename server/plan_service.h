@@ -37,6 +37,10 @@ struct LivePlan {
   bool written_final = false;           // under write_mutex
   std::atomic<bool> lease_lost{false};  // another attempt took over: write nothing more
   bool abandoned = false;  // given up to a store outage before it started (worker thread only)
+  // A port search's end by the server's cap (steady_clock nanoseconds; 0: none):
+  // the heartbeat cancels it past this, mid-batch, and marks it timed out.
+  std::atomic<std::int64_t> deadline_ns{0};
+  std::atomic<bool> timed_out{false};
 };
 
 struct PlanServiceOptions {

@@ -140,7 +140,15 @@ void PlanService::heartbeat_loop() {
       std::lock_guard live_lock(live_mutex_);
       for (const auto& [id, plan] : live_) plans.push_back(plan);
     }
-    for (const auto& plan : plans) renew(*plan);
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    for (const auto& plan : plans) {
+      const std::int64_t deadline = plan->deadline_ns;
+      // Past a port search's cap, unless a client's cancel came first.
+      if (deadline != 0 && now > deadline && !plan->cancel.cancelled() &&
+          !plan->timed_out.exchange(true))
+        plan->cancel.cancel();
+      renew(*plan);
+    }
     lock.lock();
   }
 }
@@ -288,7 +296,11 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
     if (plan->resource.error)
       detail = plan->resource.error->reason + ": " + plan->resource.error->message;
     else if (plan->resource.result)
-      detail = result_summary(plan->resource.kind, *plan->resource.result);
+      try {
+        detail = result_summary(plan->resource.kind, *plan->resource.result);
+      } catch (const std::exception&) {
+        detail = "a result";  // the log line must not stop the final write
+      }
   }
   bool written = false;
   {

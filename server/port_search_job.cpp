@@ -2,6 +2,9 @@
 // request is a port search. It runs as a plan does (claim, lease, fence,
 // heartbeat in plan_worker.cpp); only what it computes and reports differs.
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
 
 #include <mirsplan/api/documents.h>
 #include <mirsplan/port_search.h>
@@ -13,17 +16,32 @@ namespace mirsplan::server {
 
 using api::PlanState;
 
+namespace {
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", seconds);
+  return text;
+}
+
+}  // namespace
+
 void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
                                   const api::json& request_doc) {
   const std::string id = plan.resource.id;  // fixed once claimed
   // The request as stored: every replica, and every attempt, runs the same one.
   PortSearchRequest request = api::parse_port_search_request(request_doc, scene, {});
   // The server's cap bounds each plan and the whole search: a search holds
-  // a worker as long as a plan may.
+  // a worker as long as a plan may. The heartbeat cancels it at the cap, also
+  // in the middle of a batch (heartbeat_loop).
   const double cap_ms = options_.max_plan_seconds * 1000.0;
   request.plan.optimizer.time_limit_ms =
       std::min(request.plan.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
-  bool timed_out = false;  // on this thread only: progress runs on the calling thread
+  plan.deadline_ns = (std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double, std::milli>(cap_ms)))
+                         .time_since_epoch()
+                         .count();
   PortSearchControl control;
   control.cancel = &plan.cancel;
   control.runner = pool_.get();  // idle workers take plans of the batch
@@ -38,12 +56,10 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
       progress.elapsed_ms = p.elapsed_ms;
     }
     feed_.plan_changed(id);
-    if (p.elapsed_ms > cap_ms && !plan.cancel.cancelled()) {
-      timed_out = true;
-      plan.cancel.cancel();
-    }
   };
   const PortSearchResult result = search_ports(scene, request, control);
+  plan.deadline_ns = 0;
+  const bool timed_out = plan.timed_out && !plan.lease_lost;
   std::lock_guard lock(plan.mutex);
   plan.resource.finished_at = now_rfc3339();
   // Cancelled or out of time, the answer keeps the ports planned so far.
@@ -54,7 +70,7 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
   if (timed_out && result.status == PlanStatus::cancelled)
     plan.resource.error = api::PlanError{
         "time_limit", "the search ran past the server's limit of " +
-                          std::to_string(static_cast<long>(options_.max_plan_seconds)) +
+                          seconds_text(options_.max_plan_seconds) +
                           " s (--max-plan-seconds); result holds the ports planned by then"};
   plan.resource.progress.candidates_total = static_cast<int>(result.candidates.size());
   plan.resource.progress.candidates_done =

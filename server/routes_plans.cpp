@@ -187,6 +187,11 @@ void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
     const auto text = s.plans.live_text(p.id);
     api::json item = api::json::parse(text ? *text : p.resource);
     item.erase("result");
+    // A port search's candidates may run to 10,000 points: a list names their count.
+    if (k.kind == api::JobKind::port_search) {
+      api::json& candidates = item["request"]["candidates"];
+      candidates = {{"count", candidates["points"].size()}};
+    }
     items.push_back(std::move(item));
   }
   const bool more = static_cast<long>(plans.size()) == *limit;

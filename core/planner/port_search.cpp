@@ -183,7 +183,8 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
     for (; next < viable.size() && static_cast<int>(batch.size()) < kBatch; ++next) {
       const int i = viable[next];
       if (cancelled) {
-        result.candidates[i].outcome = PortOutcome::cancelled;
+        result.candidates[i].outcome = PortOutcome::cancelled;  // not reached: not settled
+        continue;
       } else if (cannot_enter(i)) {
         result.candidates[i].outcome = PortOutcome::pruned;
       } else {
@@ -202,12 +203,12 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
     for (std::size_t k = 0; k < batch.size(); ++k) {
       const int i = batch[k];
       PortCandidateResult& out = result.candidates[i];
-      ++settled;
       if (done[k].status == PlanStatus::cancelled) {
         out.outcome = PortOutcome::cancelled;  // its best so far is not its plan
         cancelled = true;
         continue;
       }
+      ++settled;
       out.outcome = PortOutcome::planned;
       out.cost = done[k].cost;
       out.objective = done[k].objective;

@@ -78,6 +78,11 @@ TEST_F(PortSearchDocument, ReadsEveryField) {
   const PortSearchRequest r = parse_port_search_request(doc, scene);
   EXPECT_EQ(*r.candidates[0].normal, Vec3(0, 0, 1));
   EXPECT_EQ(*r.candidates[1].normal, Vec3(0, 0.6, 0.8));
+  // Huge and tiny normals are directions too: no overflow to [0, 0, 0].
+  doc["candidates"]["normals"] = {{1e200, 0, 0}, {0, -1e-200, 0}};
+  const PortSearchRequest extreme = parse_port_search_request(doc, scene);
+  EXPECT_EQ(*extreme.candidates[0].normal, Vec3(1, 0, 0));
+  EXPECT_EQ(*extreme.candidates[1].normal, Vec3(0, -1, 0));
   EXPECT_EQ(r.start_depth, 4.0);
   EXPECT_EQ(r.max_angle, 45.5);
   EXPECT_EQ(r.max_length, 120.0);

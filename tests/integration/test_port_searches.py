@@ -185,6 +185,10 @@ class PortSearchTest(PortSearchCalls, ServerTestCase):
         self.assertIn(search["id"], ids)
         self.assertTrue(all(i.startswith("ps_") for i in ids), ids)
         self.assertTrue(all("result" not in item for item in page["items"]))
+        item = next(i for i in page["items"] if i["id"] == search["id"])
+        self.assertEqual(item["request"]["candidates"], {"count": 5})
+        self.assertEqual({k: v for k, v in item["request"].items() if k != "candidates"},
+                         {k: v for k, v in search["request"].items() if k != "candidates"})
         _, plans = self.call("GET", "/v1/plans", query={"scene_id": self.tiny_id}, expect=200)
         self.assertNotIn(search["id"], [item["id"] for item in plans["items"]])
         _, done = self.call("GET", "/v1/port-searches", query={"status": "succeeded", "limit": 200}, expect=200)
@@ -348,16 +352,17 @@ class PortSearchRestartTest(PortSearchCalls, ServerTestCase):
 class PortSearchTimeCapTest(PortSearchCalls, ServerTestCase):
     """--max-plan-seconds bounds a whole port search as it bounds one plan."""
 
-    SERVER_ARGS = ("--max-plan-seconds", "1")
+    # One worker: a batch's 8 plans run one after another (4.8 s), so only a
+    # cap enforced in the middle of a batch ends the search near 1 s.
+    SERVER_ARGS = ("--max-plan-seconds", "1", "--workers", "1")
     OWN_SERVER = True
 
     def test_a_search_past_the_cap_fails_with_the_ports_so_far(self):
         with open(abdomen_scene_path(), "rb") as f:
             scene_id = self.http.request("POST", "/v1/scenes", body=f.read()).json()["id"]
-        started = time.monotonic()
-        _, search = self.submit_search(scene_id, slow_search(plan_ms=300))
+        _, search = self.submit_search(scene_id, slow_search(plan_ms=600))
         final = self.wait_search(search["id"], lambda s: s["status"] in FINISHED, timeout=30)
-        self.assertLess(time.monotonic() - started, 5, "the cap is 1 s; the search alone would take about 6 s")
+        self.assertLess(final["result"]["elapsed_ms"], 3500, "stopped within the first batch, near the 1 s cap")
         self.assertEqual(final["status"], "failed")
         self.assertEqual(final["error"]["reason"], "time_limit")
         self.assertIn("--max-plan-seconds", final["error"]["message"])

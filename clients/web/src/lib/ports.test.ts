@@ -24,6 +24,13 @@ describe("portSearchBody", () => {
     expect(body.top).toBe(3);
     const whole = portSearchBody(form, "sc_x", surface, { spacing: 8, near: null, radius: 50, max_angle: 45, top: 3 });
     expect(whole.candidates).toEqual({ surface, spacing: 8 });
+    // A warm start's control points are one entry point's: left out, the rest of the optimiser kept.
+    form.values["/optimizer/initial"] = "control_points";
+    form.values["/optimizer/seed"] = "4";
+    form.initialControlPoints = [[1, 2, 2], [5, 5, 5]];
+    const warm = portSearchBody(form, "sc_x", surface, { spacing: 8, near: null, radius: 50, max_angle: 45, top: 3 });
+    expect(warm.optimizer).not.toHaveProperty("initial");
+    expect((warm.optimizer as Record<string, unknown>).seed).toBe(4);
   });
 });
 

@@ -16,14 +16,18 @@ export interface PortOptions {
 }
 
 /**
- * The request: the set-up's goal and plan settings (its entry point and start
- * are per candidate, so they are left out), the surface sampled at `spacing`.
+ * The request: the set-up's goal and plan settings (its entry point, start
+ * and a warm start's control points are per candidate, so they are left
+ * out), the surface sampled at `spacing`.
  * Numbers are sent as typed; the server's 422 names what is wrong.
  */
 export function portSearchBody(form: FormState, sceneId: string, surface: Surface, o: PortOptions): Record<string, unknown> {
   const body = buildRequest(form, sceneId);
   delete body.entry_point;
   delete body.start;
+  // A warm start belongs to one entry point; every port starts from its own.
+  const optimizer = body.optimizer as Record<string, unknown> | undefined;
+  if (optimizer && typeof optimizer.initial === "object") delete optimizer.initial;
   const candidates: Record<string, unknown> = { surface, spacing: o.spacing };
   if (o.near) {
     candidates.near = o.near;

@@ -41,6 +41,8 @@ export class PortsPanel {
   private following: { id: string; abort: AbortController } | null = null;
   private map: HeatMap | null = null;
   private mapShown = true;
+  /** Bumped by reset(): an answer that arrives for an older search is dropped. */
+  private generation = 0;
 
   constructor(private host: PortsHost) {
     this.file = h("input", { type: "file", accept: ".stl,model/stl", id: "ports-surface", dataset: { testid: "ports-surface" } });
@@ -91,6 +93,7 @@ export class PortsPanel {
 
   /** A new scene: nothing followed, nothing shown (the surface file stays chosen). */
   reset(): void {
+    this.generation++;
     this.stop();
     this.setStatus("");
     this.progress.value = 0;
@@ -141,14 +144,22 @@ export class PortsPanel {
 
   private async find(): Promise<void> {
     if (!this.surface) return;
-    const body = this.host.request(this.surface, this.options());
+    const options = this.options();
+    if (!this.whole.checked && options.near === null) {
+      this.host.error(new Error("Set the entry point in the set-up first: the search covers the wall within the radius around it (or tick \"The whole surface\")."));
+      return;
+    }
+    const body = this.host.request(this.surface, options);
     if (!body) return;
     this.reset();
+    const generation = this.generation;
     this.findBtn.disabled = true;
     try {
       const search = await api.createPortSearch(body);
+      if (generation !== this.generation) return; // another scene meanwhile
       this.show(search);
     } catch (e) {
+      if (generation !== this.generation) return;
       this.setStatus("");
       if (e instanceof ApiError && e.status === 422)
         for (const fe of e.fieldErrors) this.errors.append(h("li", {}, `${fe.pointer || "request"}: ${fe.message}`));
@@ -178,13 +189,24 @@ export class PortsPanel {
   private follow(id: string): void {
     const abort = new AbortController();
     this.following = { id, abort };
+    // The end, or a stream that broke off: read the search, and until it has
+    // ended poll it (every 0.4 s, then slower), as the run panel does.
     const ended = async () => {
-      if (abort.signal.aborted) return;
-      this.following = null;
-      try {
-        this.finished(await api.getPortSearch(id));
-      } catch (e) {
-        this.host.error(e);
+      for (let delay = 400; !abort.signal.aborted; delay = Math.min(3000, delay * 1.5)) {
+        try {
+          const search = await api.getPortSearch(id);
+          if (abort.signal.aborted) return;
+          if (search.status !== "queued" && search.status !== "running") {
+            this.following = null;
+            this.finished(search);
+            return;
+          }
+          this.onProgress({ ...search.progress, status: search.status });
+        } catch (e) {
+          if (!abort.signal.aborted) this.host.error(e);
+          return;
+        }
+        await new Promise((r) => setTimeout(r, delay));
       }
     };
     let over = false;
@@ -203,16 +225,15 @@ export class PortsPanel {
       COLLECTION,
     )
       .catch((e: unknown) => {
-        if (!abort.signal.aborted) this.host.error(e);
+        // A stream refused (503 busy) or cut is not the search's end: poll instead.
+        if (!abort.signal.aborted && e instanceof ApiError && e.status !== 503 && e.status !== 0) this.host.error(e);
       })
       .finally(() => {
-        // The stream broke off before its end: read where the search stands.
         if (!over && !abort.signal.aborted) void ended();
       });
   }
 
   private finished(search: PortSearch): void {
-    if (search.status === "queued" || search.status === "running") return this.follow(search.id);
     this.setStatus(search.status);
     const r = search.result;
     this.progress.max = Math.max(1, search.progress.candidates_total);
