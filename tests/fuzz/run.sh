@@ -119,7 +119,9 @@ fuzz_one() {
     fi
     run_limit=(-runs=$((runs - before)))
   fi
-  local started=$SECONDS rc=0
+  # The commit the segment's build came from: the one checked out now, at its start.
+  local started=$SECONDS rc=0 commit
+  commit="$(git -C "$repo" rev-parse --short HEAD)"
   "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") -max_len="$(max_len "$harness")" \
     "${run_limit[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
     >"$work/log" 2>&1 || rc=$?
@@ -129,7 +131,7 @@ fuzz_one() {
     ran="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
     echo $((before + ${ran:-0})) >"$work/executions"
     printf '%s %s s, %s runs, exit %s, %s\n' "$(date -u +%FT%TZ)" "$(cat "$work/seconds")" "${ran:-0}" "$rc" \
-      "$(git -C "$repo" rev-parse --short HEAD)" >>"$work/segments"
+      "$commit" >>"$work/segments"
   fi
   echo "$rc" >"$work/rc"
   return "$rc"
