@@ -16,6 +16,11 @@
 #                                        its executions are counted and the
 #                                        corpus kept. work/<harness>/segments
 #                                        lists them (one line each).
+#   tests/fuzz/run.sh --runs N [--resume] --jobs J [harness...]
+#                                        the same with J fuzzer processes a
+#                                        harness, on one corpus (libFuzzer
+#                                        reloads what the others add); their
+#                                        executions add up to one segment
 #   tests/fuzz/run.sh <harness> file...  run those inputs once (a reproducer)
 # Builds in build-fuzz/ (MIRSPLAN_FUZZ_BUILD to use another directory). Exits
 # non-zero on any finding (crash, sanitizer report, leak, timeout, out of
@@ -59,7 +64,7 @@ if [[ $# -ge 1 && "$1" != --runs && ! "$1" =~ ^[0-9]+$ ]]; then
 fi
 limit=(-max_total_time="${1:-60}")
 what="${1:-60}s"
-runs=0 resume=0
+runs=0 resume=0 jobs=1
 if [[ "${1:-}" == --runs ]]; then
   [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "usage: $0 --runs N [--resume] [harness...]" >&2; exit 2; }
   runs="$2"
@@ -70,6 +75,12 @@ if [[ "${1:-}" == --runs ]]; then
     resume=1
     what="$runs runs over resumed segments"
     shift
+  fi
+  if [[ "${1:-}" == --jobs ]]; then
+    [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || { echo "usage: $0 --runs N [--resume] [--jobs J] [harness...]" >&2; exit 2; }
+    jobs="$2"
+    what="$what, $jobs processes a harness"
+    shift 2
   fi
   [[ $# -gt 0 ]] && harnesses=("$@")
 fi
@@ -99,6 +110,9 @@ done
 # work/<harness>/.
 # With --resume, work/<harness>/ is kept: `executions` holds the segments'
 # sum so far, and this segment runs for the rest.
+job_log() {  # <work dir> <job number>
+  if (($2 == 1)); then echo "$1/log"; else echo "$1/log.$2"; fi
+}
 fuzz_one() {
   local harness="$1" work="$build/work/$1"
   trap '' TERM  # the fuzzer below ends the segment; this shell records it
@@ -122,16 +136,48 @@ fuzz_one() {
   # The commit the segment's build came from: the one checked out now, at its start.
   local started=$SECONDS rc=0 commit
   commit="$(git -C "$repo" rev-parse --short HEAD)"
-  "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") -max_len="$(max_len "$harness")" \
-    "${run_limit[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
-    >"$work/log" 2>&1 || rc=$?
+  # J processes share the runs left; job 1 logs to work/log, job k to work/log.k.
+  local each=("${run_limit[@]}") pids=() k
+  if ((jobs > 1)); then
+    local left="${run_limit[0]#-runs=}"
+    each=(-runs=$(((left + jobs - 1) / jobs)))
+  fi
+  rm -f "$work"/log.*
+  for ((k = 1; k <= jobs; k++)); do
+    "$build/tests/fuzz/fuzz_$harness" "${common[@]}" $(dict_args "$harness") -max_len="$(max_len "$harness")" \
+      "${each[@]}" -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" \
+      >"$(job_log "$work" "$k")" 2>&1 &
+    pids+=("$!")
+  done
+  # A finding in one job stops the others (SIGINT: they print their counts).
+  # A trapped SIGINT ends `wait` early with no pid: wait again.
+  local left_pids=("${pids[@]}") ended job_rc
+  while ((${#left_pids[@]} > 0)); do
+    ended=""
+    wait -n -p ended "${left_pids[@]}" && job_rc=0 || job_rc=$?
+    [[ -n "$ended" ]] || continue
+    for k in "${!left_pids[@]}"; do [[ "${left_pids[$k]}" == "$ended" ]] && unset "left_pids[$k]"; done
+    left_pids=("${left_pids[@]}")
+    if ((job_rc != 0 && job_rc != 72)); then
+      ((rc == 0 || rc == 72)) && rc=$job_rc
+      kill -INT "${left_pids[@]}" 2>/dev/null || true
+    elif ((job_rc == 72 && rc == 0)); then
+      rc=72
+    fi
+  done
   echo $((SECONDS - started)) >"$work/seconds"
+  local ran=0 n
+  for ((k = 1; k <= jobs; k++)); do
+    n="$(sed -n 's/^stat::number_of_executed_units: *//p' "$(job_log "$work" "$k")")"
+    ran=$((ran + ${n:-0}))
+  done
+  echo "$ran" >"$work/ran"
   if [[ $resume -eq 1 ]]; then
-    local ran
-    ran="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
-    echo $((before + ${ran:-0})) >"$work/executions"
-    printf '%s %s s, %s runs, exit %s, %s\n' "$(date -u +%FT%TZ)" "$(cat "$work/seconds")" "${ran:-0}" "$rc" \
-      "$commit" >>"$work/segments"
+    echo $((before + ran)) >"$work/executions"
+    local processes=""
+    ((jobs > 1)) && processes=", $jobs processes"
+    printf '%s %s s, %s runs, exit %s, %s%s\n' "$(date -u +%FT%TZ)" "$(cat "$work/seconds")" "$ran" "$rc" \
+      "$commit" "$processes" >>"$work/segments"
   fi
   echo "$rc" >"$work/rc"
   return "$rc"
@@ -151,14 +197,17 @@ report() {  # <harness> <exit status>
     return
   fi
   if [[ "$2" -ne 0 || -n "$found" ]]; then
-    echo "FINDING: fuzz_$harness: ${found:-no input file written} (log: $work/log)"
-    grep -E 'ERROR|FUZZ FINDING|runtime error|==[0-9]+==' "$work/log" | head -5 || true
+    local logs=("$work"/log*) with
+    with="$(grep -lE 'ERROR|runtime error|Timeout|out-of-memory' "${logs[@]}" | tr '\n' ' ' || true)"
+    with="${with% }"
+    echo "FINDING: fuzz_$harness: ${found:-no input file written} (log: ${with:-$work/log})"
+    grep -hE 'ERROR|FUZZ FINDING|runtime error|==[0-9]+==' "${logs[@]}" | head -5 || true
     status=1
     return
   fi
   local done_line ran
   done_line="$(grep -E '^#[0-9]+[[:space:]]+DONE' "$work/log" | tail -1)"
-  ran="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")"
+  ran="$(cat "$work/ran" 2>/dev/null)"
   if [[ $resume -eq 1 ]]; then
     echo "fuzz_$harness: $(cat "$work/executions") of $runs runs in all, over $(wc -l <"$work/segments") segment(s);" \
       "this one ${done_line#*DONE   }"
