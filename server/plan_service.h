@@ -119,6 +119,8 @@ class PlanService {
   void work(const std::shared_ptr<LivePlan>& plan);
   std::shared_ptr<const Scene> scene_for(LivePlan& plan, const std::string& scene_id);
   void run(LivePlan& plan);
+  // Caps the optimizer's time limit at --max-plan-seconds; returns the cap in ms.
+  double cap_time_limit(OptimizerOptions& optimizer) const;
   // A port search's run (port_search_job.cpp): every candidate's plan, with
   // progress per batch; cancel, or the server's time cap, keeps the ports so far.
   void run_port_search(LivePlan& plan, const Scene& scene, const api::json& request_doc);

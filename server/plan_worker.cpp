@@ -234,13 +234,22 @@ std::shared_ptr<const Scene> PlanService::scene_for(LivePlan& plan, const std::s
   }
 }
 
+// The server's cap bounds every plan's wall time, whatever the request says.
+double PlanService::cap_time_limit(OptimizerOptions& optimizer) const {
+  const double cap_ms = options_.max_plan_seconds * 1000.0;
+  optimizer.time_limit_ms = std::min(optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  return cap_ms;
+}
+
 void PlanService::run(LivePlan& plan) {
   std::string id, scene_id;
+  api::JobKind kind;
   api::json request_doc;
   {
     std::lock_guard lock(plan.mutex);
     id = plan.resource.id;
     scene_id = plan.resource.scene_id;
+    kind = plan.resource.kind;
     request_doc = plan.resource.request;
   }
   const auto end = [&](PlanState status, std::optional<api::PlanError> error) {
@@ -254,14 +263,10 @@ void PlanService::run(LivePlan& plan) {
   // now was deleted, and the deletion cancelled this plan: the heartbeat may
   // not have brought that cancel here yet (found by tests/soak).
   if (!scene || plan.cancel.cancelled()) return end(PlanState::cancelled, std::nullopt);
-  if (api::job_kind_of_id(id) == api::JobKind::port_search)
-    return run_port_search(plan, *scene, request_doc);
+  if (kind == api::JobKind::port_search) return run_port_search(plan, *scene, request_doc);
   // The request as stored: every replica, and every attempt, runs the same one.
   PlanRequest request = api::parse_plan_request(request_doc, *scene, {});
-  // The server's cap bounds every plan's wall time, whatever the request says.
-  const double cap_ms = options_.max_plan_seconds * 1000.0;
-  request.optimizer.time_limit_ms =
-      std::min(request.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  cap_time_limit(request.optimizer);
   long counted = 0;
   RunControl callbacks;
   callbacks.cancel = &plan.cancel;

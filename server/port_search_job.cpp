@@ -1,7 +1,6 @@
 // A port search on the plan queue (issue 14): the worker side of a job whose
 // request is a port search. It runs as a plan does (claim, lease, fence,
 // heartbeat in plan_worker.cpp); only what it computes and reports differs.
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -24,6 +23,27 @@ std::string seconds_text(double seconds) {
   return text;
 }
 
+void set_progress(api::PlanProgress& progress, const PortSearchProgress& p) {
+  progress.candidates_done = p.done;
+  progress.candidates_total = p.total;
+  progress.best_cost = p.best_cost;
+  progress.best_feasible = p.best_feasible;
+  progress.elapsed_ms = p.elapsed_ms;
+}
+
+// The last progress, as the result has it: the cancelled candidates are not done.
+PortSearchProgress final_progress(const PortSearchResult& result) {
+  PortSearchProgress p;
+  p.total = static_cast<int>(result.candidates.size());
+  p.done = p.total - result.cancelled;
+  if (!result.top.empty()) {
+    p.best_cost = result.top.front().plan.objective;
+    p.best_feasible = result.top.front().plan.feasible;
+  }
+  p.elapsed_ms = result.elapsed_ms;
+  return p;
+}
+
 }  // namespace
 
 void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
@@ -34,9 +54,7 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
   // The server's cap bounds each plan and the whole search: a search holds
   // a worker as long as a plan may. The heartbeat cancels it at the cap, also
   // in the middle of a batch (heartbeat_loop).
-  const double cap_ms = options_.max_plan_seconds * 1000.0;
-  request.plan.optimizer.time_limit_ms =
-      std::min(request.plan.optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
+  const double cap_ms = cap_time_limit(request.plan.optimizer);
   plan.deadline_ns = (std::chrono::steady_clock::now() +
                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double, std::milli>(cap_ms)))
@@ -48,12 +66,7 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
   control.progress = [&](const PortSearchProgress& p) {
     {
       std::lock_guard lock(plan.mutex);
-      api::PlanProgress& progress = plan.resource.progress;
-      progress.candidates_done = p.done;
-      progress.candidates_total = p.total;
-      progress.best_cost = p.best_cost;
-      progress.best_feasible = p.best_feasible;
-      progress.elapsed_ms = p.elapsed_ms;
+      set_progress(plan.resource.progress, p);
     }
     feed_.plan_changed(id);
   };
@@ -72,14 +85,7 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
         "time_limit", "the search ran past the server's limit of " +
                           seconds_text(options_.max_plan_seconds) +
                           " s (--max-plan-seconds); result holds the ports planned by then"};
-  plan.resource.progress.candidates_total = static_cast<int>(result.candidates.size());
-  plan.resource.progress.candidates_done =
-      static_cast<int>(result.candidates.size()) - result.cancelled;
-  if (!result.top.empty()) {
-    plan.resource.progress.best_cost = result.top.front().plan.objective;
-    plan.resource.progress.best_feasible = result.top.front().plan.feasible;
-  }
-  plan.resource.progress.elapsed_ms = result.elapsed_ms;
+  set_progress(plan.resource.progress, final_progress(result));
 }
 
 }  // namespace mirsplan::server
