@@ -1063,11 +1063,11 @@ paths:
         |---|---|---|
         | `mirsplan_http_requests_total` | counter | `route`, `method`, `status` |
         | `mirsplan_http_request_duration_seconds` | histogram (`_bucket{le}`, `_sum`, `_count`) | `route` |
-        | `mirsplan_plans` | gauge: plans known, by status | `status` |
+        | `mirsplan_plans` | gauge: plans and port searches known, by status | `status` |
         | `mirsplan_queue_depth` | gauge | |
         | `mirsplan_workers` | gauge | |
         | `mirsplan_workers_busy` | gauge | |
-        | `mirsplan_cost_evaluations_total` | counter | |
+        | `mirsplan_cost_evaluations_total` | counter: cost evaluations of this replica's plans and port searches | |
 
         `route` is the route pattern as in this document, e.g. `/v1/plans/{id}`.
       security: []

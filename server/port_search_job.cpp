@@ -63,7 +63,10 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
   PortSearchControl control;
   control.cancel = &plan.cancel;
   control.runner = pool_.get();  // idle workers take plans of the batch
+  long counted = 0;              // evaluations already in the replica's metric
   control.progress = [&](const PortSearchProgress& p) {
+    evaluations_ += static_cast<std::uint64_t>(p.evaluations - counted);
+    counted = p.evaluations;
     {
       std::lock_guard lock(plan.mutex);
       set_progress(plan.resource.progress, p);
@@ -71,6 +74,7 @@ void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
     feed_.plan_changed(id);
   };
   const PortSearchResult result = search_ports(scene, request, control);
+  evaluations_ += static_cast<std::uint64_t>(result.evaluations - counted);
   plan.deadline_ns = 0;
   const bool timed_out = plan.timed_out && !plan.lease_lost;
   std::lock_guard lock(plan.mutex);

@@ -160,6 +160,7 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
       p.best_cost = result.candidates[ranked.front()].objective;
       p.best_feasible = result.candidates[ranked.front()].feasible;
     }
+    p.evaluations = result.evaluations;
     p.elapsed_ms = milliseconds_since(started);
     control.progress(p);
   };
@@ -202,6 +203,7 @@ PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& reque
     });
     for (std::size_t k = 0; k < batch.size(); ++k) {
       const int i = batch[k];
+      result.evaluations += done[k].evaluations;
       PortCandidateResult& out = result.candidates[i];
       if (done[k].status == PlanStatus::cancelled) {
         out.outcome = PortOutcome::cancelled;  // its best so far is not its plan

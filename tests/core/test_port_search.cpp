@@ -185,6 +185,24 @@ TEST(PortSearch, TheSameOnAnyNumberOfThreads) {
   ASSERT_EQ(serial.top.size(), parallel.top.size());
   for (std::size_t k = 0; k < serial.top.size(); ++k)
     expect_same_plan(serial.top[k].plan, parallel.top[k].plan);
+  EXPECT_EQ(serial.evaluations, parallel.evaluations);
+}
+
+TEST(PortSearch, EvaluationsAddUpOverEveryPlanRun) {
+  const Scene scene = gap_scene();
+  PortSearchRequest request = wall_request();
+  request.prune = false;
+  request.top = 25;  // every candidate ranked, so every plan is in the answer
+  long last_reported = -1;
+  PortSearchControl control;
+  control.progress = [&](const PortSearchProgress& p) { last_reported = p.evaluations; };
+  const PortSearchResult r = search_ports(scene, request, control);
+  ASSERT_EQ(r.top.size(), 25u);
+  long sum = 0;
+  for (const RankedPort& port : r.top) sum += port.plan.evaluations;
+  EXPECT_GT(sum, 0);
+  EXPECT_EQ(r.evaluations, sum);
+  EXPECT_EQ(last_reported, sum);  // the last batch's report holds them all
 }
 
 TEST(PortSearch, ProgressAndCancelKeepTheFinishedPlans) {
@@ -211,6 +229,10 @@ TEST(PortSearch, ProgressAndCancelKeepTheFinishedPlans) {
   for (const RankedPort& port : r.top)
     EXPECT_EQ(r.candidates[port.candidate].outcome, PortOutcome::planned);
   EXPECT_EQ(*seen[1].best_cost, *r.candidates[r.top[0].candidate].objective);
+  // No plan ran after the cancel: the first batch's evaluations are all.
+  EXPECT_EQ(seen[0].evaluations, 0);
+  EXPECT_GT(seen[1].evaluations, 0);
+  EXPECT_EQ(r.evaluations, seen[1].evaluations);
 }
 
 TEST(PortSearch, BadSettingsAreRefused) {

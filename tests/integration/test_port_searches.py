@@ -12,6 +12,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+from mirsplan_http import metric_sum  # noqa: E402
 from mirsplan_http import strict_json  # noqa: E402
 from mirsplan_http import Http  # noqa: E402
 from test_server import (  # noqa: E402
@@ -148,8 +149,14 @@ class PortSearchTest(PortSearchCalls, ServerTestCase):
     # ------------------------------------------------------------------
 
     def test_a_search_ranks_the_ports_and_each_is_the_plan_of_its_request(self):
+        _, samples = self.metrics()
+        before_evals = metric_sum(samples, "mirsplan_cost_evaluations_total")
         resp, search = self.submit_search(self.tiny_id, tiny_search(), wait=30)
         self.assertEqual(resp.status, 200, search)
+        # The replica's metric counts the search's plans, the ranked ones at least.
+        _, samples = self.metrics()
+        self.assertGreaterEqual(metric_sum(samples, "mirsplan_cost_evaluations_total") - before_evals,
+                                sum(port["evaluations"] for port in search["result"]["ports"]))
         self.assertEqual(search["status"], "succeeded")
         self.assertEqual(search["attempts"], 1)
         result = search["result"]

@@ -75,6 +75,7 @@ struct PortSearchResult {
   std::vector<RankedPort> top;
   int planned = 0, pruned = 0, cancelled = 0;
   int rejected_angle = 0, rejected_length = 0, rejected_too_close = 0, rejected_box = 0;
+  long evaluations = 0;  // cost evaluations G of every plan run, cancelled ones too
   double elapsed_ms = 0.0;
 };
 
@@ -83,6 +84,7 @@ struct PortSearchProgress {
   int total = 0;                    // all candidates
   std::optional<double> best_cost;  // the objective of the best port so far
   bool best_feasible = false;
+  long evaluations = 0;  // cost evaluations G of the plans run so far
   double elapsed_ms = 0.0;
 };
 
