@@ -279,6 +279,12 @@ class ServerTestCase(unittest.TestCase):
     def get_plan(self, plan_id, expect=200):
         return self.call("GET", "/v1/plans/{id}", id=plan_id, expect=expect)[1]
 
+    def listed(self, scene_id, status):
+        """{id: status} of the scene's plans that GET /v1/plans lists under `status`."""
+        _, page = self.call("GET", "/v1/plans", query={"scene_id": scene_id, "status": status, "limit": 200},
+                            expect=200)
+        return {p["id"]: p["status"] for p in page["items"]}
+
     def wait_plan(self, plan_id, until=FINISHED, timeout=60.0, pred=None):
         """Polls until the plan's status is in `until` (and pred(plan) holds); fails at the deadline."""
         deadline = time.monotonic() + timeout
@@ -939,6 +945,14 @@ class ServiceTest(ServerTestCase):
         _, samples = self.metrics()
         self.assertGreaterEqual(metric_sum(samples, "mirsplan_queue_depth"), 1)
         self.assertEqual(metric_sum(samples, "mirsplan_workers_busy"), n)
+        # The list's status filter reads the live status (issue 13), not the
+        # one the plan was stored with.
+        listed_running = self.listed(self.abdomen_id, "running")
+        self.assertLessEqual(set(running), set(listed_running))
+        self.assertEqual(set(listed_running.values()), {"running"})
+        listed_queued = self.listed(self.abdomen_id, "queued")
+        self.assertIn(queued["id"], listed_queued)
+        self.assertFalse(set(running) & set(listed_queued))
         # Its event stream starts with a progress event saying "queued".
         conn, stream = self.http.open_stream("/v1/plans/%s/events" % queued["id"])
         try:
@@ -970,6 +984,8 @@ class ServiceTest(ServerTestCase):
             self.assertGreater(result["evaluations"], 0)
             self.assert_result_document(result, plan["request"], status="cancelled")
             self.assertIsNotNone(plan["finished_at"])
+        self.assertLessEqual(set(running + [queued["id"]]), set(self.listed(self.abdomen_id, "cancelled")))
+        self.assertFalse(set(running) & set(self.listed(self.abdomen_id, "running")))
         # Finished now: DELETE removes it.
         for pid in running + [queued["id"]]:
             self.call("DELETE", "/v1/plans/{id}", id=pid, expect=204)
