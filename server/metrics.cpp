@@ -46,7 +46,8 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
   durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
                     "Time to answer a request, by route pattern.");
   const auto counts = store.plan_counts();
-  out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n# TYPE mirsplan_plans "
+  out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n# TYPE "
+         "mirsplan_plans "
          "gauge\n";
   for (const api::PlanState state : api::kPlanStates) {
     const auto it = counts.find(state);
@@ -73,7 +74,8 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
   gauge(out, "mirsplan_workers", "Planning threads.", plans.workers());
   gauge(out, "mirsplan_workers_busy", "Planning threads running a plan.", plans.busy_workers());
   counter(out, "mirsplan_cost_evaluations_total",
-          "Cost evaluations G done by this replica's plans and port searches.", plans.cost_evaluations());
+          "Cost evaluations G done by this replica's plans and port searches.",
+          plans.cost_evaluations());
   const PlanService::Counters c = plans.counters();
   counter(out, "mirsplan_plan_attempts_total",
           "Plans this replica claimed and started (a re-run counts again).", c.attempts);
