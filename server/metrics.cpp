@@ -46,9 +46,8 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
   durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
                     "Time to answer a request, by route pattern.");
   const auto counts = store.plan_counts();
-  out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n# TYPE "
-         "mirsplan_plans "
-         "gauge\n";
+  out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n"
+         "# TYPE mirsplan_plans gauge\n";
   for (const api::PlanState state : api::kPlanStates) {
     const auto it = counts.find(state);
     out << "mirsplan_plans{status=\"" << api::plan_state_name(state) << "\"} "
