@@ -49,6 +49,7 @@ add_library(mirsplan_server STATIC
   machine_memory.cpp
   scene_registry.cpp
   socket_lookup.cpp
+  connections.cpp
   sqlite_store.cpp
   web_assets.cpp
   worker_priority.cpp

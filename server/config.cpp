@@ -156,9 +156,18 @@ const std::vector<Flag>& flags() {
          return (v == "text" || v == "json") && (c.log_format = v, true);
        }},
       {"shutdown-grace-seconds", "MIRSPLAN_SHUTDOWN_GRACE_SECONDS",
-       "on SIGTERM, how long running plans may go on before they are cancelled (default 10)",
+       "on SIGTERM, how long running plans may go on before they are cancelled (default 10); "
+       "idle connections are closed at once",
        [](ServerConfig& c, const std::string& v) {
          return to_double(v, 0, 3600, &c.shutdown_grace_seconds);
+       }},
+      {"keep-alive-seconds", "MIRSPLAN_KEEP_ALIVE_SECONDS",
+       "how long an idle kept-alive connection stays open (default 120: longer than client and "
+       "proxy pools keep theirs, so the client closes it; while every HTTP thread is taken, the "
+       "connection idle longest is closed for a new one)",
+       [](ServerConfig& c, const std::string& v) {
+         long n;
+         return to_long(v, 1, 3600, &n) && (c.keep_alive_seconds = static_cast<int>(n), true);
        }},
       {"web-root", "MIRSPLAN_WEB_ROOT",
        "folder of the built web UI served at / (default: share/mirsplan/web of the install)",

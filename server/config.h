@@ -29,6 +29,13 @@ struct ServerConfig {
   std::string tls_cert, tls_key;    // PEM files: serve HTTPS (both or neither)
   std::string log_format = "text";  // text | json
   double shutdown_grace_seconds = 10;
+  // An idle kept-alive connection stays open this long: longer than the
+  // pools of common clients and proxies keep theirs, so that they close it
+  // (connections.h).
+  int keep_alive_seconds = 120;
+  // Threads serving connections, one connection each (cpp-httplib's model);
+  // waiting calls and event streams hold one for their length.
+  std::size_t http_threads = 64;
   std::string web_root;  // the built web UI; empty: the install tree's (see web_assets.h)
   bool no_web = false;   // serve no UI at /
   std::vector<std::string> cors_origins;  // origins allowed cross-origin; "*" for any

@@ -88,8 +88,12 @@ std::unique_ptr<httplib::Server> HttpServer::make_listener(const ServerConfig& c
 
 HttpServer::HttpServer(Services& services, std::unique_ptr<httplib::Server> listener)
     : s_(services), server_(std::move(listener)) {
-  // Waiting calls (?wait=, event streams) hold a thread each: keep plenty.
-  server_->new_task_queue = [] { return new httplib::ThreadPool(64); };
+  // One thread a connection; waiting calls (?wait=, event streams) hold one
+  // each, and idle connections make room when every thread is taken.
+  server_->new_task_queue = [this] { return s_.connections.new_task_queue(); };
+  // How often the accept loop, when no connection comes, lets a connection
+  // still waiting for a thread look again for room (Connections::make_room).
+  server_->set_idle_interval(0, 100'000);
   server_->set_payload_max_length(s_.config.max_body_bytes);
   server_->set_read_timeout(30, 0);
   server_->set_write_timeout(30, 0);
@@ -98,8 +102,9 @@ HttpServer::HttpServer(Services& services, std::unique_ptr<httplib::Server> list
   // httplib writes headers and body separately; with Nagle on, each answer
   // then waits out the client's delayed ACK (~40 ms).
   server_->set_tcp_nodelay(true);
-  // Idle keep-alive connections hold up the end of a shutdown by this much.
-  server_->set_keep_alive_timeout(2);
+  // Longer than clients' pools keep an idle connection, so they close it, not
+  // the server (issue 26); a stop closes idle ones at once (connections.h).
+  server_->set_keep_alive_timeout(s_.config.keep_alive_seconds);
   install_hooks();
   install_routes();
 }
@@ -212,6 +217,7 @@ void HttpServer::install_hooks() {
   server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     RequestContext& context = current_request();
     context.start = std::chrono::steady_clock::now();
+    s_.connections.request_started(req);
     const std::string given = req.get_header_value("X-Request-Id");
     context.request_id = std::regex_match(given, kRequestId) ? given : random_id("rq_");
     context.route = route_label(req.path);
@@ -295,8 +301,16 @@ void HttpServer::install_hooks() {
                 res.body.size() + context.streamed_bytes, seconds * 1000.0, context.token_id);
     context = RequestContext{};
     // httplib calls this once the answer is written: the moment to end a
-    // connection whose body was left unread.
+    // connection whose body was left unread, or any connection once the
+    // server drains.
+    if (s_.connections.request_answered(req)) abandon_connection();
     end_abandoned_connection(req);
+  });
+  // After httplib has added its own connection headers, before they are
+  // written: an answer that ends its connection says so, and only so.
+  server_->set_post_routing_handler([this](const httplib::Request&, httplib::Response& res) {
+    if (s_.connections.draining()) replace_header(res, "Connection", "close");
+    if (res.get_header_value("Connection") == "close") res.headers.erase("Keep-Alive");
   });
 }
 
@@ -310,6 +324,7 @@ int HttpServer::bind() {
   // takes a second listen() on the socket as a new backlog.
   if (port > 0) {
     if (const auto fd = listening_socket(port)) ::listen(*fd, kListenBacklog);
+    s_.connections.listening_on(port);
   }
   return port;
 }
@@ -318,6 +333,8 @@ void HttpServer::serve() {
   server_->listen_after_bind();
   serving_done_ = true;
 }
+
+void HttpServer::drain() { s_.connections.drain(); }
 
 void HttpServer::stop() {
   // httplib's stop() is a no-op until the listen loop runs; a SIGTERM that

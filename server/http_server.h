@@ -21,6 +21,9 @@ class HttpServer {
   // Binds host:port (port 0: any free one); returns the port, or -1.
   int bind();
   void serve();  // blocks until stop()
+  // SIGTERM: idle connections close now, the others after their next answer
+  // (which says Connection: close); requests are still answered meanwhile.
+  void drain();
   // Safe before serve() has started listening: the stop is not lost.
   void stop();
 

@@ -11,6 +11,7 @@
 
 #include "server/auth.h"
 #include "server/config.h"
+#include "server/connections.h"
 #include "server/metrics.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
@@ -33,6 +34,7 @@ struct Services {
   SceneRegistry& scenes;
   PlanService& plans;
   Metrics& metrics;
+  Connections& connections;  // the HTTP connections and their threads
   const Authenticator& auth;
   const WebAssets* web;  // the UI served at /; nullptr for none
 };

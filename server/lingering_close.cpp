@@ -4,8 +4,6 @@
 #include <optional>
 #include <string>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -26,37 +24,14 @@ thread_local bool abandoned = false;
 constexpr auto kDrainTotal = std::chrono::seconds(5);
 constexpr int kDrainIdleMs = 1000;
 
-bool same_endpoint(const sockaddr_storage& a, const std::string& address, int port) {
-  char text[INET6_ADDRSTRLEN] = {};
-  int a_port = -1;
-  if (a.ss_family == AF_INET) {
-    const auto& v4 = reinterpret_cast<const sockaddr_in&>(a);
-    inet_ntop(AF_INET, &v4.sin_addr, text, sizeof text);
-    a_port = ntohs(v4.sin_port);
-  } else if (a.ss_family == AF_INET6) {
-    const auto& v6 = reinterpret_cast<const sockaddr_in6&>(a);
-    inet_ntop(AF_INET6, &v6.sin6_addr, text, sizeof text);
-    a_port = ntohs(v6.sin6_port);
-  } else {
-    return false;
-  }
-  // getnameinfo, which httplib uses, adds a zone to a link-local address.
-  return a_port == port && address.substr(0, address.find('%')) == text;
-}
-
 // httplib (0.11) shows a handler neither the socket nor the stream, only the
 // two endpoints, and its per-connection function is private. A TCP
 // connection is one pair of endpoints, so its socket is the open descriptor
 // with both.
 std::optional<int> socket_of(const httplib::Request& req) {
-  return find_descriptor([&req](int fd) {
-    sockaddr_storage peer{}, local{};
-    socklen_t peer_size = sizeof peer, local_size = sizeof local;
-    return getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &peer_size) == 0 &&
-           getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_size) == 0 &&
-           same_endpoint(peer, req.remote_addr, req.remote_port) &&
-           same_endpoint(local, req.local_addr, req.local_port);
-  });
+  const std::string key =
+      connection_key(req.local_addr, req.local_port, req.remote_addr, req.remote_port);
+  return find_descriptor([&key](int fd) { return connection_key(fd) == key; });
 }
 
 }  // namespace

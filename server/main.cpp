@@ -97,7 +97,9 @@ int main(int argc, char** argv) {
       {config->workers, config->max_plan_seconds, config->queue_limit, config->max_plans_per_token,
        config->lease_seconds, config->max_attempts, replica_name(*config)});
   Metrics metrics;
-  Services services{*config, *store, scenes, plans, metrics, auth, web ? &*web : nullptr};
+  Connections connections(config->http_threads);
+  Services services{*config, *store,      scenes, plans,
+                    metrics, connections, auth,   web ? &*web : nullptr};
   HttpServer http(services, std::move(listener));
   const int port = http.bind();
   if (port < 0) {
@@ -116,6 +118,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, SIG_DFL);
     std::signal(SIGINT, SIG_DFL);
     pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
+    http.drain();
     plans.shutdown(std::chrono::duration<double>(config->shutdown_grace_seconds));
     http.stop();
   });

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "server/connections.h"
 #include "server/plan_service.h"
 #include "server/scene_registry.h"
 #include "server/store.h"
@@ -31,7 +32,8 @@ void gauge(std::ostream& out, const char* name, const char* help, long value) {
 
 }  // namespace
 
-std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistry& scenes) const {
+std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistry& scenes,
+                            const Connections& connections) const {
   std::ostringstream out;
   out.precision(10);
   {
@@ -45,6 +47,25 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
   }
   durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
                     "Time to answer a request, by route pattern.");
+  const Connections::Stats http = connections.stats();
+  gauge(out, "mirsplan_http_threads", "Threads serving HTTP connections, one connection each.",
+        static_cast<long>(http.threads));
+  out << "# HELP mirsplan_http_connections Open HTTP connections: busy (a request read, its "
+         "answer not yet written), idle (kept alive between requests) and waiting (accepted, "
+         "no thread free yet).\n"
+         "# TYPE mirsplan_http_connections gauge\n"
+      << "mirsplan_http_connections{state=\"busy\"} " << http.busy << "\n"
+      << "mirsplan_http_connections{state=\"idle\"} "
+      << (http.open > http.busy ? http.open - http.busy : 0) << "\n"
+      << "mirsplan_http_connections{state=\"waiting\"} " << http.waiting << "\n";
+  out << "# HELP mirsplan_http_idle_connections_closed_total Idle kept-alive connections the "
+         "server closed before their timeout: for a connection that found every thread taken "
+         "(room), or at SIGTERM (shutdown).\n"
+         "# TYPE mirsplan_http_idle_connections_closed_total counter\n"
+      << "mirsplan_http_idle_connections_closed_total{reason=\"room\"} " << http.closed_for_room
+      << "\n"
+      << "mirsplan_http_idle_connections_closed_total{reason=\"shutdown\"} "
+      << http.closed_for_shutdown << "\n";
   const auto counts = store.plan_counts();
   out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n"
          "# TYPE mirsplan_plans gauge\n";

@@ -11,6 +11,7 @@
 
 namespace mirsplan::server {
 
+class Connections;
 class PlanService;
 class SceneRegistry;
 class Store;
@@ -18,7 +19,8 @@ class Store;
 class Metrics {
  public:
   void observe(const std::string& route, const std::string& method, int status, double seconds);
-  std::string render(PlanService& plans, Store& store, const SceneRegistry& scenes) const;
+  std::string render(PlanService& plans, Store& store, const SceneRegistry& scenes,
+                     const Connections& connections) const;
 
  private:
   mutable std::mutex mutex_;

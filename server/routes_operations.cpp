@@ -33,7 +33,7 @@ std::vector<Route> operation_routes(Services& s) {
        "/metrics",
        {{"GET",
          [&s](R, W res) {
-           set_body(res, s.metrics.render(s.plans, s.store, s.scenes),
+           set_body(res, s.metrics.render(s.plans, s.store, s.scenes, s.connections),
                     "text/plain; version=0.0.4; charset=utf-8");
          }}}},
       {"/openapi.yaml",

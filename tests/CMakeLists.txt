@@ -51,8 +51,8 @@ target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 mirsplan_layer_tests(cli test_cli.cpp)
 add_dependencies(cli_tests mirsplan)
 
-mirsplan_layer_tests(server test_plan_service.cpp test_scene_registry.cpp test_server_parts.cpp
-  test_store.cpp)
+mirsplan_layer_tests(server test_connections.cpp test_plan_service.cpp test_scene_registry.cpp
+  test_server_parts.cpp test_socket_lookup.cpp test_store.cpp)
 target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 
 # Under TSan (tests/sanitizers.sh) only the tests that run work on several
@@ -62,7 +62,8 @@ if(MIRSPLAN_SANITIZE STREQUAL "thread")
   add_executable(thread_tests
     core/test_cost_planner.cpp core/test_multistart.cpp core/test_nlopt_optimizer.cpp
     core/test_penetration_warm.cpp core/test_warm_start.cpp
-    server/test_plan_service.cpp server/test_scene_registry.cpp server/test_server_parts.cpp)
+    server/test_connections.cpp server/test_plan_service.cpp server/test_scene_registry.cpp
+    server/test_server_parts.cpp)
   target_include_directories(thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(thread_tests PRIVATE mirsplan_test_support mirsplan::thread_pool
                         mirsplan_server GTest::gtest_main Threads::Threads)
@@ -94,6 +95,13 @@ if(TARGET mirsplan-server)
     set_tests_properties(web_browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                          ENVIRONMENT "MIRSPLAN_SHARED_DIR=${MIRSPLAN_SHARED_DIR}")
   endif()
+  # Pooled clients (Node's fetch and http.Agent, Python's http.client) reusing
+  # their kept connections after idle pauses of 0-70 s (issue 26): about 100 s,
+  # nearly all of it idle, so it does not need the machine to itself.
+  add_test(NAME http_pooled_clients
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/pooled_clients.py)
+  set_tests_properties(http_pooled_clients PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>")
   # The soak's short form (tests/soak/soak.py; the README has the 20-minute
   # run): two minutes of mixed load on one server with --workers 2, every
   # answer, stream, log line and resource sample checked. Alone, so that its

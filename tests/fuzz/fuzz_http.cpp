@@ -213,8 +213,9 @@ class World {
   std::unique_ptr<SceneRegistry> scenes_ = make_registry(*store_);
   PlanService plans_{*store_, *scenes_, {1, 600, 4, 2, 30, 3, "fuzz"}};
   Metrics metrics_;
+  Connections connections_{1};
   Authenticator auth_;
-  Services services_{config, *store_, *scenes_, plans_, metrics_, auth_, nullptr};
+  Services services_{config, *store_, *scenes_, plans_, metrics_, connections_, auth_, nullptr};
   FuzzServer* server_ = nullptr;
   std::unique_ptr<HttpServer> http_;
 };

@@ -449,6 +449,9 @@ class ServiceTest(ServerTestCase):
             "mirsplan_workers": "gauge",
             "mirsplan_workers_busy": "gauge",
             "mirsplan_cost_evaluations_total": "counter",
+            "mirsplan_http_threads": "gauge",
+            "mirsplan_http_connections": "gauge",
+            "mirsplan_http_idle_connections_closed_total": "counter",
         }
         for family, kind in expected.items():
             self.assertEqual(types.get(family), kind, "# TYPE %s %s" % (family, kind))
@@ -1796,7 +1799,7 @@ class ConfigTest(ServerTestCase):
     FLAGS = ("host", "port", "workers", "queue-limit", "max-plan-seconds", "max-wait-seconds", "max-body-bytes",
              "data-dir", "auth-token-file", "log-format", "shutdown-grace-seconds", "web-root", "no-web",
              "database", "lease-seconds", "max-attempts", "replica-name", "tls-cert", "tls-key",
-             "max-scene-points", "max-plans-per-token", "scene-cache-mb")
+             "max-scene-points", "max-plans-per-token", "scene-cache-mb", "keep-alive-seconds")
 
     def test_help_lists_every_flag_and_its_environment_variable(self):
         proc = subprocess.run([server_binary(), "--help"], capture_output=True, timeout=20)

@@ -49,6 +49,7 @@ TEST(ServerConfig, DefaultsFlagsAndEnvironment) {
   EXPECT_EQ(defaults->queue_limit, 64u);
   EXPECT_EQ(defaults->data_dir, "./data");
   EXPECT_GE(defaults->workers, 1);
+  EXPECT_EQ(defaults->keep_alive_seconds, 120);
   ::setenv("MIRSPLAN_PORT", "9000", 1);
   ::setenv("MIRSPLAN_WORKERS", "3", 1);
   const auto from_env = parse({"--port", "9100", "--log-format=json"});
@@ -67,6 +68,8 @@ TEST(ServerConfig, BadFlagsAreNamed) {
   EXPECT_FALSE(parse({"--colour", "red"}, &message));
   EXPECT_NE(message.find("unknown flag '--colour'"), std::string::npos) << message;
   EXPECT_FALSE(parse({"--log-format", "xml"}, &message));
+  EXPECT_FALSE(parse({"--keep-alive-seconds", "0"}, &message));
+  EXPECT_NE(message.find("--keep-alive-seconds"), std::string::npos) << message;
   EXPECT_FALSE(parse({"--workers"}, &message));
   EXPECT_NE(message.find("needs a value"), std::string::npos) << message;
   EXPECT_NE(help_text().find("MIRSPLAN_QUEUE_LIMIT"), std::string::npos);
