@@ -1068,6 +1068,9 @@ paths:
         | `mirsplan_workers` | gauge | |
         | `mirsplan_workers_busy` | gauge | |
         | `mirsplan_cost_evaluations_total` | counter: cost evaluations of this replica's plans and port searches | |
+        | `mirsplan_http_threads` | gauge: threads serving HTTP connections, one connection each | |
+        | `mirsplan_http_connections` | gauge: open connections, `busy` (a request read, its answer not yet written), `idle` (kept alive) or `waiting` for a thread | `state` |
+        | `mirsplan_http_idle_connections_closed_total` | counter: idle connections closed before their keep-alive timeout, `room` (for a connection that found every thread taken) or `shutdown` (SIGTERM) | `reason` |
 
         `route` is the route pattern as in this document, e.g. `/v1/plans/{id}`.
       security: []

@@ -62,9 +62,9 @@ class Connections {
 
   struct Stats {
     std::size_t threads = 0;
-    std::size_t open = 0;     // connections on a thread
-    std::size_t busy = 0;     // of those, between a request's headers and its answer
-    std::size_t waiting = 0;  // accepted, waiting for a thread
+    std::size_t open = 0;                   // connections on a thread
+    std::size_t busy = 0;                   // of those, between a request's headers and its answer
+    std::size_t waiting = 0;                // accepted, waiting for a thread
     std::uint64_t closed_for_room = 0;      // idle ones closed for a waiting connection
     std::uint64_t closed_for_shutdown = 0;  // idle ones closed by drain() or the stop
   };

@@ -47,13 +47,12 @@ def closed_by_server(sock, timeout=2.0):
         return False
 
 
-def raw_get(server, path, close=False, timeout=5.0):
-    """GET on a fresh connection (asking to close it after the answer, or not),
-    read to the server's close: (head, body, seconds to the close)."""
+def exchange(server, request, timeout=5.0):
+    """Sends raw bytes on a fresh connection and reads to the server's close:
+    (head, body, seconds to the close)."""
     sock = socket.create_connection(("127.0.0.1", port_of(server)), timeout=timeout)
     start = time.monotonic()
-    ask = "Connection: close\r\n" if close else ""
-    sock.sendall(("GET %s HTTP/1.1\r\nHost: test\r\n%s\r\n" % (path, ask)).encode())
+    sock.sendall(request)
     data = b""
     while True:
         chunk = sock.recv(65536)
@@ -63,6 +62,12 @@ def raw_get(server, path, close=False, timeout=5.0):
     sock.close()
     head, _, body = data.partition(b"\r\n\r\n")
     return head.decode("latin-1"), body, time.monotonic() - start
+
+
+def raw_get(server, path, close=False):
+    """GET on a fresh connection (asking to close it after the answer, or not)."""
+    ask = "Connection: close\r\n" if close else ""
+    return exchange(server, ("GET %s HTTP/1.1\r\nHost: test\r\n%s\r\n" % (path, ask)).encode())
 
 
 def header(head, name):
@@ -178,17 +183,8 @@ class ConnectionsTest(base.ServerTestCase):
 
     def test_an_answer_that_ends_its_connection_does_not_also_offer_to_keep_it(self):
         server = self.start_server("--max-body-bytes", "2000")
-        sock = socket.create_connection(("127.0.0.1", port_of(server)), timeout=5)
-        sock.sendall(b"POST /v1/scenes HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\n"
-                     b"Content-Length: 5000\r\n\r\n" + b" " * 5000)
-        data = b""
-        while True:
-            chunk = sock.recv(65536)
-            if not chunk:
-                break
-            data += chunk
-        sock.close()
-        head = data.partition(b"\r\n\r\n")[0].decode("latin-1")
+        head, _, _ = exchange(server, b"POST /v1/scenes HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\n"
+                                      b"Content-Length: 5000\r\n\r\n" + b" " * 5000)
         self.assertTrue(head.startswith("HTTP/1.1 413"), head)
         self.assertEqual(header(head, "Connection"), ["close"])
         self.assertEqual(header(head, "Keep-Alive"), [])
