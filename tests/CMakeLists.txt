@@ -102,6 +102,12 @@ if(TARGET mirsplan-server)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/pooled_clients.py)
   set_tests_properties(http_pooled_clients PROPERTIES TIMEOUT 600
                        ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>")
+  # The Python client as pip installs it into a fresh venv, its suite run
+  # against the installed package.
+  add_test(NAME python_client_installed
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/python_client_installed.sh)
+  set_tests_properties(python_client_installed PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>")
   # The soak's short form (tests/soak/soak.py; the README has the 20-minute
   # run): two minutes of mixed load on one server with --workers 2, every
   # answer, stream, log line and resource sample checked. Alone, so that its

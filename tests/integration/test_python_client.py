@@ -3,9 +3,14 @@
 Each class starts mirsplan-server (`--port 0`, a temporary data dir, 2
 workers) and talks to it only through the client, except where a test
 compares the client's answer with a raw fetch of the same resource.
+
+With MIRSPLAN_CLIENT_INSTALLED set to a venv (python_client_installed.sh),
+the suite runs against the package pip installed there instead of the
+source tree.
 """
 
 import copy
+import importlib.metadata
 import math
 import os
 import re
@@ -17,7 +22,10 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "clients", "python"))
+REPO_ROOT = os.path.dirname(os.path.dirname(HERE))
+INSTALLED = os.environ.get("MIRSPLAN_CLIENT_INSTALLED")
+if not INSTALLED:
+    sys.path.insert(0, os.path.join(REPO_ROOT, "clients", "python"))
 
 from anatomy_fixtures import binary_stl, box_triangles, octahedron_obj  # noqa: E402
 from mirsplan_http import EXAMPLE_REQUEST, EXAMPLE_SCENE, Http, ServerProcess, server_binary, strict_json  # noqa: E402
@@ -454,6 +462,27 @@ class EventParserTest(unittest.TestCase):
     def test_data_that_is_not_an_object_is_a_response_error(self):
         with self.assertRaises(mirsplan_client.ResponseError):
             list(parse_events([b"event: progress\n", b"data: [1]\n", b"\n"]))
+
+
+class PackageTest(unittest.TestCase):
+    """The package under test, and its version: the project's."""
+
+    def test_the_package_is_the_installed_one_or_the_source_tree(self):
+        where = os.path.realpath(mirsplan_client.__file__)
+        if INSTALLED:
+            self.assertTrue(where.startswith(os.path.realpath(INSTALLED) + os.sep), where)
+            self.assertIn("site-packages", where)
+        else:
+            self.assertEqual(where, os.path.realpath(os.path.join(REPO_ROOT, "clients", "python",
+                                                                  "mirsplan_client", "__init__.py")))
+
+    def test_its_version_is_the_projects(self):
+        with open(os.path.join(REPO_ROOT, "CMakeLists.txt")) as f:
+            project = re.search(r"project\(mirsplan VERSION ([0-9.]+)", f.read()).group(1)
+        self.assertEqual(mirsplan_client.__version__, project)
+        self.assertIn("mirsplan-client-python/" + project + " ", mirsplan_client.transport.USER_AGENT)
+        if INSTALLED:
+            self.assertEqual(importlib.metadata.version("mirsplan-client"), project)
 
 
 if __name__ == "__main__":

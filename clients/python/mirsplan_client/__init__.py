@@ -1,8 +1,10 @@
 """A client for mirsplan-server, on Python's standard library only.
 
-Add the folder that holds this package (clients/python) to sys.path, or copy
-the package, and it runs as it is: in 3D Slicer's Python, in a notebook, in
-a pipeline. See the README section "Use mirsplan from Python".
+Install it with `pip install clients/python` (in 3D Slicer:
+slicer.util.pip_install), or add clients/python to sys.path, or copy the
+package: it needs nothing beyond the standard library, so it runs as it is in
+3D Slicer's Python, in a notebook, in a pipeline. See the README section "Use
+mirsplan from Python".
 
     from mirsplan_client import Client, ValidationError
     client = Client("http://127.0.0.1:8080")
@@ -29,8 +31,7 @@ from .errors import (
     ValidationError,
 )
 from .events import Event
-
-__version__ = "0.1.0"
+from .version import __version__
 
 __all__ = [
     "ApiError",

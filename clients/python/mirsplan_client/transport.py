@@ -19,8 +19,9 @@ import urllib.request
 from typing import Any, Dict, Iterator, Mapping, NamedTuple, Optional, Tuple
 
 from .errors import ConnectionFailedError, RequestTimeoutError, ResponseError, error_for_status
+from .version import __version__
 
-USER_AGENT = "mirsplan-client-python/0.1 (Python %s)" % platform.python_version()
+USER_AGENT = "mirsplan-client-python/%s (Python %s)" % (__version__, platform.python_version())
 
 
 class Reply(NamedTuple):
