@@ -123,9 +123,12 @@ class ConnectionsTest(base.ServerTestCase):
         for sock in fresh:
             self.addCleanup(sock.close)
         probe = kept(self, server)
-        samples = self.connection_metrics(probe)
+        # A client has its answer a moment before the server marks its connection idle.
+        deadline = time.monotonic() + 5
+        while metric_sum(self.connection_metrics(probe), "mirsplan_http_connections", state="idle") != 50:
+            self.assertLess(time.monotonic(), deadline, "not 50 idle connections")
+            time.sleep(0.05)
         probe.close()
-        self.assertEqual(metric_sum(samples, "mirsplan_http_connections", state="idle"), 50)
         start = time.monotonic()
         server.proc.send_signal(signal.SIGTERM)
         rc = server.proc.wait(10)

@@ -48,6 +48,9 @@ struct LoopbackServer {
     http.stop();
     serving.join();
   }
+  // Whether every connection is idle within two seconds: a client has its
+  // answer a moment before the server's logger marks the connection idle.
+  bool idle();
   // A keep-alive client that has had one answer.
   std::unique_ptr<httplib::Client> kept_client() {
     auto client = std::make_unique<httplib::Client>("127.0.0.1", port);
@@ -69,6 +72,10 @@ bool within_two_seconds(F done) {
   return true;
 }
 
+bool LoopbackServer::idle() {
+  return within_two_seconds([this] { return connections.stats().busy == 0; });
+}
+
 TEST(Connections, ANewConnectionGetsTheThreadOfTheOneIdleLongest) {
   LoopbackServer server;
   std::vector<std::unique_ptr<httplib::Client>> idle;
@@ -77,7 +84,7 @@ TEST(Connections, ANewConnectionGetsTheThreadOfTheOneIdleLongest) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_TRUE(within_two_seconds([&] { return server.connections.stats().open == kThreads; }));
-  EXPECT_EQ(server.connections.stats().busy, 0u);
+  EXPECT_TRUE(server.idle());
   // Every thread holds an idle connection; one more is answered now, not
   // after their 120 s.
   const auto start = std::chrono::steady_clock::now();
@@ -95,6 +102,7 @@ TEST(Connections, DrainClosesTheIdleOnesAndEndsEachOtherAfterItsAnswer) {
   std::vector<std::unique_ptr<httplib::Client>> idle;
   for (std::size_t i = 0; i < 3; ++i) idle.push_back(server.kept_client());
   EXPECT_TRUE(within_two_seconds([&] { return server.connections.stats().open == 3; }));
+  EXPECT_TRUE(server.idle());
   EXPECT_FALSE(server.connections.draining());
   server.connections.drain();
   EXPECT_TRUE(server.connections.draining());
