@@ -23,6 +23,7 @@ add_executable(mirsplan
   method_spec.cpp
   optima.cpp
   png.cpp
+  run_command.cpp
   summary.cpp
   surface_file.cpp)
 # Its own headers are included as "clients/cli/...".

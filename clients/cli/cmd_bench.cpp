@@ -49,72 +49,67 @@ int table1(Arguments& args) {
   std::vector<MethodSpec> methods;
   std::vector<Cell> cells;
   bool as_json = false;
-  try {
-    files = workload_files(args);
-    seeds = static_cast<int>(args.integer("seeds", 1, 1, 1000));
-    method = args.value("method");
-    compare = args.value("compare");
-    as_json = args.flag("json");
-    cells = parse_cells(args.value("cells").value_or(""));
-    args.finish();
-    if (method && compare) throw UsageError("--method and --compare exclude each other");
-    if (compare) methods = parse_method_list(*compare);
-    if (method) methods = {parse_method_spec(*method)};  // the same names and settings as --compare
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
-    return 2;
-  }
-  try {
-    // Default: the shipped example.
-    Workload workload = workload_or_example(files);
-    if (compare) {
-      Optima optima = load_optima(workload, optima_dir());
-      return compare_methods(workload, methods, cells, seeds, as_json, optima);
-    }
-    PlanRequest& request = workload.request;
-    const std::string& label = workload.label;
-    if (!methods.empty()) request.optimizer = methods[0].apply(request.optimizer);
-    const ThreadPool pool(hardware_threads());
-    RunControl callbacks;
-    callbacks.runner = &pool;
-    std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n",
-                 label.c_str(), seeds, request.optimizer.method.c_str(), request.engine.c_str(),
-                 pool.concurrency());
-    if (!as_json)
-      std::printf("%4s %6s %6s %-12s %12s %12s %9s %9s %9s %10s\n", "num", "degree", "steps",
-                  "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
-    api::json rows = api::json::array();
-    int num = 0;
-    for (const auto& [degree, steps] : cells) {
-      const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
-      ++num;
-      if (as_json) {
-        rows.push_back({{"degree", row.degree},
-                        {"steps", row.steps},
-                        {"method", row.method},
-                        {"initial_cost", row.initial_cost},
-                        {"cost", row.cost},
-                        {"initial_cost_per_step", row.initial_cost / row.steps},
-                        {"cost_per_step", row.cost / row.steps},
-                        {"evaluations", row.evaluations},
-                        {"time_ms", row.time_ms}});
-        std::fprintf(stderr, "  row %d/%zu done\n", num, cells.size());
-      } else {
-        std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num, row.degree,
-                    row.steps, row.method.c_str(), row.initial_cost, row.cost,
-                    row.initial_cost / row.steps, row.cost / row.steps, row.evaluations,
-                    row.time_ms);
-        std::fflush(stdout);
-      }
-    }
-    if (as_json) std::cout << rows.dump(1) << "\n";
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench table1: %s\n", e.what());
-    return 1;
-  }
+  return run_command(
+      "bench table1",
+      [&] {
+        files = workload_files(args);
+        seeds = static_cast<int>(args.integer("seeds", 1, 1, 1000));
+        method = args.value("method");
+        compare = args.value("compare");
+        as_json = args.flag("json");
+        cells = parse_cells(args.value("cells").value_or(""));
+        args.finish();
+        if (method && compare) throw UsageError("--method and --compare exclude each other");
+        if (compare) methods = parse_method_list(*compare);
+        if (method)
+          methods = {parse_method_spec(*method)};  // the same names and settings as --compare
+      },
+      [&]() -> int {
+        // Default: the shipped example.
+        Workload workload = workload_or_example(files);
+        if (compare) {
+          Optima optima = load_optima(workload, optima_dir());
+          return compare_methods(workload, methods, cells, seeds, as_json, optima);
+        }
+        PlanRequest& request = workload.request;
+        const std::string& label = workload.label;
+        if (!methods.empty()) request.optimizer = methods[0].apply(request.optimizer);
+        const ThreadPool pool(hardware_threads());
+        RunControl callbacks;
+        callbacks.runner = &pool;
+        std::fprintf(stderr, "Table I on %s: %d seed(s), method %s, engine %s, %d thread(s)\n",
+                     label.c_str(), seeds, request.optimizer.method.c_str(), request.engine.c_str(),
+                     pool.concurrency());
+        if (!as_json)
+          std::printf("%4s %6s %6s %-12s %12s %12s %9s %9s %9s %10s\n", "num", "degree", "steps",
+                      "method", "initial_G", "G_after", "init_G/S", "G/S", "evals", "time_ms");
+        api::json rows = api::json::array();
+        int num = 0;
+        for (const auto& [degree, steps] : cells) {
+          const Row row = run_cell(workload.scene, request, degree, steps, seeds, callbacks);
+          ++num;
+          if (as_json) {
+            rows.push_back({{"degree", row.degree},
+                            {"steps", row.steps},
+                            {"method", row.method},
+                            {"initial_cost", row.initial_cost},
+                            {"cost", row.cost},
+                            {"initial_cost_per_step", row.initial_cost / row.steps},
+                            {"cost_per_step", row.cost / row.steps},
+                            {"evaluations", row.evaluations},
+                            {"time_ms", row.time_ms}});
+            std::fprintf(stderr, "  row %d/%zu done\n", num, cells.size());
+          } else {
+            std::printf("%4d %6d %6d %-12s %12.3f %12.3f %9.3f %9.3f %9.0f %10.0f\n", num,
+                        row.degree, row.steps, row.method.c_str(), row.initial_cost, row.cost,
+                        row.initial_cost / row.steps, row.cost / row.steps, row.evaluations,
+                        row.time_ms);
+            std::fflush(stdout);
+          }
+        }
+        if (as_json) std::cout << rows.dump(1) << "\n";
+        return 0;
+      });
 }
 
 }  // namespace

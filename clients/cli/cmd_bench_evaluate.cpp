@@ -277,53 +277,49 @@ int bench_evaluate(Arguments& args) {
   std::optional<WorkloadFiles> given;
   int poses = kDefaultPoses, repeats = kDefaultRepeats;
   bool as_json = false;
-  try {
-    given = workload_files(args);
-    poses = static_cast<int>(args.integer("poses", kDefaultPoses, 2, 100000));
-    repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
-    as_json = args.flag("json");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench evaluate: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const TemporaryDirectory dir;
-    const std::vector<Workload> workloads = example_and(given);
-    // The scene file each process loads: the user's own, or the example written out.
-    std::vector<std::string> scene_files = {dir.file("example-scene.json")};
-    write_file_atomically(scene_files[0], api::scene_to_json(workloads[0].spec).dump());
-    if (given) scene_files.push_back(given->scene);
+  return run_command(
+      "bench evaluate",
+      [&] {
+        given = workload_files(args);
+        poses = static_cast<int>(args.integer("poses", kDefaultPoses, 2, 100000));
+        repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
+        as_json = args.flag("json");
+        args.finish();
+      },
+      [&]() -> int {
+        const TemporaryDirectory dir;
+        const std::vector<Workload> workloads = example_and(given);
+        // The scene file each process loads: the user's own, or the example written out.
+        std::vector<std::string> scene_files = {dir.file("example-scene.json")};
+        write_file_atomically(scene_files[0], api::scene_to_json(workloads[0].spec).dump());
+        if (given) scene_files.push_back(given->scene);
 
-    std::FILE* header = as_json ? stderr : stdout;
-    std::fprintf(
-        header,
-        "bench evaluate: %ld cores (nproc); %d poses of bench pd's random trajectories (seed %llu, "
-        "degree %d, %d steps), %d repeat(s), median of CPU times; `mirsplan evaluate` per pose = "
-        "(its "
-        "process time on %d poses - on 1 pose) / %d; (b) = bench pd's plain-libccd baseline\n\n",
-        ::sysconf(_SC_NPROCESSORS_ONLN), poses,
-        static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
-        bench::kTrajectorySteps, repeats, poses, poses - 1);
-    std::fflush(header);
-    api::json rows = api::json::array();
-    for (std::size_t i = 0; i < workloads.size(); ++i) {
-      const Row row = measure(workloads[i], scene_files[i], poses, repeats, dir);
-      if (as_json) {
-        rows.push_back(row_json(row));
-        std::fprintf(stderr, "  %s done\n", row.scene.c_str());
-      } else {
-        print_row(row);
-      }
-    }
-    if (as_json) std::cout << rows.dump(1) << "\n";
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench evaluate: %s\n", e.what());
-    return 1;
-  }
+        std::FILE* header = as_json ? stderr : stdout;
+        std::fprintf(header,
+                     "bench evaluate: %ld cores (nproc); %d poses of bench pd's random "
+                     "trajectories (seed %llu, "
+                     "degree %d, %d steps), %d repeat(s), median of CPU times; `mirsplan evaluate` "
+                     "per pose = "
+                     "(its "
+                     "process time on %d poses - on 1 pose) / %d; (b) = bench pd's plain-libccd "
+                     "baseline\n\n",
+                     ::sysconf(_SC_NPROCESSORS_ONLN), poses,
+                     static_cast<unsigned long long>(bench::kTrajectorySeed),
+                     bench::kTrajectoryDegree, bench::kTrajectorySteps, repeats, poses, poses - 1);
+        std::fflush(header);
+        api::json rows = api::json::array();
+        for (std::size_t i = 0; i < workloads.size(); ++i) {
+          const Row row = measure(workloads[i], scene_files[i], poses, repeats, dir);
+          if (as_json) {
+            rows.push_back(row_json(row));
+            std::fprintf(stderr, "  %s done\n", row.scene.c_str());
+          } else {
+            print_row(row);
+          }
+        }
+        if (as_json) std::cout << rows.dump(1) << "\n";
+        return 0;
+      });
 }
 
 }  // namespace mirsplan::cli

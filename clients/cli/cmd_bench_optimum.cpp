@@ -25,39 +25,34 @@ int bench_optimum(Arguments& args) {
   std::vector<MethodSpec> methods;
   std::vector<Cell> cells;
   int seeds = kExhaustiveSeeds;
-  try {
-    files = workload_files(args);
-    seeds = static_cast<int>(args.integer("seeds", kExhaustiveSeeds, 1, 100000));
-    methods = parse_method_list(args.value("methods").value_or(kExhaustiveMethods));
-    cells = parse_cells(args.value("cells").value_or(""));
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench optimum: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const Workload workload = workload_or_example(files);
-    Optima optima = load_optima(workload, optima_dir());
-    const auto started = std::chrono::steady_clock::now();
-    const int status = compare_methods(workload, methods, cells, seeds, false, optima);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    std::string methods_text;
-    for (const MethodSpec& m : methods) methods_text += (methods_text.empty() ? "" : ",") + m.label;
-    char line[160];
-    std::snprintf(line, sizeof line, "%zu cell(s), seeds 1..%d, %.0f s: ", cells.size(), seeds,
-                  seconds);
-    optima.searches.push_back(line + methods_text);
-    save_optima(optima);
-    std::printf("bench optimum: %s\nwrote %s\n", optima.searches.back().c_str(),
-                optima.path.c_str());
-    return status;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench optimum: %s\n", e.what());
-    return 1;
-  }
+  return run_command(
+      "bench optimum",
+      [&] {
+        files = workload_files(args);
+        seeds = static_cast<int>(args.integer("seeds", kExhaustiveSeeds, 1, 100000));
+        methods = parse_method_list(args.value("methods").value_or(kExhaustiveMethods));
+        cells = parse_cells(args.value("cells").value_or(""));
+        args.finish();
+      },
+      [&]() -> int {
+        const Workload workload = workload_or_example(files);
+        Optima optima = load_optima(workload, optima_dir());
+        const auto started = std::chrono::steady_clock::now();
+        const int status = compare_methods(workload, methods, cells, seeds, false, optima);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        std::string methods_text;
+        for (const MethodSpec& m : methods)
+          methods_text += (methods_text.empty() ? "" : ",") + m.label;
+        char line[160];
+        std::snprintf(line, sizeof line, "%zu cell(s), seeds 1..%d, %.0f s: ", cells.size(), seeds,
+                      seconds);
+        optima.searches.push_back(line + methods_text);
+        save_optima(optima);
+        std::printf("bench optimum: %s\nwrote %s\n", optima.searches.back().c_str(),
+                    optima.path.c_str());
+        return status;
+      });
 }
 
 }  // namespace mirsplan::cli

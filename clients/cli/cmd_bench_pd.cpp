@@ -294,66 +294,60 @@ int bench_pd(Arguments& args) {
   std::optional<WorkloadFiles> given;
   int n = kDefaultTrajectories, repeats = kDefaultRepeats;
   bool as_json = false;
-  try {
-    given = workload_files(args);
-    n = static_cast<int>(args.integer("trajectories", kDefaultTrajectories, 1, 100000));
-    repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
-    as_json = args.flag("json");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench pd: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const std::vector<Workload> workloads = example_and(given);
+  return run_command(
+      "bench pd",
+      [&] {
+        given = workload_files(args);
+        n = static_cast<int>(args.integer("trajectories", kDefaultTrajectories, 1, 100000));
+        repeats = static_cast<int>(args.integer("repeats", kDefaultRepeats, 1, 1000));
+        as_json = args.flag("json");
+        args.finish();
+      },
+      [&]() -> int {
+        const std::vector<Workload> workloads = example_and(given);
 
-    const Machine m = machine();
-    std::FILE* header = as_json ? stderr : stdout;
-    std::fprintf(header, "machine: %ld cores (nproc), %s\n", m.cores, m.cpu.c_str());
-    std::fprintf(
-        header,
-        "bench pd: %d fixed random trajectories (seed %llu) of degree %d at %d steps, %d "
-        "repeat(s), "
-        "median; (a) engine \"%s\" vs (b) plain libccd: ccdGJKPenetration, brute-force support "
-        "over every part's raw points, no culling, no warm start, libccd default tolerances, "
-        "max_iterations %lu%s\n\n",
-        n, static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
-        bench::kTrajectorySteps, repeats, kDefaultEngine, bench::kBaselineMaxIterations,
-        n == kDefaultTrajectories && repeats == kDefaultRepeats ? " (the defaults)" : "");
-    std::fflush(header);
+        const Machine m = machine();
+        std::FILE* header = as_json ? stderr : stdout;
+        std::fprintf(header, "machine: %ld cores (nproc), %s\n", m.cores, m.cpu.c_str());
+        std::fprintf(
+            header,
+            "bench pd: %d fixed random trajectories (seed %llu) of degree %d at %d steps, %d "
+            "repeat(s), "
+            "median; (a) engine \"%s\" vs (b) plain libccd: ccdGJKPenetration, brute-force support "
+            "over every part's raw points, no culling, no warm start, libccd default tolerances, "
+            "max_iterations %lu%s\n\n",
+            n, static_cast<unsigned long long>(bench::kTrajectorySeed), bench::kTrajectoryDegree,
+            bench::kTrajectorySteps, repeats, kDefaultEngine, bench::kBaselineMaxIterations,
+            n == kDefaultTrajectories && repeats == kDefaultRepeats ? " (the defaults)" : "");
+        std::fflush(header);
 
-    api::json rows = api::json::array();
-    rows.push_back({{"kind", "machine"}, {"nproc", m.cores}, {"cpu", m.cpu}});
-    for (const Workload& w : workloads) {
-      const CompareRow row = compare(w, n, repeats);
-      if (as_json) {
-        rows.push_back(compare_json(row));
-        std::fprintf(stderr, "  %s done\n", w.label.c_str());
-      } else {
-        print_compare(row);
-      }
-    }
+        api::json rows = api::json::array();
+        rows.push_back({{"kind", "machine"}, {"nproc", m.cores}, {"cpu", m.cpu}});
+        for (const Workload& w : workloads) {
+          const CompareRow row = compare(w, n, repeats);
+          if (as_json) {
+            rows.push_back(compare_json(row));
+            std::fprintf(stderr, "  %s done\n", w.label.c_str());
+          } else {
+            print_compare(row);
+          }
+        }
 
-    if (!as_json) {
-      std::printf(
-          "scaling, (a) only, synthetic abdomen; each group on its first row's request and "
-          "trajectories\n");
-      std::printf("%-7s %7s %9s %6s %12s %9s\n", "group", "organs", "points/o", "parts", "ms_per_G",
-                  "x_first");
-      std::fflush(stdout);
-    }
-    for (const ScalingRow& r : scaling("points", {3000, 30000, 300000}, n, repeats, as_json))
-      rows.push_back(scaling_json(r));
-    for (const ScalingRow& r : scaling("organs", {10, 100, 1000}, n, repeats, as_json))
-      rows.push_back(scaling_json(r));
-    if (as_json) std::cout << rows.dump(1) << "\n";
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench pd: %s\n", e.what());
-    return 1;
-  }
+        if (!as_json) {
+          std::printf(
+              "scaling, (a) only, synthetic abdomen; each group on its first row's request and "
+              "trajectories\n");
+          std::printf("%-7s %7s %9s %6s %12s %9s\n", "group", "organs", "points/o", "parts",
+                      "ms_per_G", "x_first");
+          std::fflush(stdout);
+        }
+        for (const ScalingRow& r : scaling("points", {3000, 30000, 300000}, n, repeats, as_json))
+          rows.push_back(scaling_json(r));
+        for (const ScalingRow& r : scaling("organs", {10, 100, 1000}, n, repeats, as_json))
+          rows.push_back(scaling_json(r));
+        if (as_json) std::cout << rows.dump(1) << "\n";
+        return 0;
+      });
 }
 
 }  // namespace mirsplan::cli

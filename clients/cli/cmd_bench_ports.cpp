@@ -156,110 +156,105 @@ int bench_ports(Arguments& args) {
   double radius = 150, spacing = 10;
   std::optional<long> max_evaluations;  // the ports' plan budget; the shipped entry keeps its own
   bool as_json = false;
-  try {
-    anatomy = args.value("anatomy").value_or("../shared/anatomy/hubmap-vh-male");
-    if (auto v = args.value("near")) near = parse_point(*v, "--near");
-    radius = static_cast<double>(args.integer("radius", 150, 1, 1000));
-    spacing = static_cast<double>(args.integer("spacing", 10, 1, 100));
-    if (args.value("max-evaluations"))
-      max_evaluations = args.integer("max-evaluations", 0, 1, 10000000);
-    png_dir = args.value("png-dir").value_or("");
-    as_json = args.flag("json");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench ports: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const Scene scene = load_scene(anatomy + "/scene.json");
-    const api::json surface = surface_document(anatomy + "/meshes/abdominal_skin.stl");
-    std::vector<fs::path> requests;
-    for (const auto& entry : fs::directory_iterator(anatomy + "/requests"))
-      if (entry.path().extension() == ".json") requests.push_back(entry.path());
-    std::sort(requests.begin(), requests.end());
-    const ThreadPool pool(hardware_threads());
-    api::json rows = api::json::array();
-    if (!as_json)
-      std::printf("%-18s %10s %21s %7s %6s %8s %10s %10s %7s\n", "target", "candidates",
-                  "rejected ang/len/box", "planned", "pruned", "wall s", "best G", "entry G",
-                  "ratio");
-    for (const fs::path& path : requests) {
-      const api::json shipped_doc = read_json_file(path.string());
-      const PlanRequest shipped = validated("plan request '" + path.string() + "'", [&] {
-        return api::parse_plan_request(shipped_doc, scene);
+  return run_command(
+      "bench ports",
+      [&] {
+        anatomy = args.value("anatomy").value_or("../shared/anatomy/hubmap-vh-male");
+        if (auto v = args.value("near")) near = parse_point(*v, "--near");
+        radius = static_cast<double>(args.integer("radius", 150, 1, 1000));
+        spacing = static_cast<double>(args.integer("spacing", 10, 1, 100));
+        if (args.value("max-evaluations"))
+          max_evaluations = args.integer("max-evaluations", 0, 1, 10000000);
+        png_dir = args.value("png-dir").value_or("");
+        as_json = args.flag("json");
+        args.finish();
+      },
+      [&]() -> int {
+        const Scene scene = load_scene(anatomy + "/scene.json");
+        const api::json surface = surface_document(anatomy + "/meshes/abdominal_skin.stl");
+        std::vector<fs::path> requests;
+        for (const auto& entry : fs::directory_iterator(anatomy + "/requests"))
+          if (entry.path().extension() == ".json") requests.push_back(entry.path());
+        std::sort(requests.begin(), requests.end());
+        const ThreadPool pool(hardware_threads());
+        api::json rows = api::json::array();
+        if (!as_json)
+          std::printf("%-18s %10s %21s %7s %6s %8s %10s %10s %7s\n", "target", "candidates",
+                      "rejected ang/len/box", "planned", "pruned", "wall s", "best G", "entry G",
+                      "ratio");
+        for (const fs::path& path : requests) {
+          const api::json shipped_doc = read_json_file(path.string());
+          const PlanRequest shipped = validated("plan request '" + path.string() + "'", [&] {
+            return api::parse_plan_request(shipped_doc, scene);
+          });
+          api::json doc = {{"goal", shipped_doc.at("goal")},
+                           {"candidates",
+                            {{"surface", surface},
+                             {"spacing", spacing},
+                             {"near", {near.x(), near.y(), near.z()}},
+                             {"radius", radius}}},
+                           {"start_depth", 15},
+                           {"max_angle", 60},
+                           {"max_length", 300},
+                           {"top", 5}};
+          for (const char* field : {"degree", "steps", "bounding_box", "probe", "optimizer",
+                                    "engine", "safety_margin", "length_weight"})
+            if (shipped_doc.contains(field)) doc[field] = shipped_doc[field];
+          if (max_evaluations) doc["optimizer"]["max_evaluations"] = *max_evaluations;
+          const PortSearchRequest request =
+              validated("port search for '" + path.string() + "'",
+                        [&] { return api::parse_port_search_request(doc, scene); });
+          Row row;
+          row.target = path.stem().string();
+          row.shipped = plan(scene, shipped, {{}, nullptr, &pool});
+          PortSearchControl control;
+          control.runner = &pool;
+          const auto t0 = std::chrono::steady_clock::now();
+          row.result = search_ports(scene, request, control);
+          row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const PortSearchResult& r = row.result;
+          const double best = r.top.empty() ? NAN : r.top.front().plan.cost;
+          const bool best_feasible = !r.top.empty() && r.top.front().plan.feasible;
+          if (!png_dir.empty()) {
+            fs::create_directories(png_dir);
+            write_file_atomically(png_dir + "/ports-" + row.target + ".png",
+                                  heat_map(r, spacing, shipped.entry_point, shipped.goal));
+          }
+          if (as_json) {
+            rows.push_back(
+                {{"target", row.target},
+                 {"candidates", r.candidates.size()},
+                 {"rejected",
+                  {{"angle", r.rejected_angle},
+                   {"length", r.rejected_length},
+                   {"too_close", r.rejected_too_close},
+                   {"box", r.rejected_box}}},
+                 {"planned", r.planned},
+                 {"pruned", r.pruned},
+                 {"wall_s", row.wall_s},
+                 {"best_cost", best},
+                 {"best_feasible", best_feasible},
+                 {"best_entry_point",
+                  r.top.empty()
+                      ? api::json(nullptr)
+                      : api::json({r.candidates[r.top.front().candidate].entry_point.x(),
+                                   r.candidates[r.top.front().candidate].entry_point.y(),
+                                   r.candidates[r.top.front().candidate].entry_point.z()})},
+                 {"entry_cost", row.shipped.cost},
+                 {"entry_feasible", row.shipped.feasible}});
+          } else {
+            char rejected[64];
+            std::snprintf(rejected, sizeof rejected, "%d/%d/%d", r.rejected_angle,
+                          r.rejected_length, r.rejected_box);
+            std::printf("%-18s %10zu %21s %7d %6d %8.2f %10.3f %10.3f %7.3f\n", row.target.c_str(),
+                        r.candidates.size(), rejected, r.planned, r.pruned, row.wall_s, best,
+                        row.shipped.cost, row.shipped.cost > 0 ? best / row.shipped.cost : NAN);
+            std::fflush(stdout);
+          }
+        }
+        if (as_json) std::cout << rows.dump(1) << "\n";
+        return 0;
       });
-      api::json doc = {{"goal", shipped_doc.at("goal")},
-                       {"candidates",
-                        {{"surface", surface},
-                         {"spacing", spacing},
-                         {"near", {near.x(), near.y(), near.z()}},
-                         {"radius", radius}}},
-                       {"start_depth", 15},
-                       {"max_angle", 60},
-                       {"max_length", 300},
-                       {"top", 5}};
-      for (const char* field : {"degree", "steps", "bounding_box", "probe", "optimizer", "engine",
-                                "safety_margin", "length_weight"})
-        if (shipped_doc.contains(field)) doc[field] = shipped_doc[field];
-      if (max_evaluations) doc["optimizer"]["max_evaluations"] = *max_evaluations;
-      const PortSearchRequest request = validated("port search for '" + path.string() + "'", [&] {
-        return api::parse_port_search_request(doc, scene);
-      });
-      Row row;
-      row.target = path.stem().string();
-      row.shipped = plan(scene, shipped, {{}, nullptr, &pool});
-      PortSearchControl control;
-      control.runner = &pool;
-      const auto t0 = std::chrono::steady_clock::now();
-      row.result = search_ports(scene, request, control);
-      row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const PortSearchResult& r = row.result;
-      const double best = r.top.empty() ? NAN : r.top.front().plan.cost;
-      const bool best_feasible = !r.top.empty() && r.top.front().plan.feasible;
-      if (!png_dir.empty()) {
-        fs::create_directories(png_dir);
-        write_file_atomically(png_dir + "/ports-" + row.target + ".png",
-                              heat_map(r, spacing, shipped.entry_point, shipped.goal));
-      }
-      if (as_json) {
-        rows.push_back(
-            {{"target", row.target},
-             {"candidates", r.candidates.size()},
-             {"rejected",
-              {{"angle", r.rejected_angle},
-               {"length", r.rejected_length},
-               {"too_close", r.rejected_too_close},
-               {"box", r.rejected_box}}},
-             {"planned", r.planned},
-             {"pruned", r.pruned},
-             {"wall_s", row.wall_s},
-             {"best_cost", best},
-             {"best_feasible", best_feasible},
-             {"best_entry_point",
-              r.top.empty() ? api::json(nullptr)
-                            : api::json({r.candidates[r.top.front().candidate].entry_point.x(),
-                                         r.candidates[r.top.front().candidate].entry_point.y(),
-                                         r.candidates[r.top.front().candidate].entry_point.z()})},
-             {"entry_cost", row.shipped.cost},
-             {"entry_feasible", row.shipped.feasible}});
-      } else {
-        char rejected[64];
-        std::snprintf(rejected, sizeof rejected, "%d/%d/%d", r.rejected_angle, r.rejected_length,
-                      r.rejected_box);
-        std::printf("%-18s %10zu %21s %7d %6d %8.2f %10.3f %10.3f %7.3f\n", row.target.c_str(),
-                    r.candidates.size(), rejected, r.planned, r.pruned, row.wall_s, best,
-                    row.shipped.cost, row.shipped.cost > 0 ? best / row.shipped.cost : NAN);
-        std::fflush(stdout);
-      }
-    }
-    if (as_json) std::cout << rows.dump(1) << "\n";
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench ports: %s\n", e.what());
-    return 1;
-  }
 }
 
 }  // namespace mirsplan::cli

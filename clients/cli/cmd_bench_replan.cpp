@@ -93,81 +93,77 @@ int bench_replan(Arguments& args) {
   std::optional<WorkloadFiles> given;
   int seeds = 5, moves = 3;
   bool as_json = false;
-  try {
-    given = workload_files(args);
-    seeds = static_cast<int>(args.integer("seeds", 5, 1, 1000));
-    moves = static_cast<int>(args.integer("moves", 3, 1, 1000));
-    as_json = args.flag("json");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan bench replan: %s\n", e.what());
-    return 2;
-  }
-  try {
-    Workload workload = workload_or_example(given);
-    PlanRequest& request = workload.request;
-    request.initial_control_points.clear();
-    const ThreadPool pool(hardware_threads());
-    RunControl callbacks;
-    callbacks.runner = &pool;
-    std::fprintf(
-        stderr,
-        "Warm re-planning on %s: goal moved %.0f mm, seeds 1..%d x %d move(s) per cell, method %s, "
-        "engine %s, %d thread(s)\n",
-        workload.label.c_str(), kMove, seeds, moves, request.optimizer.method.c_str(),
-        request.engine.c_str(), pool.concurrency());
-    if (!as_json)
-      std::printf("%6s %6s %9s %9s %10s %9s %9s %11s %11s %11s\n", "degree", "steps", "cold_ms",
-                  "warm_ms", "warm/cold", "cold_ev", "warm_ev", "cold_gap", "warm_gap",
-                  "warm_worst");
-    api::json rows = api::json::array();
-    std::vector<double> ratios;
-    int fast = 0, close = 0, close_worst = 0, cells = 0;
-    for (int steps : {50, 100, 150}) {
-      for (int degree = 3; degree <= 7; ++degree) {
-        request.degree = degree;
-        request.steps = steps;
-        const CellResult c = run_cell(workload.scene, request, seeds, moves, callbacks);
-        const double ratio = c.warm_ms / c.cold_ms;
-        ratios.push_back(ratio);
-        ++cells;
-        fast += ratio <= kTimeGoal;
-        close += c.warm_gap <= kCostGap;
-        close_worst += c.warm_worst_gap <= kCostGap;
-        if (as_json) {
-          rows.push_back({{"degree", degree},
-                          {"steps", steps},
-                          {"cold_ms", c.cold_ms},
-                          {"warm_ms", c.warm_ms},
-                          {"time_ratio", ratio},
-                          {"cold_evaluations", c.cold_evaluations},
-                          {"warm_evaluations", c.warm_evaluations},
-                          {"cold_gap", c.cold_gap},
-                          {"warm_gap", c.warm_gap},
-                          {"warm_worst_gap", c.warm_worst_gap}});
-        } else {
-          std::printf("%6d %6d %9.1f %9.1f %10.2f %9.0f %9.0f %10.2f%% %10.2f%% %10.2f%%\n", degree,
-                      steps, c.cold_ms, c.warm_ms, ratio, c.cold_evaluations, c.warm_evaluations,
-                      100 * c.cold_gap, 100 * c.warm_gap, 100 * c.warm_worst_gap);
-          std::fflush(stdout);
+  return run_command(
+      "bench replan",
+      [&] {
+        given = workload_files(args);
+        seeds = static_cast<int>(args.integer("seeds", 5, 1, 1000));
+        moves = static_cast<int>(args.integer("moves", 3, 1, 1000));
+        as_json = args.flag("json");
+        args.finish();
+      },
+      [&]() -> int {
+        Workload workload = workload_or_example(given);
+        PlanRequest& request = workload.request;
+        request.initial_control_points.clear();
+        const ThreadPool pool(hardware_threads());
+        RunControl callbacks;
+        callbacks.runner = &pool;
+        std::fprintf(stderr,
+                     "Warm re-planning on %s: goal moved %.0f mm, seeds 1..%d x %d move(s) per "
+                     "cell, method %s, "
+                     "engine %s, %d thread(s)\n",
+                     workload.label.c_str(), kMove, seeds, moves, request.optimizer.method.c_str(),
+                     request.engine.c_str(), pool.concurrency());
+        if (!as_json)
+          std::printf("%6s %6s %9s %9s %10s %9s %9s %11s %11s %11s\n", "degree", "steps", "cold_ms",
+                      "warm_ms", "warm/cold", "cold_ev", "warm_ev", "cold_gap", "warm_gap",
+                      "warm_worst");
+        api::json rows = api::json::array();
+        std::vector<double> ratios;
+        int fast = 0, close = 0, close_worst = 0, cells = 0;
+        for (int steps : {50, 100, 150}) {
+          for (int degree = 3; degree <= 7; ++degree) {
+            request.degree = degree;
+            request.steps = steps;
+            const CellResult c = run_cell(workload.scene, request, seeds, moves, callbacks);
+            const double ratio = c.warm_ms / c.cold_ms;
+            ratios.push_back(ratio);
+            ++cells;
+            fast += ratio <= kTimeGoal;
+            close += c.warm_gap <= kCostGap;
+            close_worst += c.warm_worst_gap <= kCostGap;
+            if (as_json) {
+              rows.push_back({{"degree", degree},
+                              {"steps", steps},
+                              {"cold_ms", c.cold_ms},
+                              {"warm_ms", c.warm_ms},
+                              {"time_ratio", ratio},
+                              {"cold_evaluations", c.cold_evaluations},
+                              {"warm_evaluations", c.warm_evaluations},
+                              {"cold_gap", c.cold_gap},
+                              {"warm_gap", c.warm_gap},
+                              {"warm_worst_gap", c.warm_worst_gap}});
+            } else {
+              std::printf("%6d %6d %9.1f %9.1f %10.2f %9.0f %9.0f %10.2f%% %10.2f%% %10.2f%%\n",
+                          degree, steps, c.cold_ms, c.warm_ms, ratio, c.cold_evaluations,
+                          c.warm_evaluations, 100 * c.cold_gap, 100 * c.warm_gap,
+                          100 * c.warm_worst_gap);
+              std::fflush(stdout);
+            }
+          }
         }
-      }
-    }
-    if (as_json) {
-      std::cout << rows.dump(1) << "\n";
-    } else {
-      std::printf(
-          "median warm/cold time over the cells %.2f (goal <= %.1f: %d of %d cells); warm G within "
-          "%.0f%% of the best cold G: median in %d, worst in %d of %d cells\n",
-          median(ratios), kTimeGoal, fast, cells, 100 * kCostGap, close, close_worst, cells);
-    }
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan bench replan: %s\n", e.what());
-    return 1;
-  }
+        if (as_json) {
+          std::cout << rows.dump(1) << "\n";
+        } else {
+          std::printf(
+              "median warm/cold time over the cells %.2f (goal <= %.1f: %d of %d cells); warm G "
+              "within "
+              "%.0f%% of the best cold G: median in %d, worst in %d of %d cells\n",
+              median(ratios), kTimeGoal, fast, cells, 100 * kCostGap, close, close_worst, cells);
+        }
+        return 0;
+      });
 }
 
 }  // namespace mirsplan::cli

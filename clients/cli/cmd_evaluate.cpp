@@ -13,36 +13,30 @@ namespace mirsplan::cli {
 
 int run_evaluate(Arguments& args) {
   std::string scene_path, request_path, out;
-  try {
-    scene_path = args.required("scene");
-    request_path = args.required("request");
-    out = args.value("out").value_or("");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan evaluate: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const Scene scene = load_scene(scene_path);
-    const api::json doc = load_document(request_path, "evaluate request");
-    const EvaluateRequest request = validated("evaluate request '" + request_path + "'", [&] {
-      return api::parse_evaluate_request(doc, scene);
-    });
-    const EvaluateResult result = evaluate(scene, request);
-    // Indented like every document the CLI writes (dump(1)).
-    emit_text(out, api::evaluate_result_text(result, scene, request.trace, 1));
-    const std::size_t poses =
-        request.use_tips ? request.tips.size() : static_cast<std::size_t>(request.steps);
-    std::fprintf(stderr, "G = %.3f, G/S = %.4f over %zu poses, feasible: %s\n", result.cost,
-                 result.cost_per_step, poses, result.feasible ? "yes" : "no");
-    print_depths(stderr, result.max_penetration_by_object, scene);
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan evaluate: %s\n", e.what());
-    return 1;
-  }
+  return run_command(
+      "evaluate",
+      [&] {
+        scene_path = args.required("scene");
+        request_path = args.required("request");
+        out = args.value("out").value_or("");
+        args.finish();
+      },
+      [&]() -> int {
+        const Scene scene = load_scene(scene_path);
+        const api::json doc = load_document(request_path, "evaluate request");
+        const EvaluateRequest request = validated("evaluate request '" + request_path + "'", [&] {
+          return api::parse_evaluate_request(doc, scene);
+        });
+        const EvaluateResult result = evaluate(scene, request);
+        // Indented like every document the CLI writes (dump(1)).
+        emit_text(out, api::evaluate_result_text(result, scene, request.trace, 1));
+        const std::size_t poses =
+            request.use_tips ? request.tips.size() : static_cast<std::size_t>(request.steps);
+        std::fprintf(stderr, "G = %.3f, G/S = %.4f over %zu poses, feasible: %s\n", result.cost,
+                     result.cost_per_step, poses, result.feasible ? "yes" : "no");
+        print_depths(stderr, result.max_penetration_by_object, scene);
+        return 0;
+      });
 }
 
 }  // namespace mirsplan::cli

@@ -51,49 +51,44 @@ void print_progress(std::size_t done, std::size_t total, const api::json& r) {
 int run_scene_import(Arguments& args) {
   std::string manifest_path, scene_out, report_out;
   bool quiet = false;
-  try {
-    manifest_path = args.required("manifest");
-    scene_out = args.value("scene-out").value_or("");
-    report_out = args.value("report").value_or("");
-    quiet = args.flag("quiet");
-    args.finish();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mirsplan scene-import: %s\n", e.what());
-    return 2;
-  }
-  try {
-    const api::json doc = load_document(manifest_path, "import manifest");
-    const std::string what = "import manifest '" + manifest_path + "'";
-    const api::ImportManifest manifest =
-        validated(what, [&] { return api::parse_import_manifest(doc); });
-    const api::ImportFiles files =
-        validated(what, [&] { return read_named_files(manifest, folder_of(manifest_path)); });
-    const ThreadPool pool(hardware_threads());
-    api::ImportProgress progress;
-    if (!quiet) progress = print_progress;
-    const api::SceneImport imported =
-        validated(what, [&] { return api::import_scene(manifest, files, &pool, progress); });
-    // What `plan` and POST /v1/scenes will do with it, before anything is written.
-    validated("imported scene", [&] { return api::build_scene(imported.scene); });
-    // Serialise both before writing either, so a failure leaves no half pair.
-    const std::string scene_text = api::scene_to_json(imported.scene).dump();
-    const std::string report_text = imported.report.dump(2) + "\n";
-    if (!report_out.empty()) write_file_atomically(report_out, report_text);
-    emit_text(scene_out, scene_text);
-    if (!quiet) {
-      for (const auto& warning : imported.report["warnings"])
-        std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
-      std::fprintf(stderr, "imported %zu objects, %d parts, %d points in %.2f s\n",
-                   imported.scene.objects.size(), imported.report["parts"].get<int>(),
-                   imported.report["points"].get<int>(), imported.report["seconds"].get<double>());
-    }
-    return 0;
-  } catch (const InputError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mirsplan scene-import: %s\n", e.what());
-    return 1;
-  }
+  return run_command(
+      "scene-import",
+      [&] {
+        manifest_path = args.required("manifest");
+        scene_out = args.value("scene-out").value_or("");
+        report_out = args.value("report").value_or("");
+        quiet = args.flag("quiet");
+        args.finish();
+      },
+      [&]() -> int {
+        const api::json doc = load_document(manifest_path, "import manifest");
+        const std::string what = "import manifest '" + manifest_path + "'";
+        const api::ImportManifest manifest =
+            validated(what, [&] { return api::parse_import_manifest(doc); });
+        const api::ImportFiles files =
+            validated(what, [&] { return read_named_files(manifest, folder_of(manifest_path)); });
+        const ThreadPool pool(hardware_threads());
+        api::ImportProgress progress;
+        if (!quiet) progress = print_progress;
+        const api::SceneImport imported =
+            validated(what, [&] { return api::import_scene(manifest, files, &pool, progress); });
+        // What `plan` and POST /v1/scenes will do with it, before anything is written.
+        validated("imported scene", [&] { return api::build_scene(imported.scene); });
+        // Serialise both before writing either, so a failure leaves no half pair.
+        const std::string scene_text = api::scene_to_json(imported.scene).dump();
+        const std::string report_text = imported.report.dump(2) + "\n";
+        if (!report_out.empty()) write_file_atomically(report_out, report_text);
+        emit_text(scene_out, scene_text);
+        if (!quiet) {
+          for (const auto& warning : imported.report["warnings"])
+            std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
+          std::fprintf(stderr, "imported %zu objects, %d parts, %d points in %.2f s\n",
+                       imported.scene.objects.size(), imported.report["parts"].get<int>(),
+                       imported.report["points"].get<int>(),
+                       imported.report["seconds"].get<double>());
+        }
+        return 0;
+      });
 }
 
 }  // namespace mirsplan::cli

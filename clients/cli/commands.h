@@ -1,6 +1,7 @@
 // The CLI's commands, one file each, and the small argument parser they share.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +32,14 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A command in its two stages, with the CLI's exit codes: `parse` reads the
+// options (a UsageError is printed as "mirsplan NAME: ..." and exits 2);
+// `run` does the work and returns the exit code (an InputError, already
+// reported where it was found, exits 2; any other exception is printed the
+// same way and exits 1).
+int run_command(const char* name, const std::function<void()>& parse,
+                const std::function<int()>& run);
 
 int run_plan(Arguments& args);
 int run_evaluate(Arguments& args);
