@@ -16,10 +16,6 @@ namespace {
 // The connection this thread serves, while one of its requests is busy.
 thread_local std::string busy_key;
 
-std::string key_of(const httplib::Request& req) {
-  return connection_key(req.local_addr, req.local_port, req.remote_addr, req.remote_port);
-}
-
 // How often a stop looks again for connections that became idle.
 constexpr auto kStopPoll = std::chrono::milliseconds(20);
 
@@ -74,12 +70,15 @@ void Connections::run_thread() {
     lock.lock();
     --open_;
     if (room_pending_ > 0) --room_pending_;
-    if (!busy_key.empty()) {
-      // A request whose answer was never logged (httplib gave up on it).
-      if (const auto it = busy_.find(busy_key); it != busy_.end()) busy_.erase(it);
-      busy_key.clear();
-    }
+    // A request whose answer was never logged (httplib gave up on it).
+    release_busy();
   }
+}
+
+void Connections::release_busy() {
+  if (busy_key.empty()) return;
+  if (const auto it = busy_.find(busy_key); it != busy_.end()) busy_.erase(it);
+  busy_key.clear();
 }
 
 void Connections::enqueue(std::function<void()> job) {
@@ -127,17 +126,16 @@ void Connections::shutdown() {
 }
 
 void Connections::request_started(const httplib::Request& req) {
-  std::string key = key_of(req);
+  std::string key =
+      connection_key(req.local_addr, req.local_port, req.remote_addr, req.remote_port);
   std::lock_guard lock(mutex_);
   busy_.insert(key);
   busy_key = std::move(key);
 }
 
-bool Connections::request_answered(const httplib::Request& req) {
-  const std::string key = busy_key.empty() ? key_of(req) : busy_key;
+bool Connections::request_answered() {
   std::lock_guard lock(mutex_);
-  if (const auto it = busy_.find(key); it != busy_.end()) busy_.erase(it);
-  busy_key.clear();
+  release_busy();
   // Read under the same lock as drain() sets it: either drain()'s scan sees
   // this connection idle, or this answer sees the drain.
   return draining_;
@@ -169,14 +167,14 @@ std::size_t Connections::close_idle(std::size_t at_most, Reason reason) {
     long idle_ms;
   };
   std::vector<Idle> idle;
-  for (const int fd : connections_on(port)) {
-    const auto key = connection_key(fd);
-    const auto activity = connection_activity(fd);
-    if (!key || !activity) continue;
+  for (ConnectionSocket& socket : connections_on(port)) {
+    const auto activity = connection_activity(socket.fd);
+    if (!activity) continue;
     // Bytes waiting, or data received after the last answer went out: a
     // request is arriving (its headers are not all read yet).
     if (activity->unread_bytes > 0 || activity->received_ms_ago < activity->sent_ms_ago) continue;
-    idle.push_back({fd, *key, std::min(activity->received_ms_ago, activity->sent_ms_ago)});
+    idle.push_back({socket.fd, std::move(socket.key),
+                    std::min(activity->received_ms_ago, activity->sent_ms_ago)});
   }
   std::stable_sort(idle.begin(), idle.end(),
                    [](const Idle& a, const Idle& b) { return a.idle_ms > b.idle_ms; });
@@ -188,14 +186,16 @@ std::size_t Connections::close_idle(std::size_t at_most, Reason reason) {
     if (busy_.count(connection.key)) continue;
     if (!shutdown_connection(connection.fd, connection.key)) continue;
     ++closed;
-    ++(reason == Reason::room ? closed_.closed_for_room : closed_.closed_for_shutdown);
+    ++(reason == Reason::room ? closed_for_room_ : closed_for_shutdown_);
   }
   return closed;
 }
 
 Connections::Stats Connections::stats() const {
   std::lock_guard lock(mutex_);
-  Stats s = closed_;
+  Stats s;
+  s.closed_for_room = closed_for_room_;
+  s.closed_for_shutdown = closed_for_shutdown_;
   s.threads = thread_count_;
   s.open = open_;
   s.busy = busy_.size();

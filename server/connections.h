@@ -52,7 +52,7 @@ class Connections {
   // the connection is busy and never closed for being idle.
   void request_started(const httplib::Request& req);
   // Returns whether the connection is to end after this answer (draining).
-  bool request_answered(const httplib::Request& req);
+  bool request_answered();
 
   // From now on no connection stays idle: the idle ones are closed now, and
   // each busy one once its answer is written (its answer says
@@ -77,6 +77,8 @@ class Connections {
   void make_room();
   void shutdown();
   void run_thread();
+  // Unmarks the busy connection of the calling thread, if any (mutex_ held).
+  void release_busy();
   // Closes up to `at_most` idle connections, longest idle first; returns how many.
   std::size_t close_idle(std::size_t at_most, Reason reason);
 
@@ -94,7 +96,7 @@ class Connections {
   bool draining_ = false;
   int port_ = -1;
   std::multiset<std::string> busy_;  // connection keys (socket_lookup.h)
-  Stats closed_;                     // only its two counters are kept here
+  std::uint64_t closed_for_room_ = 0, closed_for_shutdown_ = 0;
 };
 
 }  // namespace mirsplan::server

@@ -303,7 +303,7 @@ void HttpServer::install_hooks() {
     // httplib calls this once the answer is written: the moment to end a
     // connection whose body was left unread, or any connection once the
     // server drains.
-    if (s_.connections.request_answered(req)) abandon_connection();
+    if (s_.connections.request_answered()) abandon_connection();
     end_abandoned_connection(req);
   });
   // After httplib has added its own connection headers, before they are

@@ -42,12 +42,28 @@ std::optional<std::pair<std::string, int>> endpoint(const sockaddr_storage& a) {
   return std::nullopt;
 }
 
-std::optional<int> local_port(int fd) {
+std::optional<std::pair<std::string, int>> local_endpoint(int fd) {
   sockaddr_storage local{};
   socklen_t size = sizeof local;
   if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &size) != 0) return std::nullopt;
-  const auto end = endpoint(local);
-  return end ? std::optional<int>(end->second) : std::nullopt;
+  return endpoint(local);
+}
+
+std::optional<int> local_port(int fd) {
+  const auto local = local_endpoint(fd);
+  return local ? std::optional<int>(local->second) : std::nullopt;
+}
+
+// The key of a connected TCP socket whose local port is `port` (any, if -1).
+std::optional<std::string> key_on_port(int fd, int port) {
+  const auto local = local_endpoint(fd);
+  if (!local || (port >= 0 && local->second != port)) return std::nullopt;
+  sockaddr_storage peer{};
+  socklen_t size = sizeof peer;
+  if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &size) != 0) return std::nullopt;
+  const auto remote = endpoint(peer);
+  if (!remote) return std::nullopt;
+  return connection_key(local->first, local->second, remote->first, remote->second);
 }
 
 }  // namespace
@@ -79,24 +95,12 @@ std::string connection_key(const std::string& local_address, int local_port,
          std::to_string(peer_port);
 }
 
-std::optional<std::string> connection_key(int fd) {
-  sockaddr_storage peer{}, local{};
-  socklen_t peer_size = sizeof peer, local_size = sizeof local;
-  if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &peer_size) != 0 ||
-      getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_size) != 0)
-    return std::nullopt;
-  const auto p = endpoint(peer), l = endpoint(local);
-  if (!p || !l) return std::nullopt;
-  return connection_key(l->first, l->second, p->first, p->second);
-}
+std::optional<std::string> connection_key(int fd) { return key_on_port(fd, -1); }
 
-std::vector<int> connections_on(int port) {
-  std::vector<int> found;
+std::vector<ConnectionSocket> connections_on(int port) {
+  std::vector<ConnectionSocket> found;
   each_descriptor([&](int fd) {
-    sockaddr_storage peer{};
-    socklen_t size = sizeof peer;
-    if (local_port(fd) == port && getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &size) == 0)
-      found.push_back(fd);
+    if (auto key = key_on_port(fd, port)) found.push_back({fd, std::move(*key)});
     return true;
   });
   return found;

@@ -25,9 +25,13 @@ std::string connection_key(const std::string& local_address, int local_port,
 // The key of a connected TCP socket; nullopt for anything else.
 std::optional<std::string> connection_key(int fd);
 
-// The connected TCP sockets whose local port is `port`: a server's
-// connections (its listening socket is not connected).
-std::vector<int> connections_on(int port);
+// The connected TCP sockets whose local port is `port`, with their keys: a
+// server's connections (its listening socket is not connected).
+struct ConnectionSocket {
+  int fd;
+  std::string key;
+};
+std::vector<ConnectionSocket> connections_on(int port);
 
 // Shuts down (both ways) the connection `key`, if `fd` is still its socket.
 // Safe against the descriptor having been closed and reused meanwhile: the

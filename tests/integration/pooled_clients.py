@@ -18,7 +18,6 @@ import http.client
 import json
 import os
 import random
-import re
 import subprocess
 import sys
 import tempfile
@@ -115,7 +114,7 @@ class PooledClientsTest(unittest.TestCase):
         raise AssertionError("no %s in /metrics" % line_prefix)
 
     def test_200_tries_after_idle_pauses_of_0_to_70_s_all_answered_on_their_kept_connection(self):
-        port = int(re.search(r":(\d+)$", self.server.base_url).group(1))
+        port = Http(self.server.base_url).port
         all_pauses = pauses()
         by_client = {"fetch": all_pauses[0::4], "agent": all_pauses[1::4],
                      "http.client": all_pauses[2::4] + all_pauses[3::4]}

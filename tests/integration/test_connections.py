@@ -22,7 +22,7 @@ HTTP_THREADS = 64  # the server's (ServerConfig::http_threads)
 
 
 def port_of(server):
-    return int(re.search(r":(\d+)$", server.base_url).group(1))
+    return Http(server.base_url).port
 
 
 def kept(test, server, path="/healthz"):

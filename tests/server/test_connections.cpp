@@ -33,8 +33,8 @@ struct LoopbackServer {
       connections.request_started(req);
       return httplib::Server::HandlerResponse::Unhandled;
     });
-    http.set_logger([this](const httplib::Request& req, const httplib::Response&) {
-      connections.request_answered(req);
+    http.set_logger([this](const httplib::Request&, const httplib::Response&) {
+      connections.request_answered();
     });
     http.Get("/hello", [](const httplib::Request&, httplib::Response& res) {
       res.set_content("hello", "text/plain");

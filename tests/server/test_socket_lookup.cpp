@@ -58,8 +58,11 @@ TEST(SocketLookup, FindsTheListenerAndTheConnectionsOnAPort) {
   EXPECT_EQ(listening_socket(net.port), net.listener);
   // The server's end has the port as its local one; the client's end and the
   // listener (not connected) are not among the connections.
-  EXPECT_EQ(connections_on(net.port), std::vector<int>{net.server});
   const std::string key = connection_key("127.0.0.1", net.port, "127.0.0.1", net.client_port());
+  const std::vector<ConnectionSocket> on_port = connections_on(net.port);
+  ASSERT_EQ(on_port.size(), 1u);
+  EXPECT_EQ(on_port[0].fd, net.server);
+  EXPECT_EQ(on_port[0].key, key);
   EXPECT_EQ(connection_key(net.server), key);
   // httplib's getnameinfo may add a zone to an address; the key leaves it out.
   EXPECT_EQ(connection_key("fe80::1%eth0", 80, "fe80::2%eth0", 5000), "fe80::1 80 fe80::2 5000");
