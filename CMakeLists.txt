@@ -18,6 +18,20 @@ option(MIRSPLAN_WERROR "Treat compiler warnings as errors" OFF)
 option(MIRSPLAN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see tests/fuzz/run.sh)" OFF)
 set(MIRSPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
 
+# ccache, when installed (docker/install-deps.sh installs it): a rebuild of
+# unchanged sources, in this clone or a fresh one elsewhere, is a cache hit.
+# Paths under the source tree are hashed relative to it (CCACHE_BASEDIR), and
+# the working directory is left out of the hash (CCACHE_NOHASHDIR), which
+# ccache's manual asks for when -g builds in other folders are to share hits.
+option(MIRSPLAN_CCACHE "Compile through ccache when it is installed" ON)
+find_program(MIRSPLAN_CCACHE_PROGRAM ccache)
+if(MIRSPLAN_CCACHE AND MIRSPLAN_CCACHE_PROGRAM)
+  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1
+               ${MIRSPLAN_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(MIRSPLAN_WERROR)
   add_compile_options(-Werror)

@@ -32,8 +32,10 @@ COPY . .
 # The programs go to /usr/local/bin and the web UI to /usr/local/share/mirsplan/web
 # through the project's own install rules (component Runtime), the same rules
 # `cmake --install` uses everywhere. The UI is built here with npm (packages from
-# the committed lockfile); the runtime stage needs no Node.
-RUN --mount=type=secret,id=npm_ca \
+# the committed lockfile); the runtime stage needs no Node. The compiler cache
+# is a build cache mount: a rebuild after a source change recompiles only what
+# changed (the top CMakeLists.txt compiles through ccache).
+RUN --mount=type=secret,id=npm_ca --mount=type=cache,target=/root/.cache/ccache \
     if [ -f /run/secrets/npm_ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/npm_ca; fi \
  && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMIRSPLAN_BUILD_TESTS=OFF \
  && cmake --build build -j"$(nproc)" --target mirsplan-server mirsplan mirsplan_web \

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config ccache
   libeigen3-dev libccd-dev libqhull-dev libnlopt-dev nlohmann-json3-dev
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev libpq-dev libssl-dev
   libnifti2-dev zlib1g-dev
