@@ -1,33 +1,37 @@
 # The wire format: JSON documents <-> core types, validation with JSON pointers.
 # Public headers: include/mirsplan/api/ (installed; <mirsplan/api/...>); the
-# readers, writers and pointer helpers beside this file are private.
+# folders json/, documents/ and import/ are private, included by folder
+# ("json/json_reader.h"; docs/layout.md).
 add_library(mirsplan_api
-  duplicate_keys.cpp
-  error_list.cpp
-  errors.cpp
-  evaluate_document.cpp
-  import_manifest.cpp
-  json_failure_pointer.cpp
-  json_pointer.cpp
-  json_reader.cpp
-  json_text.cpp
-  json_text_writer.cpp
-  json_writer.cpp
-  message_text.cpp
-  organ_presets.cpp
-  patient_frame.cpp
-  plan_document.cpp
-  plan_settings.cpp
-  port_search_document.cpp
-  probe_document.cpp
-  resources.cpp
-  result_document.cpp
-  scene_import.cpp
-  scene_document.cpp
-  scene_geometry.cpp
-  scene_text_reader.cpp
-  scene_text_writer.cpp
-  totalsegmentator_labels.cpp)
+  # json/: reading and writing JSON: pointers, readers, writers, error lists
+  json/duplicate_keys.cpp
+  json/error_list.cpp
+  json/errors.cpp
+  json/json_failure_pointer.cpp
+  json/json_pointer.cpp
+  json/json_reader.cpp
+  json/json_text.cpp
+  json/json_text_writer.cpp
+  json/json_writer.cpp
+  json/message_text.cpp
+  # documents/: the wire documents: scenes, plan and port search requests, results, resources
+  documents/evaluate_document.cpp
+  documents/plan_document.cpp
+  documents/plan_settings.cpp
+  documents/port_search_document.cpp
+  documents/probe_document.cpp
+  documents/resources.cpp
+  documents/result_document.cpp
+  documents/scene_document.cpp
+  documents/scene_geometry.cpp
+  documents/scene_text_reader.cpp
+  documents/scene_text_writer.cpp
+  # import/: the anatomy import: manifests, patient frames, label names, organ presets
+  import/import_manifest.cpp
+  import/organ_presets.cpp
+  import/patient_frame.cpp
+  import/scene_import.cpp
+  import/totalsegmentator_labels.cpp)
 add_library(mirsplan::api ALIAS mirsplan_api)
 set_target_properties(mirsplan_api PROPERTIES EXPORT_NAME api)
 target_include_directories(mirsplan_api

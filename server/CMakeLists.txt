@@ -17,42 +17,48 @@ else()
 endif()
 set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp)
 file(CONFIGURE OUTPUT ${OPENAPI_CPP} CONTENT
-  "// Generated from api/openapi.yaml.\n#include \"server/openapi_text.h\"\nnamespace mirsplan::server {\nconst char* openapi_text() {\n  return R\"MIRSPLAN_OPENAPI(@OPENAPI_TEXT@)MIRSPLAN_OPENAPI\";\n}\n}  // namespace mirsplan::server\n"
+  "// Generated from api/openapi.yaml.\n#include \"server/http/openapi_text.h\"\nnamespace mirsplan::server {\nconst char* openapi_text() {\n  return R\"MIRSPLAN_OPENAPI(@OPENAPI_TEXT@)MIRSPLAN_OPENAPI\";\n}\n}  // namespace mirsplan::server\n"
   @ONLY)
 
 add_library(mirsplan_server STATIC
-  auth.cpp
-  clock.cpp
-  compression.cpp
-  config.cpp
-  header_text.cpp
-  http_server.cpp
-  http_support.cpp
-  ids.cpp
-  change_feed.cpp
-  log.cpp
-  latency.cpp
-  lingering_close.cpp
-  metrics.cpp
-  pg_connection.cpp
-  plan_service.cpp
-  plan_worker.cpp
-  port_search_job.cpp
-  postgres_store.cpp
-  routes_operations.cpp
-  routes_plans.cpp
-  routes_scene_import.cpp
-  routes_scenes.cpp
-  routes_web.cpp
-  scene_limits.cpp
-  heap.cpp
-  machine_memory.cpp
-  scene_registry.cpp
-  socket_lookup.cpp
-  connections.cpp
-  sqlite_store.cpp
-  web_assets.cpp
-  worker_priority.cpp
+  # http/: the HTTP transport: listening, connections, compression, tokens, the UI's files
+  http/auth.cpp
+  http/compression.cpp
+  http/connections.cpp
+  http/header_text.cpp
+  http/http_server.cpp
+  http/http_support.cpp
+  http/lingering_close.cpp
+  http/socket_lookup.cpp
+  http/web_assets.cpp
+  # routes/: what each route does, in terms of the api's documents
+  routes/routes_operations.cpp
+  routes/routes_plans.cpp
+  routes/routes_scene_import.cpp
+  routes/routes_scenes.cpp
+  routes/routes_web.cpp
+  # jobs/: the job service: the queue, workers and the two kinds of job
+  jobs/plan_service.cpp
+  jobs/plan_worker.cpp
+  jobs/port_search_job.cpp
+  jobs/worker_priority.cpp
+  # store/: where scenes and jobs are kept: SQLite or PostgreSQL, and change notices
+  store/change_feed.cpp
+  store/ids.cpp
+  store/pg_connection.cpp
+  store/postgres_store.cpp
+  store/sqlite_store.cpp
+  # scenes/: built scenes: the cache and the size limits
+  scenes/scene_limits.cpp
+  scenes/scene_registry.cpp
+  # process/: the process: flags, logging, metrics, memory, clocks
+  process/clock.cpp
+  process/config.cpp
+  process/heap.cpp
+  process/latency.cpp
+  process/log.cpp
+  process/machine_memory.cpp
+  process/metrics.cpp
   ${OPENAPI_CPP})
 # The server's own headers are included as "server/..." (the tests use them too).
 target_include_directories(mirsplan_server PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,16 +7,16 @@
 
 #include <unistd.h>
 
-#include "server/auth.h"
-#include "server/config.h"
-#include "server/http_server.h"
-#include "server/log.h"
-#include "server/machine_memory.h"
-#include "server/metrics.h"
-#include "server/plan_service.h"
-#include "server/scene_registry.h"
-#include "server/store.h"
-#include "server/web_assets.h"
+#include "server/http/auth.h"
+#include "server/http/http_server.h"
+#include "server/http/web_assets.h"
+#include "server/jobs/plan_service.h"
+#include "server/process/config.h"
+#include "server/process/log.h"
+#include "server/process/machine_memory.h"
+#include "server/process/metrics.h"
+#include "server/scenes/scene_registry.h"
+#include "server/store/store.h"
 
 using namespace mirsplan::server;
 

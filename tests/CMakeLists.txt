@@ -18,41 +18,32 @@ target_compile_definitions(mirsplan_test_support PRIVATE
   MIRSPLAN_DEFAULT_SHARED_DIR="${MIRSPLAN_SHARED_DIR}"
   MIRSPLAN_CLI_PATH="$<TARGET_FILE:mirsplan>")
 
-# One executable a layer. A layer's unit tests may include its private
-# headers (core: "narrow_phase/gjk.h"; api: "json_reader.h"); nothing else may.
-function(mirsplan_layer_tests layer)
-  list(TRANSFORM ARGN PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/)
-  add_executable(${layer}_tests ${ARGN})
-  target_link_libraries(${layer}_tests PRIVATE mirsplan_test_support GTest::gtest_main Threads::Threads)
-  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One executable a layer, from every test_*.cpp in the layer's folder: the
+# tests mirror the source tree (tests/core/geometry/ tests core/geometry/,
+# tests/server/http/ tests server/http/, tests/clients/cli/ the CLI). A
+# layer's unit tests may include its private headers (core:
+# "narrow_phase/gjk.h"; api: "json/json_reader.h"); nothing else may.
+function(mirsplan_layer_tests name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  add_executable(${name}_tests ${sources})
+  target_link_libraries(${name}_tests PRIVATE mirsplan_test_support GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-mirsplan_layer_tests(core
-  test_bezier.cpp test_broad_phase.cpp test_cmaes.cpp test_cost_planner.cpp test_decomposition.cpp
-  test_global_optimizers.cpp test_labelmap.cpp test_mesh_reader.cpp test_multistart.cpp
-  test_nelder_mead.cpp test_nifti_reader.cpp test_nlopt_optimizer.cpp
-  test_objective.cpp test_penetration_accuracy.cpp test_penetration_floor.cpp
-  test_penetration_known.cpp test_penetration_warm.cpp test_scene.cpp test_scene_parallel.cpp
-  test_port_search.cpp test_surface_sampling.cpp test_synthetic_scene.cpp
-  test_warm_start.cpp)
+mirsplan_layer_tests(core core)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(core_tests PRIVATE mirsplan::thread_pool mirsplan::import)
 # The NIfTI tests write their fixtures with nifticlib's header structs and zlib.
 target_include_directories(core_tests PRIVATE ${NIFTI_INCLUDE_DIR})
 target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
 
-mirsplan_layer_tests(api
-  errors_test.cpp evaluate_document_test.cpp json_text_test.cpp optimizer_methods_test.cpp
-  plan_document_test.cpp plan_warm_start_test.cpp port_search_document_test.cpp result_document_test.cpp
-  scene_document_test.cpp scene_import_test.cpp scene_text_test.cpp
-  totalsegmentator_labels_test.cpp)
+mirsplan_layer_tests(api api)
 target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 
-mirsplan_layer_tests(cli test_cli.cpp)
+mirsplan_layer_tests(cli clients/cli)
 add_dependencies(cli_tests mirsplan)
 
-mirsplan_layer_tests(server test_connections.cpp test_plan_service.cpp test_scene_registry.cpp
-  test_server_parts.cpp test_socket_lookup.cpp test_store.cpp)
+mirsplan_layer_tests(server server)
 target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 
 # Under TSan (tests/sanitizers.sh) only the tests that run work on several
@@ -60,10 +51,11 @@ target_link_libraries(server_tests PRIVATE mirsplan_server ZLIB::ZLIB)
 # test files would cost build time and run on one thread.
 if(MIRSPLAN_SANITIZE STREQUAL "thread")
   add_executable(thread_tests
-    core/test_cost_planner.cpp core/test_multistart.cpp core/test_nlopt_optimizer.cpp
-    core/test_penetration_warm.cpp core/test_warm_start.cpp
-    server/test_connections.cpp server/test_plan_service.cpp server/test_scene_registry.cpp
-    server/test_server_parts.cpp)
+    core/planner/test_cost_planner.cpp core/optimizers/test_multistart.cpp
+    core/optimizers/test_nlopt_optimizer.cpp core/engines/test_penetration_warm.cpp
+    core/planner/test_warm_start.cpp core/thread_pool/test_thread_pool.cpp
+    server/http/test_connections.cpp server/jobs/test_plan_service.cpp
+    server/scenes/test_scene_registry.cpp)
   target_include_directories(thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(thread_tests PRIVATE mirsplan_test_support mirsplan::thread_pool
                         mirsplan_server GTest::gtest_main Threads::Threads)
@@ -121,7 +113,7 @@ endif()
 # (tests/integration/pg_cluster.py: initdb and pg_ctl as an unprivileged
 # user, a free loopback port) and removes it at the end.
 set(MIRSPLAN_PG_CLUSTER /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/pg_cluster.py --)
-# The Store contract (tests/server/test_store.cpp) on PostgreSQL.
+# The Store contract (tests/server/store/test_store.cpp) on PostgreSQL.
 add_test(NAME store_postgres
          COMMAND ${MIRSPLAN_PG_CLUSTER} $<TARGET_FILE:server_tests> --gtest_filter=Postgres/*)
 set_tests_properties(store_postgres PROPERTIES TIMEOUT 300)

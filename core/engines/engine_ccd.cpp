@@ -13,7 +13,7 @@ namespace mirsplan {
 namespace {
 
 // Bounded: with CCD_INIT's default (no limit) libccd's EPA did not return on
-// some poses of tests/core/test_penetration_accuracy.cpp.
+// some poses of tests/core/engines/test_penetration_accuracy.cpp.
 constexpr unsigned long kMaxIterations = 500;
 // libccd's default is 1e-4; on the accuracy test's 3000-point sphere that
 // leaves 35 of 60 depths off by more than 1e-3 mm, against 12 with 1e-6.

@@ -31,13 +31,13 @@
 #include <unistd.h>
 
 #include "fuzz_support.h"
-#include "server/auth.h"
-#include "server/http_server.h"
-#include "server/log.h"
-#include "server/metrics.h"
-#include "server/plan_service.h"
-#include "server/scene_registry.h"
-#include "server/store.h"
+#include "server/http/auth.h"
+#include "server/http/http_server.h"
+#include "server/jobs/plan_service.h"
+#include "server/process/log.h"
+#include "server/process/metrics.h"
+#include "server/scenes/scene_registry.h"
+#include "server/store/store.h"
 
 using namespace mirsplan;
 using namespace mirsplan::server;

@@ -45,7 +45,7 @@ def scene_seeds():
     seeds = {
         "synthetic-abdomen": compact(shipped_scene_cut_down(REPO / "clients/examples/synthetic-abdomen.scene.json")),
         "one-organ": (REPO / "tests/consumer/one-organ.scene.json").read_bytes(),
-        # tests/api/scene_text_test.cpp: every field, both forms, JSON's whitespace.
+        # tests/api/documents/test_scene_text.cpp: every field, both forms, JSON's whitespace.
         "all-fields": (' {\n\t"name" : "abdomen-1.v2",\r\n "objects": [ {"parts": [{"points": [' + kcube +
                        ']}, {"points": [' + kcube + ',[0.5,0.5,2]]}], "max_penetration": 0, "stiffness": 2.5,'
                        ' "name": "liver"}, {"name": "kidney_L", "stiffness": 1e1, "points": [' + kcube + ']}]} \n').encode(),
@@ -177,7 +177,7 @@ def manifest_seeds():
         "decomposition": compact({"decomposition": {"max_parts": 8, "max_excess": 0.2},
                                   "objects": [{"name": "liver", "mesh": "l.stl"},
                                               {"name": "colon", "mesh": "c.stl", "decomposition": {"max_parts": 4, "resolution": 1.5, "surface_points": 500}}]}),
-        # tests/api/scene_import_test.cpp: every error at once.
+        # tests/api/import/test_scene_import.cpp: every error at once.
         "every-error": compact({"coordinate_system": "LLS", "units": "inch", "colour": "red",
                                 "decomposition": {"max_parts": 0, "max_excess": -1, "surface_points": 2},
                                 "objects": [{"name": "liver", "mesh": "a.stl", "labelmap": "b.nii"},

@@ -1,0 +1,278 @@
+// Running an import: files -> LPS-millimetre surfaces -> convex parts -> scene.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include <mirsplan/anatomy_files.h>
+#include <mirsplan/api/scene_import.h>
+
+#include "import/organ_presets.h"
+#include "import/patient_frame.h"
+#include "json/error_list.h"
+
+namespace mirsplan::api {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr double kMinOrganSize = 1.0;     // mm: smaller is a unit mistake
+constexpr double kMaxOrganSize = 1000.0;  // mm: no organ is a metre across
+
+double unit_scale(const std::string& units) {
+  return units == "m" ? 1000.0 : units == "cm" ? 10.0 : 1.0;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  if (s.size() < tail.size()) return false;
+  return std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+// A surface file's or labelmap's content, read once however many objects use it.
+struct LoadedFile {
+  std::optional<MeshFile> mesh;
+  std::optional<LabelmapFile> labelmap;
+};
+
+// One object's surface in LPS millimetres, with what the report says about how.
+struct Surface {
+  TriangleMesh mesh;
+  json report;
+};
+
+void transform(TriangleMesh& mesh, const Eigen::Matrix3d& m) {
+  for (Vec3& v : mesh.vertices) v = m * v;
+  if (m.determinant() < 0) flip_orientation(mesh);
+}
+
+std::string present_labels(const Labelmap& map) {
+  std::set<std::int32_t> labels(map.labels.begin(), map.labels.end());
+  labels.erase(0);
+  std::ostringstream out;
+  int shown = 0;
+  for (std::int32_t l : labels) {
+    if (shown++ == 20) {
+      out << ", ...";
+      break;
+    }
+    out << (shown > 1 ? ", " : "") << l;
+  }
+  return labels.empty() ? "none" : out.str();
+}
+
+Surface surface_of(const ImportManifest& manifest, const ImportObject& object,
+                   const LoadedFile& file, std::vector<std::string>& warnings) {
+  Surface s;
+  if (file.mesh) {
+    std::string frame = manifest.coordinate_system;
+    s.report["format"] = *mesh_format_of(object.file) == MeshFormat::stl   ? "stl"
+                         : *mesh_format_of(object.file) == MeshFormat::obj ? "obj"
+                                                                           : "ply";
+    s.report["coordinate_system_from"] = "manifest";
+    if (file.mesh->space) {
+      s.report["coordinate_system_from"] = "file";
+      if (*file.mesh->space != frame)
+        warnings.push_back(object.file + ": its SPACE=" + *file.mesh->space +
+                           " note wins over the manifest's coordinate_system " + frame);
+      frame = *file.mesh->space;
+    }
+    s.report["coordinate_system"] = frame;
+    s.mesh = file.mesh->mesh;
+    transform(s.mesh, *to_lps(frame) * unit_scale(manifest.units));
+    return s;
+  }
+  const LabelmapFile& nifti = *file.labelmap;
+  s.report["format"] = nifti.nifti_version == 2 ? "nifti2" : "nifti1";
+  s.report["coordinate_system"] = "RAS";
+  s.report["coordinate_system_from"] = "file";
+  s.report["transform"] = nifti.sform_code > 0 ? "sform" : "qform";
+  s.report["label"] = *object.label;
+  if (object.label_name) s.report["label_name"] = *object.label_name;
+  s.report["voxels"] = label_voxel_count(nifti.labelmap, *object.label);
+  s.mesh = label_surface(nifti.labelmap, *object.label);
+  // NIfTI's world frame is RAS (its standard, for every qform/sform code).
+  transform(s.mesh, *to_lps("RAS"));
+  return s;
+}
+
+}  // namespace
+
+SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& files,
+                         const TaskRunner* runner, const ImportProgress& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  ErrorList errors;
+  const std::vector<ManifestFile> named = manifest_files(manifest);
+  std::set<std::string> named_paths;
+  for (const ManifestFile& f : named) {
+    named_paths.insert(f.path);
+    if (!files.count(f.path))
+      errors.add(f.pointer, f.path + ": the manifest names this file but it was not given");
+  }
+  for (const auto& [path, bytes] : files)
+    if (!named_paths.count(path))
+      errors.add("", path + ": this file was given but the manifest does not name it");
+  errors.throw_if_any();
+
+  // Read every file once; a bad file is reported at its first mention.
+  std::map<std::string, LoadedFile> loaded;
+  std::vector<std::string> warnings;
+  for (const ManifestFile& f : named) {
+    const std::string& bytes = files.at(f.path);
+    const bool labelmap = f.field == "labelmap";
+    try {
+      LoadedFile file;
+      if (labelmap) {
+        if (!ends_with(f.path, ".nii") && !ends_with(f.path, ".nii.gz"))
+          throw AnatomyFileError("unknown labelmap format: expected a NIfTI file, .nii or .nii.gz");
+        file.labelmap = read_nifti(bytes);
+        if (file.labelmap->form_disagreement_voxels &&
+            *file.labelmap->form_disagreement_voxels > 0.5)
+          warnings.push_back(f.path + ": its sform and qform disagree by " +
+                             std::to_string(*file.labelmap->form_disagreement_voxels) +
+                             " voxels; the sform was used");
+      } else {
+        const auto format = mesh_format_of(f.path);
+        if (!format) throw AnatomyFileError("unknown mesh format: expected .stl, .obj or .ply");
+        file.mesh = read_mesh(bytes, *format);
+      }
+      loaded.emplace(f.path, std::move(file));
+    } catch (const AnatomyFileError& e) {
+      errors.add(f.pointer, f.path + ": " + e.what());
+    }
+  }
+  errors.throw_if_any();
+
+  const std::size_t count = manifest.objects.size();
+  std::vector<Surface> surfaces(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const ImportObject& o = manifest.objects[i];
+    const std::string pointer = "/objects/" + std::to_string(i) + "/" + o.file_field;
+    const LoadedFile& file = loaded.at(o.file);
+    if (file.labelmap && label_voxel_count(file.labelmap->labelmap, *o.label) == 0) {
+      errors.add("/objects/" + std::to_string(i) + "/label",
+                 o.file + ": no voxel carries label " + std::to_string(*o.label) +
+                     " (labels present: " + present_labels(file.labelmap->labelmap) + ")");
+      continue;
+    }
+    surfaces[i] = surface_of(manifest, o, file, warnings);
+    const Box box = bounds(surfaces[i].mesh);
+    const double size = surfaces[i].mesh.vertices.empty() ? 0 : box.extent().maxCoeff();
+    if (!(size >= kMinOrganSize && size <= kMaxOrganSize)) {
+      std::ostringstream message;
+      message << o.file << ": the organ is " << size << " mm across, outside 1 mm .. 1 m"
+              << (o.file_field == "mesh" ? " (check \"units\": " + manifest.units + ")" : "");
+      errors.add(pointer, message.str());
+    }
+  }
+  errors.throw_if_any();
+
+  // Decompose, in parallel when a runner is given; tasks must not throw.
+  std::vector<Decomposition> parts(count);
+  std::vector<std::string> failures(count);
+  std::vector<double> seconds(count);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  std::vector<json> object_reports(count);
+  // Largest surfaces first, so that a parallel runner does not end on one long organ.
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return surfaces[a].mesh.triangles.size() > surfaces[b].mesh.triangles.size();
+  });
+  const SerialRunner serial;
+  (runner ? *runner : static_cast<const TaskRunner&>(serial))
+      .run(static_cast<int>(count), [&](int task) {
+        const std::size_t k = order[static_cast<std::size_t>(task)];
+        const ImportObject& o = manifest.objects[k];
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          parts[k] = decompose(surfaces[k].mesh, o.decomposition);
+        } catch (const std::exception& e) {
+          failures[k] = e.what();
+        }
+        seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        json r = surfaces[k].report;
+        r["name"] = o.name;
+        r["file"] = o.file;
+        r["triangles"] = surfaces[k].mesh.triangles.size();
+        if (failures[k].empty()) {
+          const Decomposition& d = parts[k];
+          r["volume_mm3"] = d.volume;
+          r["parts"] = d.parts.size();
+          r["points"] = d.hull_vertices;
+          r["excess"] = d.excess;
+          r["coverage"] = d.coverage;
+          r["resolution_mm"] = d.resolution;
+          r["open_lines"] = d.open_lines;
+          r["max_parts"] = o.decomposition.max_parts;
+          r["max_excess"] = o.decomposition.max_excess;
+          r["excess_goal_met"] = d.excess <= o.decomposition.max_excess;
+        }
+        r["seconds"] = seconds[k];
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        object_reports[k] = r;
+        ++done;
+        if (progress && failures[k].empty()) progress(done, count, r);
+      });
+  for (std::size_t i = 0; i < count; ++i)
+    if (!failures[i].empty())
+      errors.add("/objects/" + std::to_string(i) + "/" + manifest.objects[i].file_field,
+                 manifest.objects[i].file + ": " + failures[i]);
+  errors.throw_if_any();
+
+  SceneImport result;
+  result.scene.name = manifest.name;
+  std::size_t total_parts = 0, total_points = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const ImportObject& o = manifest.objects[i];
+    const std::optional<OrganPreset> preset = organ_preset(o.label_name.value_or(o.name));
+    ObjectSpec object;
+    object.name = o.name;
+    json& r = object_reports[i];
+    object.stiffness = o.stiffness ? *o.stiffness : preset->stiffness;
+    r["stiffness"] = object.stiffness;
+    r["stiffness_from"] = o.stiffness ? "manifest" : "preset";
+    if (o.max_penetration_given) {
+      object.max_penetration = o.max_penetration;
+      r["max_penetration_from"] = "manifest";
+    } else if (preset && preset->max_penetration) {
+      object.max_penetration = preset->max_penetration;
+      r["max_penetration_from"] = "preset";
+    }
+    if (object.max_penetration) r["max_penetration"] = *object.max_penetration;
+    if (parts[i].open_lines > 0)
+      warnings.push_back(
+          o.file + ": the surface is not closed; " + std::to_string(parts[i].open_lines) + " of " +
+          std::to_string(parts[i].lines) + " measuring lines cross it an odd number of times");
+    if (parts[i].excess > o.decomposition.max_excess)
+      warnings.push_back(o.name + ": excess " + std::to_string(parts[i].excess) +
+                         " is above max_excess " + std::to_string(o.decomposition.max_excess) +
+                         " with all max_parts (" + std::to_string(o.decomposition.max_parts) +
+                         ") used");
+    object.parts = std::move(parts[i].parts);
+    total_parts += object.parts.size();
+    total_points += parts[i].hull_vertices;
+    result.scene.objects.push_back(std::move(object));
+  }
+  json& report = result.report;
+  if (!manifest.name.empty()) report["name"] = manifest.name;
+  report["coordinate_system"] = "LPS";
+  report["units"] = "mm";
+  report["objects"] = object_reports;
+  report["parts"] = total_parts;
+  report["points"] = total_points;
+  report["excess_method"] =
+      "vertical lines spaced resolution_mm apart in x and y (LPS), each cut exactly with the "
+      "organ's surface and with every part's hull";
+  report["warnings"] = warnings;
+  report["seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace mirsplan::api
