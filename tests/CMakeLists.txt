@@ -166,3 +166,16 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/chec
 
 # Every C++ file follows .clang-format.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)
+
+# The README and docs/ stay true (tests/docs/check_readme.py): every code block
+# of the README marked with how it is kept true, the file blocks equal to the
+# files their tests run, every link and #anchor of the README and docs/
+# resolving, and docs/routes.md what api/openapi.yaml gives.
+add_test(NAME docs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py)
+if(TARGET mirsplan-server)
+  # The README's examples run in order against this build, in a scratch copy of
+  # the checkout, the server on a free port (about 20 s).
+  add_test(NAME readme_commands
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 600)
+endif()
