@@ -100,7 +100,7 @@ if(TARGET mirsplan-server)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/python_client_installed.sh)
   set_tests_properties(python_client_installed PROPERTIES TIMEOUT 600
                        ENVIRONMENT "MIRSPLAN_SERVER=$<TARGET_FILE:mirsplan-server>")
-  # The soak's short form (tests/soak/soak.py; the README has the 20-minute
+  # The soak's short form (tests/soak/soak.py; docs/operations.md has the 20-minute
   # run): two minutes of mixed load on one server with --workers 2, every
   # answer, stream, log line and resource sample checked. Alone, so that its
   # latency figures are the server's and not the other tests'.

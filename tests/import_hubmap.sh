@@ -27,7 +27,7 @@ for name, o in objects.items():
     if o["parts"] > limit_parts:
         failures.append("%s: %d parts" % (name, o["parts"]))
     # The small intestine, a 10 mm tube coiled into a mass, misses 25 % with
-    # 64 parts (README); it is held to what the decomposition reaches.
+    # 64 parts (docs/import.md); it is held to what the decomposition reaches.
     if name == "small_intestine":
         limit_excess = 1.25
     if o["excess"] > limit_excess:

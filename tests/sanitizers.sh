@@ -55,7 +55,7 @@ cmake --build build-asan -j"$jobs" --target core_tests api_tests server_tests fu
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # PenetrationAccuracy.SampledSphereSixtyPoses holds libccd's EPA and MPR (the
-# baseline engines) to the accuracy figures the README quotes for the GCC
+# baseline engines) to the accuracy figures docs/engines.md quotes for the GCC
 # build, where CTest checks them; built by clang, the floating point of their
 # support callbacks rounds differently (18 of 60 poses off where GCC has 12).
 # The four sweeps of the synthetic-abdomen generator (a benchmark tool, over

@@ -128,7 +128,7 @@ ImportObject read_object(const json& value, const std::string& pointer, ErrorLis
     const std::string organ = object.label_name.value_or(object.name);
     if (!organ_preset(organ))
       errors.add(reader.pointer_to("stiffness"),
-                 "required: no preset covers \"" + organ + "\" (see the README's organ presets)");
+                 "required: no preset covers \"" + organ + "\" (see docs/import.md, "Organ presets")");
   }
   if (const json* v = reader.get("decomposition"))
     read_decomposition(*v, reader.pointer_to("decomposition"), errors, &object.decomposition);

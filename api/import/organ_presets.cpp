@@ -8,7 +8,7 @@ std::optional<OrganPreset> organ_preset(const std::string& organ) {
   // Relative factors chosen by us, the values of the shipped HuBMAP scene:
   // solid, well-perfused organs and the ureters weigh more than the
   // compliant bowel; kidneys, ureters and the great vessels must not be
-  // entered (max_penetration 0). See the README's "Organ presets".
+  // entered (max_penetration 0). See docs/import.md, "Organ presets".
   static const std::map<std::string, OrganPreset> presets = {
       {"liver", {2.0, 6.0}},
       {"gallbladder", {1.5, 2.0}},

@@ -1,5 +1,5 @@
 // Stiffness and damage thresholds for organs a manifest may leave them out
-// for. The values and where each comes from are listed in the README
+// for. The values and where each comes from are listed in docs/import.md
 // ("Organ presets"); a value in the manifest always wins.
 #pragma once
 

@@ -32,7 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // The defaults keep the whole default run within about three minutes on the
-// 2-core machine the README's numbers come from (the baseline dominates).
+// 2-core machine docs/benchmarks.md's numbers come from (the baseline dominates).
 constexpr int kDefaultTrajectories = 100;
 constexpr int kDefaultRepeats = 5;
 // The reference check: every pose of the first few trajectories, against every

@@ -23,7 +23,7 @@ struct OrganTemplate {
 
 constexpr int kTargetOrgan = 5;  // kidney_left
 
-// Roughly the HuBMAP male abdomen (README table and bounds), with the stomach
+// Roughly the HuBMAP male abdomen (the table and bounds of docs/import.md), with the stomach
 // it lacks; the aorta is the vessel to avoid (max_penetration 0).
 const std::vector<OrganTemplate>& anatomy();
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The optimiser benchmarks of the README, on the whole benchmark set: the
+# The optimiser benchmarks of docs/benchmarks.md, on the whole benchmark set: the
 # shipped example, both HuBMAP requests and the cluttered abdomen
 # (scene-gen --clutter 40). Each run compares the methods over seeds 1..N in
 # the Table I cells (all 15 unless CELLS is given, e.g. 3x100,5x100) and

@@ -6,7 +6,7 @@
 #   tests/fuzz/run.sh --runs N [harness...]
 #                                        the same, but each harness (default all)
 #                                        runs until N executions (the long runs
-#                                        the README reports)
+#                                        docs/benchmarks.md reports)
 #   tests/fuzz/run.sh --runs N --resume [harness...]
 #                                        the long runs in segments: each harness
 #                                        goes on from its last segment's corpus

@@ -3,8 +3,7 @@
 Install it with `pip install clients/python` (in 3D Slicer:
 slicer.util.pip_install), or add clients/python to sys.path, or copy the
 package: it needs nothing beyond the standard library, so it runs as it is in
-3D Slicer's Python, in a notebook, in a pipeline. See the README section "Use
-mirsplan from Python".
+3D Slicer's Python, in a notebook, in a pipeline. See docs/python.md.
 
     from mirsplan_client import Client, ValidationError
     client = Client("http://127.0.0.1:8080")

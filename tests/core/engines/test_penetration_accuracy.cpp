@@ -8,7 +8,7 @@
 // "exact" must match the reference to 1e-6 mm on every pose. The libccd
 // baselines are not held to that; what is asserted about them is what holds
 // by construction (see each test), and that they are no worse than the
-// figures the README quotes (section "Penetration depth engines").
+// figures docs/engines.md quotes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,7 +34,7 @@ namespace {
 
 constexpr double kExactTolerance = 1e-6;  // mm
 
-// The README's figures, as bounds a little above them (mm): a change that
+// The figures of docs/engines.md, as bounds a little above them (mm): a change that
 // makes an engine worse than documented fails here.
 constexpr double kExactMaxError = 1e-11;  // quoted: 1.2e-13 (other compilers round differently)
 constexpr double kCcdEpaMaxError = 7.0;   // quoted: 6.8 (6.80901)
@@ -317,7 +317,7 @@ Measurement measure(const std::string& engine_name) {
   return m;
 }
 
-// The line the README quotes, to stdout and into the test's XML properties.
+// The line docs/engines.md quotes, to stdout and into the test's XML properties.
 void report(const std::string& engine_name, const Measurement& m) {
   std::ostringstream line;
   line << "engine " << engine_name << ": max |PD - reference| = " << m.max_error << " mm over "
@@ -396,7 +396,7 @@ TEST(PenetrationAccuracy, CcdEpaAgainstTheReference) {
   const Pool& p = pool();
   const Measurement m = measure("ccd-epa");
   report("ccd-epa", m);
-  EXPECT_LE(m.max_error, kCcdEpaMaxError) << "worse than the README's figure";
+  EXPECT_LE(m.max_error, kCcdEpaMaxError) << "worse than docs/engines.md's figure";
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const Pose& pose = p.poses[i];
     // libccd's GJK decides separation correctly: 0 when apart.
@@ -419,7 +419,7 @@ TEST(PenetrationAccuracy, CcdMprAgainstTheReference) {
   const Pool& p = pool();
   const Measurement m = measure("ccd-mpr");
   report("ccd-mpr", m);
-  EXPECT_LE(m.max_error, kCcdMprMaxError) << "worse than the README's figure";
+  EXPECT_LE(m.max_error, kCcdMprMaxError) << "worse than docs/engines.md's figure";
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const Pose& pose = p.poses[i];
     if (pose.category == Category::separated) {
@@ -522,11 +522,11 @@ TEST(PenetrationAccuracy, SampledSphereSixtyPoses) {
     if (std::string(name) == "exact") {
       EXPECT_EQ(off, 0);
     } else if (std::string(name) == "ccd-epa") {
-      EXPECT_LE(off, kCcdEpaSphereOff) << "worse than the README's figure";
-      EXPECT_LE(worst, kCcdEpaSphereWorst) << "worse than the README's figure";
+      EXPECT_LE(off, kCcdEpaSphereOff) << "worse than docs/engines.md's figure";
+      EXPECT_LE(worst, kCcdEpaSphereWorst) << "worse than docs/engines.md's figure";
     } else {
-      EXPECT_LE(off, kCcdMprSphereOff) << "worse than the README's figure";
-      EXPECT_LE(worst, kCcdMprSphereWorst) << "worse than the README's figure";
+      EXPECT_LE(off, kCcdMprSphereOff) << "worse than docs/engines.md's figure";
+      EXPECT_LE(worst, kCcdMprSphereWorst) << "worse than docs/engines.md's figure";
     }
   }
 }
