@@ -1063,8 +1063,8 @@ paths:
         |---|---|---|
         | `mirsplan_http_requests_total` | counter | `route`, `method`, `status` |
         | `mirsplan_http_request_duration_seconds` | histogram (`_bucket{le}`, `_sum`, `_count`) | `route` |
-        | `mirsplan_plans` | gauge: plans and port searches known, by status | `status` |
-        | `mirsplan_queue_depth` | gauge | |
+        | `mirsplan_plans` | gauge: jobs known, by kind (`plan`, `port_search`) and status; every pair is a sample | `kind`, `status` |
+        | `mirsplan_queue_depth` | gauge: jobs of both kinds waiting for a worker | |
         | `mirsplan_workers` | gauge | |
         | `mirsplan_workers_busy` | gauge | |
         | `mirsplan_cost_evaluations_total` | counter: cost evaluations of this replica's plans and port searches | |

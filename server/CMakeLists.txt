@@ -33,13 +33,13 @@ add_library(mirsplan_server STATIC
   http/web_assets.cpp
   # routes/: what each route does, in terms of the api's documents
   routes/routes_operations.cpp
-  routes/routes_plans.cpp
+  routes/routes_jobs.cpp
   routes/routes_scene_import.cpp
   routes/routes_scenes.cpp
   routes/routes_web.cpp
   # jobs/: the job service: the queue, workers and the two kinds of job
-  jobs/plan_service.cpp
-  jobs/plan_worker.cpp
+  jobs/job_service.cpp
+  jobs/job_worker.cpp
   jobs/port_search_job.cpp
   jobs/worker_priority.cpp
   # store/: where scenes and jobs are kept: SQLite or PostgreSQL, and change notices
@@ -48,6 +48,7 @@ add_library(mirsplan_server STATIC
   store/pg_connection.cpp
   store/postgres_store.cpp
   store/sqlite_store.cpp
+  store/stored_names.cpp
   # scenes/: built scenes: the cache and the size limits
   scenes/scene_limits.cpp
   scenes/scene_registry.cpp

@@ -10,7 +10,7 @@
 #include "server/http/auth.h"
 #include "server/http/http_server.h"
 #include "server/http/web_assets.h"
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/process/config.h"
 #include "server/process/log.h"
 #include "server/process/machine_memory.h"
@@ -92,13 +92,13 @@ int main(int argc, char** argv) {
   }
   SceneRegistry scenes(*store, config->scene_cache_mb > 0 ? config->scene_cache_mb << 20
                                                           : available_memory_bytes() / 4);
-  PlanService plans(
+  JobService jobs(
       *store, scenes,
       {config->workers, config->max_plan_seconds, config->queue_limit, config->max_plans_per_token,
        config->lease_seconds, config->max_attempts, replica_name(*config)});
   Metrics metrics;
   Connections connections(config->http_threads);
-  Services services{*config, *store,      scenes, plans,
+  Services services{*config, *store,      scenes, jobs,
                     metrics, connections, auth,   web ? &*web : nullptr};
   HttpServer http(services, std::move(listener));
   const int port = http.bind();
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
                  config->port);
     return 1;
   }
-  plans.start();
+  jobs.start();
 
   std::thread stopper([&] {
     int signal = 0;
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, SIG_DFL);
     pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
     http.drain();
-    plans.shutdown(std::chrono::duration<double>(config->shutdown_grace_seconds));
+    jobs.shutdown(std::chrono::duration<double>(config->shutdown_grace_seconds));
     http.stop();
   });
   const std::string scheme = config->tls_cert.empty() ? "http" : "https";

@@ -54,7 +54,7 @@ if(MIRSPLAN_SANITIZE STREQUAL "thread")
     core/planner/test_cost_planner.cpp core/optimizers/test_multistart.cpp
     core/optimizers/test_nlopt_optimizer.cpp core/engines/test_penetration_warm.cpp
     core/planner/test_warm_start.cpp core/thread_pool/test_thread_pool.cpp
-    server/http/test_connections.cpp server/jobs/test_plan_service.cpp
+    server/http/test_connections.cpp server/jobs/test_job_service.cpp
     server/scenes/test_scene_registry.cpp)
   target_include_directories(thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(thread_tests PRIVATE mirsplan_test_support mirsplan::thread_pool

@@ -81,10 +81,10 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 # The tests that run work on several threads: the parallel multistart and
 # planner (same result on any thread count, progress from one thread at a
 # time), the per-thread separation cache, NLopt on several threads, and the
-# server's thread pool, plan service (its dispatcher, heartbeat, workers,
+# server's thread pool, job service (its dispatcher, heartbeat, workers,
 # claims and cancellation) and scene cache (a shared rebuild).
 threads='*ThreadCount*:*OneThreadAtATime*:SyntheticPlanThreads.*:PenetrationWarm.*:NloptOptimizer.RunsOnSeveralThreads*'
-threads+=':ThreadPool.*:PlanServiceTest.*:SceneRegistryTest.*'
+threads+=':ThreadPool.*:JobServiceTest.*:SceneRegistryTest.*'
 # TSan maps its shadow memory at fixed addresses; with the kernel's larger
 # ASLR ranges (vm.mmap_rnd_bits > 28) GCC 12's TSan cannot start, so the
 # tests run without address randomisation.

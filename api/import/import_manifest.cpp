@@ -127,8 +127,8 @@ ImportObject read_object(const json& value, const std::string& pointer, ErrorLis
   if (!reader.get("stiffness") && reader.valid()) {
     const std::string organ = object.label_name.value_or(object.name);
     if (!organ_preset(organ))
-      errors.add(reader.pointer_to("stiffness"),
-                 "required: no preset covers \"" + organ + "\" (see docs/import.md, "Organ presets")");
+      errors.add(reader.pointer_to("stiffness"), "required: no preset covers \"" + organ +
+                                                     "\" (see docs/import.md, Organ presets)");
   }
   if (const json* v = reader.get("decomposition"))
     read_decomposition(*v, reader.pointer_to("decomposition"), errors, &object.decomposition);

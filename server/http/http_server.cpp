@@ -248,7 +248,7 @@ void HttpServer::install_hooks() {
         return Handled::Handled;
       }
     }
-    if (api && req.method != "GET" && !s_.plans.accepting()) {
+    if (api && req.method != "GET" && !s_.jobs.accepting()) {
       send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
       return Handled::Handled;
     }

@@ -11,7 +11,7 @@
 
 #include "server/http/auth.h"
 #include "server/http/connections.h"
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/process/config.h"
 #include "server/process/metrics.h"
 #include "server/scenes/scene_registry.h"
@@ -32,7 +32,7 @@ struct Services {
   const ServerConfig& config;
   Store& store;
   SceneRegistry& scenes;
-  PlanService& plans;
+  JobService& jobs;
   Metrics& metrics;
   Connections& connections;  // the HTTP connections and their threads
   const Authenticator& auth;

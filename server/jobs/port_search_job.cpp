@@ -1,6 +1,6 @@
 // A port search on the plan queue (issue 14): the worker side of a job whose
 // request is a port search. It runs as a plan does (claim, lease, fence,
-// heartbeat in plan_worker.cpp); only what it computes and reports differs.
+// heartbeat in job_worker.cpp); only what it computes and reports differs.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -8,7 +8,7 @@
 #include <mirsplan/api/documents.h>
 #include <mirsplan/port_search.h>
 
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/process/clock.h"
 
 namespace mirsplan::server {
@@ -46,8 +46,7 @@ PortSearchProgress final_progress(const PortSearchResult& result) {
 
 }  // namespace
 
-void PlanService::run_port_search(LivePlan& plan, const Scene& scene,
-                                  const api::json& request_doc) {
+void JobService::run_port_search(LiveJob& plan, const Scene& scene, const api::json& request_doc) {
   const std::string id = plan.resource.id;  // fixed once claimed
   // The request as stored: every replica, and every attempt, runs the same one.
   PortSearchRequest request = api::parse_port_search_request(request_doc, scene, {});

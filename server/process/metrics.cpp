@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "server/http/connections.h"
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/scenes/scene_registry.h"
 #include "server/store/store.h"
 
@@ -32,7 +32,7 @@ void gauge(std::ostream& out, const char* name, const char* help, long value) {
 
 }  // namespace
 
-std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistry& scenes,
+std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry& scenes,
                             const Connections& connections) const {
   std::ostringstream out;
   out.precision(10);
@@ -66,17 +66,24 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
       << "\n"
       << "mirsplan_http_idle_connections_closed_total{reason=\"shutdown\"} "
       << http.closed_for_shutdown << "\n";
-  const auto counts = store.plan_counts();
-  out << "# HELP mirsplan_plans Plans and port searches known to the store, by status.\n"
+  const JobCounts counts = store.job_counts();
+  out << "# HELP mirsplan_plans Jobs known to the store, by kind (plan, port_search) and "
+         "status.\n"
          "# TYPE mirsplan_plans gauge\n";
-  for (const api::PlanState state : api::kPlanStates) {
-    const auto it = counts.find(state);
-    out << "mirsplan_plans{status=\"" << api::plan_state_name(state) << "\"} "
-        << (it == counts.end() ? 0 : it->second) << "\n";
+  long queued = 0;
+  for (const api::JobKind kind : {api::JobKind::plan, api::JobKind::port_search}) {
+    for (const api::PlanState state : api::kPlanStates) {
+      const auto it = counts.find({kind, state});
+      const long n = it == counts.end() ? 0 : it->second;
+      out << "mirsplan_plans{kind=\"" << api::job_kind_name(kind) << "\",status=\""
+          << api::plan_state_name(state) << "\"} " << n << "\n";
+      if (state == api::PlanState::queued) queued += n;
+    }
   }
-  const auto queued = counts.find(api::PlanState::queued);
-  gauge(out, "mirsplan_queue_depth", "Plans waiting for a worker (on any replica).",
-        queued == counts.end() ? 0 : queued->second);
+  gauge(out, "mirsplan_queue_depth",
+        "Jobs (plans and port searches) waiting for a worker (on "
+        "any replica).",
+        queued);
   const SceneCacheStats cache = scenes.stats();
   gauge(out, "mirsplan_scene_cache_bytes", "Bytes of built scenes in the cache.",
         static_cast<long>(cache.bytes));
@@ -91,22 +98,22 @@ std::string Metrics::render(PlanService& plans, Store& store, const SceneRegistr
           cache.rebuilds);
   counter(out, "mirsplan_scene_cache_evictions_total",
           "Scenes evicted, least recently used first, to stay under the limit.", cache.evictions);
-  gauge(out, "mirsplan_workers", "Planning threads.", plans.workers());
-  gauge(out, "mirsplan_workers_busy", "Planning threads running a plan.", plans.busy_workers());
+  gauge(out, "mirsplan_workers", "Planning threads.", jobs.workers());
+  gauge(out, "mirsplan_workers_busy", "Planning threads running a job.", jobs.busy_workers());
   counter(out, "mirsplan_cost_evaluations_total",
           "Cost evaluations G done by this replica's plans and port searches.",
-          plans.cost_evaluations());
-  const PlanService::Counters c = plans.counters();
+          jobs.cost_evaluations());
+  const JobService::Counters c = jobs.counters();
   counter(out, "mirsplan_plan_attempts_total",
-          "Plans this replica claimed and started (a re-run counts again).", c.attempts);
+          "Jobs this replica claimed and started (a re-run counts again).", c.attempts);
   counter(out, "mirsplan_plan_rescues_total",
-          "Claims of a plan whose lease had lapsed (its replica died or stalled).", c.rescues);
+          "Claims of a job whose lease had lapsed (its replica died or stalled).", c.rescues);
   counter(out, "mirsplan_plans_interrupted_total",
-          "Plans this replica ended failed: interrupted, out of attempts.", c.interrupted);
+          "Jobs this replica ended failed: interrupted, out of attempts.", c.interrupted);
   counter(out, "mirsplan_lease_renewals_total", "Lease renewals (heartbeats) that held.",
           c.renewals);
   counter(out, "mirsplan_leases_lost_total",
-          "Running plans whose lease another attempt had taken; their writes were refused.",
+          "Running jobs whose lease another attempt had taken; their writes were refused.",
           c.leases_lost);
   gauge(out, "mirsplan_database_push", "1 while other replicas' changes are pushed (LISTEN).",
         store.changes_are_pushed() ? 1 : 0);

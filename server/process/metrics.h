@@ -12,14 +12,14 @@
 namespace mirsplan::server {
 
 class Connections;
-class PlanService;
+class JobService;
 class SceneRegistry;
 class Store;
 
 class Metrics {
  public:
   void observe(const std::string& route, const std::string& method, int status, double seconds);
-  std::string render(PlanService& plans, Store& store, const SceneRegistry& scenes,
+  std::string render(JobService& jobs, Store& store, const SceneRegistry& scenes,
                      const Connections& connections) const;
 
  private:

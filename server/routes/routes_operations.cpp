@@ -19,10 +19,10 @@ std::vector<Route> operation_routes(Services& s) {
        {{"GET",
          [&s](R, W res) {
            api::json reasons = api::json::array();
-           if (!s.plans.accepting()) reasons.push_back("shutting down");
-           if (!s.plans.workers_up()) reasons.push_back("no worker is running");
+           if (!s.jobs.accepting()) reasons.push_back("shutting down");
+           if (!s.jobs.workers_up()) reasons.push_back("no worker is running");
            try {
-             s.store.plan_counts();  // the store answers
+             s.store.job_counts();  // the store answers
            } catch (const std::exception& e) {
              reasons.push_back(std::string("store: ") + e.what());
            }
@@ -33,7 +33,7 @@ std::vector<Route> operation_routes(Services& s) {
        "/metrics",
        {{"GET",
          [&s](R, W res) {
-           set_body(res, s.metrics.render(s.plans, s.store, s.scenes, s.connections),
+           set_body(res, s.metrics.render(s.jobs, s.store, s.scenes, s.connections),
                     "text/plain; version=0.0.4; charset=utf-8");
          }}}},
       {"/openapi.yaml",

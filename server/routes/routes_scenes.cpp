@@ -44,7 +44,7 @@ void create_scene(Services& s, const httplib::Request& req, httplib::Response& r
     check_scene_points(*spec, s.config.max_scene_points, "/objects");
     const double parse_ms = ms_since(start);
     start = std::chrono::steady_clock::now();
-    const TaskRunner* runner = s.plans.runner();
+    const TaskRunner* runner = s.jobs.runner();
     auto scene =
         std::make_shared<const Scene>(doc ? api::build_scene(*spec, &*doc, runner)
                                           : api::build_scene_from_text(*spec, req.body, runner));
@@ -127,7 +127,7 @@ void delete_scene(Services& s, const httplib::Request& req, httplib::Response& r
   const std::string id = req.matches[1];
   if (!s.store.delete_scene(id)) return scene_not_found(res, id);
   s.scenes.remove(id);
-  s.plans.cancel_scene(id);
+  s.jobs.cancel_scene(id);
   res.status = 204;
 }
 

@@ -14,6 +14,7 @@
 
 #include "server/store/pg_connection.h"
 #include "server/store/store.h"
+#include "server/store/stored_names.h"
 
 namespace mirsplan::server {
 namespace {
@@ -42,28 +43,21 @@ constexpr const char* kMigrations[] = {
     "CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
     " deleted_at TIMESTAMPTZ NOT NULL DEFAULT now());"
     "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);",
-    // 4: port searches share the queue (store.h PlanFilter).
+    // 4: port searches share the queue (store.h JobFilter).
     "ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
     "CREATE INDEX plans_by_kind ON plans (kind, seq);",
 };
 
-api::PlanState stored_state(const std::string& name) {
-  if (const auto state = api::parse_plan_state(name)) return *state;
-  throw std::runtime_error("postgresql: a plan row has an unknown status '" + name + "'");
-}
-
-StoredPlan plan_row(const PgResult& r, int row) {
+StoredJob plan_row(const PgResult& r, int row) {
   return {r.text(row, 0),
           r.integer(row, 1),
           r.text(row, 2),
-          stored_state(r.text(row, 3)),
+          stored_state(r.text(row, 3), "postgresql"),
           r.text(row, 4),
           static_cast<int>(r.integer(row, 5)),
           r.boolean(row, 6),
           {},  // token_id: only counted, never read back
-          r.text(row, 7) == api::job_kind_name(api::JobKind::port_search)
-              ? api::JobKind::port_search
-              : api::JobKind::plan};
+          stored_kind(r.text(row, 7))};
 }
 
 std::string seconds_text(double seconds) { return std::to_string(seconds); }
@@ -113,9 +107,9 @@ class PostgresStore final : public Store {
     return exec("delete_scene", "DELETE FROM scenes WHERE id = $1 RETURNING id", {id}).rows() > 0;
   }
 
-  bool insert_plan(StoredPlan& p) override {
+  bool insert_job(StoredJob& p) override {
     const PgResult r =
-        exec("insert_plan",
+        exec("insert_job",
              "WITH i AS (INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
              " SELECT $1, $2, $3, $4, NULLIF($5, ''), $6 WHERE EXISTS (SELECT 1 FROM scenes"
              " WHERE id = $2) RETURNING seq, id) SELECT seq, pg_notify('mirsplan', 'q ' || id)"
@@ -127,16 +121,16 @@ class PostgresStore final : public Store {
     return true;
   }
 
-  std::optional<StoredPlan> get_plan(const std::string& id) override {
+  std::optional<StoredJob> get_job(const std::string& id) override {
     const PgResult r =
-        exec("get_plan", std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = $1", {id});
+        exec("get_job", std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = $1", {id});
     if (r.rows() == 0) return std::nullopt;
     return plan_row(r, 0);
   }
 
-  std::vector<StoredPlan> list_plans(const PlanFilter& f, std::int64_t before, int limit) override {
+  std::vector<StoredJob> list_jobs(const JobFilter& f, std::int64_t before, int limit) override {
     const PgResult r =
-        exec("list_plans",
+        exec("list_jobs",
              std::string("SELECT ") + kPlanColumns +
                  " FROM plans WHERE ($1::bigint = 0 OR seq < $1) AND ($2::text IS NULL OR"
                  " scene_id = $2) AND ($3::text IS NULL OR status = $3) AND ($5::text IS NULL OR"
@@ -147,10 +141,10 @@ class PostgresStore final : public Store {
     return rows(r);
   }
 
-  bool delete_finished_plan(const std::string& id) override {
+  bool delete_finished_job(const std::string& id) override {
     // One statement: the row goes, its tombstone comes, old tombstones go
     // (the parts see one snapshot, so the pruning never meets the new one).
-    return exec("delete_plan",
+    return exec("delete_job",
                 "WITH gone AS (DELETE FROM plans WHERE id = $1 AND status IN ('succeeded',"
                 " 'failed', 'cancelled') RETURNING id, status),"
                 " kept AS (INSERT INTO plan_tombstones (id, status) SELECT id, status FROM gone"
@@ -163,26 +157,28 @@ class PostgresStore final : public Store {
                .rows() > 0;
   }
 
-  std::optional<api::PlanState> deleted_plan_status(const std::string& id) override {
-    const PgResult r = exec("deleted_plan_status",
+  std::optional<api::PlanState> deleted_job_status(const std::string& id) override {
+    const PgResult r = exec("deleted_job_status",
                             "SELECT status FROM plan_tombstones WHERE id = $1 AND deleted_at >="
                             " now() - $2::float8 * interval '1 second'",
                             {id, std::to_string(kTombstoneSeconds)});
     if (r.rows() == 0) return std::nullopt;
-    return stored_state(r.text(0, 0));
+    return stored_state(r.text(0, 0), "postgresql");
   }
 
-  std::vector<StoredPlan> unfinished_plans() override {
-    return rows(exec("unfinished_plans", std::string("SELECT ") + kPlanColumns +
-                                             " FROM plans WHERE status IN ('queued', 'running')"
-                                             " ORDER BY seq"));
+  std::vector<StoredJob> unfinished_jobs() override {
+    return rows(exec("unfinished_jobs", std::string("SELECT ") + kPlanColumns +
+                                            " FROM plans WHERE status IN ('queued', 'running')"
+                                            " ORDER BY seq"));
   }
 
-  std::map<api::PlanState, long> plan_counts() override {
-    const PgResult r = exec("plan_counts", "SELECT status, COUNT(*) FROM plans GROUP BY status");
-    std::map<api::PlanState, long> out;
+  JobCounts job_counts() override {
+    const PgResult r =
+        exec("job_counts", "SELECT kind, status, COUNT(*) FROM plans GROUP BY kind, status");
+    JobCounts out;
     for (int i = 0; i < r.rows(); ++i)
-      out[stored_state(r.text(i, 0))] = static_cast<long>(r.integer(i, 1));
+      out[{stored_kind(r.text(i, 0)), stored_state(r.text(i, 1), "postgresql")}] =
+          static_cast<long>(r.integer(i, 2));
     return out;
   }
 
@@ -199,8 +195,8 @@ class PostgresStore final : public Store {
                                  .integer(0, 0));
   }
 
-  std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,
-                                  const ClaimEdit& edit) override {
+  std::optional<StoredJob> claim(const std::string& owner, double lease_seconds,
+                                 const ClaimEdit& edit) override {
     LatencyTimer timer(latency_, "claim");
     auto conn = pool_.borrow();
     try {
@@ -214,7 +210,7 @@ class PostgresStore final : public Store {
         conn.exec("COMMIT");
         return std::nullopt;
       }
-      StoredPlan plan = plan_row(r, 0);
+      StoredJob plan = plan_row(r, 0);
       edit(plan);
       const bool running = plan.status == api::PlanState::running;
       conn.exec(
@@ -235,11 +231,11 @@ class PostgresStore final : public Store {
     }
   }
 
-  std::optional<bool> update_plan(const StoredPlan& p, api::PlanState expected,
-                                  double lease_seconds) override {
+  std::optional<bool> update_job(const StoredJob& p, api::PlanState expected,
+                                 double lease_seconds) override {
     const bool running = p.status == api::PlanState::running;
     const PgResult r =
-        exec("update_plan",
+        exec("update_job",
              "WITH u AS (UPDATE plans SET status = $1, resource = $2,"
              " lease_until = now() + $3::float8 * interval '1 second',"
              " lease_owner = CASE WHEN $3::float8 IS NULL THEN NULL ELSE lease_owner END"
@@ -277,8 +273,8 @@ class PostgresStore final : public Store {
     return pool_.borrow().exec(sql, params);
   }
 
-  static std::vector<StoredPlan> rows(const PgResult& r) {
-    std::vector<StoredPlan> out;
+  static std::vector<StoredJob> rows(const PgResult& r) {
+    std::vector<StoredJob> out;
     for (int i = 0; i < r.rows(); ++i) out.push_back(plan_row(r, i));
     return out;
   }

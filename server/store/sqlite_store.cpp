@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 
 #include "server/store/store.h"
+#include "server/store/stored_names.h"
 
 namespace mirsplan::server {
 namespace {
@@ -48,25 +49,19 @@ class Statement {
 };
 
 // The status column holds plan_state_name(); anything else is a corrupt row.
-api::PlanState stored_state(const std::string& name) {
-  if (const auto state = api::parse_plan_state(name)) return *state;
-  throw std::runtime_error("sqlite: a plan row has an unknown status '" + name + "'");
-}
-
 constexpr const char* kPlanColumns =
     "id, seq, scene_id, status, resource, attempt, cancel_requested, kind";
 
-StoredPlan plan_row(const Statement& q) {
+StoredJob plan_row(const Statement& q) {
   return {q.text(0),
           q.integer(1),
           q.text(2),
-          stored_state(q.text(3)),
+          stored_state(q.text(3), "sqlite"),
           q.text(4),
           static_cast<int>(q.integer(5)),
           q.integer(6) != 0,
           {},  // token_id: only counted, never read back
-          q.text(7) == api::job_kind_name(api::JobKind::port_search) ? api::JobKind::port_search
-                                                                     : api::JobKind::plan};
+          stored_kind(q.text(7))};
 }
 
 double unix_seconds() {
@@ -98,7 +93,7 @@ constexpr const char* kMigrations[] = {
     ("CREATE TABLE plan_tombstones (id TEXT PRIMARY KEY, status TEXT NOT NULL,"
      " deleted_at REAL NOT NULL);"
      "CREATE INDEX plan_tombstones_by_age ON plan_tombstones (deleted_at);"),
-    // 5: port searches share the queue (store.h PlanFilter).
+    // 5: port searches share the queue (store.h JobFilter).
     ("ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
      "CREATE INDEX plans_by_kind ON plans (kind, seq);"),
 };
@@ -171,9 +166,9 @@ class SqliteStore final : public Store {
     return sqlite3_changes(db_) > 0;
   }
 
-  bool insert_plan(StoredPlan& p) override {
+  bool insert_job(StoredJob& p) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "insert_plan");
+    LatencyTimer timer(latency_, "insert_job");
     Statement(
         db_,
         "INSERT INTO plans (id, scene_id, status, resource, token_id, kind)"
@@ -191,18 +186,18 @@ class SqliteStore final : public Store {
     return true;
   }
 
-  std::optional<StoredPlan> get_plan(const std::string& id) override {
+  std::optional<StoredJob> get_job(const std::string& id) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "get_plan");
+    LatencyTimer timer(latency_, "get_job");
     Statement q(db_, (std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = ?").c_str());
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
     return plan_row(q);
   }
 
-  std::vector<StoredPlan> list_plans(const PlanFilter& f, std::int64_t before, int limit) override {
+  std::vector<StoredJob> list_jobs(const JobFilter& f, std::int64_t before, int limit) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "list_plans");
+    LatencyTimer timer(latency_, "list_jobs");
     Statement q(db_, (std::string("SELECT ") + kPlanColumns +
                       " FROM plans WHERE (? = 0 OR seq < ?) AND (? = '' OR scene_id = ?)"
                       " AND (? = '' OR status = ?) AND (? = '' OR kind = ?)"
@@ -213,14 +208,14 @@ class SqliteStore final : public Store {
     const std::string kind = f.kind ? api::job_kind_name(*f.kind) : "";
     q.bind(1, before).bind(2, before).bind(3, scene).bind(4, scene).bind(5, status).bind(6, status);
     q.bind(7, kind).bind(8, kind).bind(9, static_cast<std::int64_t>(limit));
-    std::vector<StoredPlan> out;
+    std::vector<StoredJob> out;
     while (q.step()) out.push_back(plan_row(q));
     return out;
   }
 
-  bool delete_finished_plan(const std::string& id) override {
+  bool delete_finished_job(const std::string& id) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "delete_plan");
+    LatencyTimer timer(latency_, "delete_job");
     const double now = unix_seconds();
     Transaction tx(*this);
     Statement(db_, "DELETE FROM plan_tombstones WHERE deleted_at < ?")
@@ -238,32 +233,34 @@ class SqliteStore final : public Store {
     return true;
   }
 
-  std::optional<api::PlanState> deleted_plan_status(const std::string& id) override {
+  std::optional<api::PlanState> deleted_job_status(const std::string& id) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "deleted_plan_status");
+    LatencyTimer timer(latency_, "deleted_job_status");
     Statement q(db_, "SELECT status FROM plan_tombstones WHERE id = ? AND deleted_at >= ?");
     q.bind(1, id).bind(2, unix_seconds() - kTombstoneSeconds);
     if (!q.step()) return std::nullopt;
-    return stored_state(q.text(0));
+    return stored_state(q.text(0), "sqlite");
   }
 
-  std::vector<StoredPlan> unfinished_plans() override {
+  std::vector<StoredJob> unfinished_jobs() override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "unfinished_plans");
+    LatencyTimer timer(latency_, "unfinished_jobs");
     Statement q(db_, (std::string("SELECT ") + kPlanColumns +
                       " FROM plans WHERE status IN ('queued', 'running') ORDER BY seq")
                          .c_str());
-    std::vector<StoredPlan> out;
+    std::vector<StoredJob> out;
     while (q.step()) out.push_back(plan_row(q));
     return out;
   }
 
-  std::map<api::PlanState, long> plan_counts() override {
+  JobCounts job_counts() override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "plan_counts");
-    Statement q(db_, "SELECT status, COUNT(*) FROM plans GROUP BY status");
-    std::map<api::PlanState, long> out;
-    while (q.step()) out[stored_state(q.text(0))] = static_cast<long>(q.integer(1));
+    LatencyTimer timer(latency_, "job_counts");
+    Statement q(db_, "SELECT kind, status, COUNT(*) FROM plans GROUP BY kind, status");
+    JobCounts out;
+    while (q.step())
+      out[{stored_kind(q.text(0)), stored_state(q.text(1), "sqlite")}] =
+          static_cast<long>(q.integer(2));
     return out;
   }
 
@@ -285,8 +282,8 @@ class SqliteStore final : public Store {
     return static_cast<long>(q.integer(0));
   }
 
-  std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,
-                                  const ClaimEdit& edit) override {
+  std::optional<StoredJob> claim(const std::string& owner, double lease_seconds,
+                                 const ClaimEdit& edit) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "claim");
     const double now = unix_seconds();
@@ -297,7 +294,7 @@ class SqliteStore final : public Store {
                          .c_str());
     q.bind(1, now);
     if (!q.step()) return std::nullopt;
-    StoredPlan plan = plan_row(q);
+    StoredJob plan = plan_row(q);
     edit(plan);
     const bool running = plan.status == api::PlanState::running;
     Statement u(db_,
@@ -312,10 +309,10 @@ class SqliteStore final : public Store {
     return plan;
   }
 
-  std::optional<bool> update_plan(const StoredPlan& p, api::PlanState expected,
-                                  double lease_seconds) override {
+  std::optional<bool> update_job(const StoredJob& p, api::PlanState expected,
+                                 double lease_seconds) override {
     std::lock_guard lock(mutex_);
-    LatencyTimer timer(latency_, "update_plan");
+    LatencyTimer timer(latency_, "update_job");
     const bool running = p.status == api::PlanState::running;
     Statement u(db_,
                 "UPDATE plans SET status = ?, resource = ?, lease_until = ?,"

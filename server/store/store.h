@@ -1,14 +1,16 @@
-// Where scenes, plans and the plan queue live: SQLite in one file, the
+// Where scenes, jobs and the job queue live: SQLite in one file, the
 // embedded default (sqlite_store.cpp), or PostgreSQL shared by several
 // replicas (postgres_store.cpp). Records hold the exact JSON text the API
 // serves, so a resource read after a restart, or on another replica, is the
 // same byte for byte.
 //
-// The queue is the plans table itself. A worker claims a plan with a lease
-// that it renews while it runs; a plan whose lease ran out (its replica died
-// or stalled) is claimed again, with the next attempt number. Every write of
-// a claimed plan is fenced by that number, so a replica that lost its lease
-// cannot overwrite the attempt that took over.
+// The queue is the jobs' table itself (called `plans`, as it was before port
+// searches joined it: a new name would need every deployed database moved).
+// A worker claims a job with a lease that it renews while it runs; a job
+// whose lease ran out (its replica died or stalled) is claimed again, with
+// the next attempt number. Every write of a claimed job is fenced by that
+// number, so a replica that lost its lease cannot overwrite the attempt that
+// took over.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +20,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <mirsplan/api/resources.h>
@@ -40,7 +43,7 @@ struct StoredScene {
   std::string document;  // the scene document JSON text
 };
 
-struct StoredPlan {
+struct StoredJob {
   std::string id;
   std::int64_t seq = 0;
   std::string scene_id;
@@ -54,15 +57,18 @@ struct StoredPlan {
 
 // Plans and port searches share the table and the queue (and so its
 // limits); a list is of one kind, or of both without `kind`.
-struct PlanFilter {
+struct JobFilter {
   std::optional<std::string> scene_id;
   std::optional<api::PlanState> status;
   std::optional<api::JobKind> kind;
 };
 
+// Jobs by kind and status (those with none are absent).
+using JobCounts = std::map<std::pair<api::JobKind, api::PlanState>, long>;
+
 // What a claim makes of the plan it took: `plan` arrives as stored (attempt
 // not yet advanced); the edit sets status, resource and attempt to write.
-using ClaimEdit = std::function<void(StoredPlan& plan)>;
+using ClaimEdit = std::function<void(StoredJob& plan)>;
 
 // How other replicas' writes reach this one: the plan id and whether the
 // write put work on the queue. SQLite has no other writers and never calls it.
@@ -86,20 +92,20 @@ class Store {
   // stored, when its scene is not stored (deleted meanwhile): the check and
   // the insert are one statement, so a plan never outlives a scene it was
   // submitted for without being seen by the deletion's cancel.
-  virtual bool insert_plan(StoredPlan& plan) = 0;
-  virtual std::optional<StoredPlan> get_plan(const std::string& id) = 0;
-  virtual std::vector<StoredPlan> list_plans(const PlanFilter& filter, std::int64_t before,
-                                             int limit) = 0;
+  virtual bool insert_job(StoredJob& plan) = 0;
+  virtual std::optional<StoredJob> get_job(const std::string& id) = 0;
+  virtual std::vector<StoredJob> list_jobs(const JobFilter& filter, std::int64_t before,
+                                           int limit) = 0;
   // Removes a plan that has ended; false when there is none (or it has not
   // ended). Its final status stays behind as a tombstone for
   // kTombstoneSeconds, so an event stream whose plan ended and was deleted
   // between two of its reads still ends with the right `end`.
-  virtual bool delete_finished_plan(const std::string& id) = 0;
+  virtual bool delete_finished_job(const std::string& id) = 0;
   // The final status of a plan deleted in the last kTombstoneSeconds.
-  virtual std::optional<api::PlanState> deleted_plan_status(const std::string& id) = 0;
+  virtual std::optional<api::PlanState> deleted_job_status(const std::string& id) = 0;
   // Plans whose stored status is queued or running.
-  virtual std::vector<StoredPlan> unfinished_plans() = 0;
-  virtual std::map<api::PlanState, long> plan_counts() = 0;  // by status
+  virtual std::vector<StoredJob> unfinished_jobs() = 0;
+  virtual JobCounts job_counts() = 0;
   virtual long queued_count() = 0;
   // Queued and running plans submitted with this token (--max-plans-per-token).
   virtual long unfinished_count(const std::string& token_id) = 0;
@@ -108,14 +114,14 @@ class Store {
   // lets `edit` decide what it becomes, and writes that: a running plan with
   // a lease of `lease_seconds` held by `owner`, anything else without one.
   // One claim per plan at a time, across replicas.
-  virtual std::optional<StoredPlan> claim(const std::string& owner, double lease_seconds,
-                                          const ClaimEdit& edit) = 0;
+  virtual std::optional<StoredJob> claim(const std::string& owner, double lease_seconds,
+                                         const ClaimEdit& edit) = 0;
   // Writes plan.status and plan.resource if the stored row still has status
   // `expected` and attempt plan.attempt (the fence). A running plan's lease
   // is renewed for `lease_seconds`; a plan that is not running has none.
   // nullopt: the fence refused the write; otherwise whether a cancel was requested.
-  virtual std::optional<bool> update_plan(const StoredPlan& plan, api::PlanState expected,
-                                          double lease_seconds) = 0;
+  virtual std::optional<bool> update_job(const StoredJob& plan, api::PlanState expected,
+                                         double lease_seconds) = 0;
   // Asks the replica that runs the plan to cancel it; false if it is not running.
   virtual bool request_cancel(const std::string& id) = 0;
   // SQLite, at start: this process is the only one, so every lease in the file

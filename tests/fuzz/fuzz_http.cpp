@@ -33,7 +33,7 @@
 #include "fuzz_support.h"
 #include "server/http/auth.h"
 #include "server/http/http_server.h"
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/process/log.h"
 #include "server/process/metrics.h"
 #include "server/scenes/scene_registry.h"
@@ -154,10 +154,10 @@ class World {
   // The state every input starts from, with the configuration `flags` picks.
   void prepare(std::uint8_t flags) {
     auth_ = authenticator();  // the seeds are always made with the token
-    for (const StoredPlan& p : store_->list_plans({}, 0, 1000)) {
+    for (const StoredJob& p : store_->list_jobs({}, 0, 1000)) {
       if (p.id == plan_id) continue;
-      plans_.cancel(p.id);
-      store_->delete_finished_plan(p.id);
+      jobs_.cancel(p.id);
+      store_->delete_finished_job(p.id);
     }
     for (const StoredScene& scene : store_->list_scenes(0, 1000)) {
       if (scene.id == scene_id) continue;
@@ -172,11 +172,11 @@ class World {
                       R"("points":[[20,0,0],[30,0,0],[20,10,0],[30,10,0],[20,0,10],[30,0,10],)"
                       R"([20,10,10],[30,10,10]]}]})");
     }
-    const auto plan = plan_id.empty() ? std::nullopt : store_->get_plan(plan_id);
+    const auto plan = plan_id.empty() ? std::nullopt : store_->get_job(plan_id);
     if (!plan || plan->status != api::PlanState::queued || plan->scene_id != scene_id) {
       if (plan) {
-        plans_.cancel(plan_id);
-        store_->delete_finished_plan(plan_id);
+        jobs_.cancel(plan_id);
+        store_->delete_finished_job(plan_id);
       }
       plan_id = seed("/v1/plans", R"({"scene_id":")" + scene_id +
                                       R"(","entry_point":[15,5,60],"start":[15,5,12],)"
@@ -211,11 +211,11 @@ class World {
   ServerConfig config;  // HttpServer reads cors_origins (and auth_) per request
   std::unique_ptr<Store> store_ = open_sqlite_store(":memory:");
   std::unique_ptr<SceneRegistry> scenes_ = make_registry(*store_);
-  PlanService plans_{*store_, *scenes_, {1, 600, 4, 2, 30, 3, "fuzz"}};
+  JobService jobs_{*store_, *scenes_, {1, 600, 4, 2, 30, 3, "fuzz"}};
   Metrics metrics_;
   Connections connections_{1};
   Authenticator auth_;
-  Services services_{config, *store_, *scenes_, plans_, metrics_, connections_, auth_, nullptr};
+  Services services_{config, *store_, *scenes_, jobs_, metrics_, connections_, auth_, nullptr};
   FuzzServer* server_ = nullptr;
   std::unique_ptr<HttpServer> http_;
 };

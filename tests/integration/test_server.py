@@ -469,7 +469,8 @@ class ServiceTest(ServerTestCase):
             elif n.startswith("mirsplan_http_request_duration_seconds_"):
                 self.assertEqual(set(labels), {"route"}, labels)
             elif n == "mirsplan_plans":
-                self.assertEqual(set(labels), {"status"})
+                self.assertEqual(set(labels), {"kind", "status"})
+                self.assertIn(labels["kind"], ("plan", "port_search"))
                 self.assertIn(labels["status"], ("queued", "running", "succeeded", "failed", "cancelled"))
         # Histograms: cumulative buckets, +Inf equals _count.
         routes = {l["route"] for n, l, _ in samples if n == "mirsplan_http_request_duration_seconds_count"}
@@ -501,7 +502,10 @@ class ServiceTest(ServerTestCase):
         evals = metric_sum(samples, "mirsplan_cost_evaluations_total")
         self.assertGreater(evals, 0)
         self.assertGreaterEqual(evals, before_evals + plan["result"]["evaluations"])
-        self.assertGreaterEqual(metric_sum(samples, "mirsplan_plans", status="succeeded"), 1)
+        self.assertGreaterEqual(metric_sum(samples, "mirsplan_plans", kind="plan", status="succeeded"), 1)
+        # Every kind and status is a sample, counted or not: ten in all.
+        kinds = {(l["kind"], l["status"]) for n, l, _ in samples if n == "mirsplan_plans"}
+        self.assertEqual(len(kinds), 10)
 
     # ---------------------------------------------------------------- scenes
 

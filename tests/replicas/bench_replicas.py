@@ -53,10 +53,10 @@ from mirsplan_http import (  # noqa: E402
 CLK_TCK = os.sysconf("SC_CLK_TCK")
 # Operations the benchmark itself causes (its wait loop lists plans, each
 # /metrics scrape counts plans): left out of the per-plan store cost.
-OWN_OPERATIONS = ("list_plans", "plan_counts")
+OWN_OPERATIONS = ("list_jobs", "job_counts")
 # The ones a worker waits for in its cycle (claim, heartbeats, the end); the
 # rest (queue check, insert, the answer's read) are on the POST's path.
-WORKER_OPERATIONS = ("claim", "update_plan")
+WORKER_OPERATIONS = ("claim", "update_job")
 
 
 # ------------------------------------------------------------------ machine

@@ -21,21 +21,21 @@ namespace {
 namespace fs = std::filesystem;
 using api::PlanState;
 
-StoredPlan queued(const std::string& id, const std::string& scene = "sc_a") {
+StoredJob queued(const std::string& id, const std::string& scene = "sc_a") {
   return {id, 0, scene, PlanState::queued, "{\"id\":\"" + id + "\",\"status\":\"queued\"}"};
 }
 
 // Stores the plan, its scene first if the store lacks it.
-void insert(Store& store, StoredPlan plan) {
+void insert(Store& store, StoredJob plan) {
   if (!store.scene_exists(plan.scene_id)) {
     StoredScene scene{plan.scene_id, 0, "{}", "{}"};
     store.put_scene(scene);
   }
-  ASSERT_TRUE(store.insert_plan(plan)) << plan.id;
+  ASSERT_TRUE(store.insert_job(plan)) << plan.id;
 }
 
 // The edit a worker makes: running, one attempt more.
-void start(StoredPlan& p) {
+void start(StoredJob& p) {
   p.status = PlanState::running;
   ++p.attempt;
   p.resource = "{\"id\":\"" + p.id + "\",\"attempt\":" + std::to_string(p.attempt) + "}";
@@ -67,43 +67,42 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   ASSERT_EQ(older.size(), 1u);
   EXPECT_EQ(older[0].id, "sc_a");
 
-  StoredPlan p = queued("pl_1"), q = queued("pl_2", "sc_b");
-  EXPECT_TRUE(store_->insert_plan(p));
-  EXPECT_TRUE(store_->insert_plan(q));
+  StoredJob p = queued("pl_1"), q = queued("pl_2", "sc_b");
+  EXPECT_TRUE(store_->insert_job(p));
+  EXPECT_TRUE(store_->insert_job(q));
   EXPECT_GT(q.seq, p.seq);
   // A plan for a scene the store does not have (deleted meanwhile) is not stored.
-  StoredPlan orphan = queued("pl_3", "sc_gone");
-  EXPECT_FALSE(store_->insert_plan(orphan));
-  EXPECT_FALSE(store_->get_plan("pl_3"));
+  StoredJob orphan = queued("pl_3", "sc_gone");
+  EXPECT_FALSE(store_->insert_job(orphan));
+  EXPECT_FALSE(store_->get_job("pl_3"));
   EXPECT_TRUE(store_->scene_exists("sc_a"));
   EXPECT_FALSE(store_->scene_exists("sc_gone"));
-  EXPECT_EQ(store_->get_plan("pl_1")->resource, p.resource);
-  EXPECT_EQ(store_->get_plan("pl_1")->attempt, 0);
+  EXPECT_EQ(store_->get_job("pl_1")->resource, p.resource);
+  EXPECT_EQ(store_->get_job("pl_1")->attempt, 0);
   EXPECT_EQ(store_->queued_count(), 2);
-  EXPECT_EQ(store_->list_plans({std::string("sc_b"), std::nullopt, std::nullopt}, 0, 10).size(),
-            1u);
-  EXPECT_EQ(store_->list_plans({std::nullopt, PlanState::queued, std::nullopt}, 0, 10)[0].id,
+  EXPECT_EQ(store_->list_jobs({std::string("sc_b"), std::nullopt, std::nullopt}, 0, 10).size(), 1u);
+  EXPECT_EQ(store_->list_jobs({std::nullopt, PlanState::queued, std::nullopt}, 0, 10)[0].id,
             "pl_2");
-  EXPECT_EQ(store_->list_plans({}, q.seq, 10)[0].id, "pl_1");
-  EXPECT_EQ(store_->plan_counts()[PlanState::queued], 2);
+  EXPECT_EQ(store_->list_jobs({}, q.seq, 10)[0].id, "pl_1");
+  EXPECT_EQ(store_->job_counts(), (JobCounts{{{api::JobKind::plan, PlanState::queued}, 2}}));
   // A queued plan is not removable; a finished one is, once.
-  EXPECT_FALSE(store_->delete_finished_plan("pl_1"));
-  StoredPlan done = p;
+  EXPECT_FALSE(store_->delete_finished_job("pl_1"));
+  StoredJob done = p;
   done.status = PlanState::cancelled;
   done.resource = R"({"status":"cancelled"})";
-  ASSERT_TRUE(store_->update_plan(done, PlanState::queued, 0));
-  EXPECT_EQ(store_->get_plan("pl_1")->resource, R"({"status":"cancelled"})");
-  EXPECT_FALSE(store_->deleted_plan_status("pl_1"));  // not deleted yet
-  EXPECT_TRUE(store_->delete_finished_plan("pl_1"));
-  EXPECT_FALSE(store_->delete_finished_plan("pl_1"));
-  EXPECT_FALSE(store_->get_plan("pl_1"));
+  ASSERT_TRUE(store_->update_job(done, PlanState::queued, 0));
+  EXPECT_EQ(store_->get_job("pl_1")->resource, R"({"status":"cancelled"})");
+  EXPECT_FALSE(store_->deleted_job_status("pl_1"));  // not deleted yet
+  EXPECT_TRUE(store_->delete_finished_job("pl_1"));
+  EXPECT_FALSE(store_->delete_finished_job("pl_1"));
+  EXPECT_FALSE(store_->get_job("pl_1"));
   // The deleted plan's tombstone keeps its final status; the queued one has none.
-  EXPECT_EQ(store_->deleted_plan_status("pl_1"), std::optional(PlanState::cancelled));
-  EXPECT_FALSE(store_->deleted_plan_status("pl_2"));
-  EXPECT_FALSE(store_->deleted_plan_status("pl_9"));
+  EXPECT_EQ(store_->deleted_job_status("pl_1"), std::optional(PlanState::cancelled));
+  EXPECT_FALSE(store_->deleted_job_status("pl_2"));
+  EXPECT_FALSE(store_->deleted_job_status("pl_9"));
   EXPECT_TRUE(store_->delete_scene("sc_a"));
   EXPECT_FALSE(store_->delete_scene("sc_a"));
-  EXPECT_TRUE(store_->get_plan("pl_2"));  // a plan outlives its scene
+  EXPECT_TRUE(store_->get_job("pl_2"));  // a plan outlives its scene
 }
 
 TEST_P(StoreContract, ClaimsOldestFirstOncePerPlanAndFencesEveryWrite) {
@@ -112,33 +111,33 @@ TEST_P(StoreContract, ClaimsOldestFirstOncePerPlanAndFencesEveryWrite) {
   ASSERT_TRUE(first);
   EXPECT_EQ(first->id, "pl_1");
   EXPECT_EQ(first->attempt, 1);
-  EXPECT_EQ(store_->get_plan("pl_1")->status, PlanState::running);
-  EXPECT_EQ(store_->get_plan("pl_1")->resource, R"({"id":"pl_1","attempt":1})");
+  EXPECT_EQ(store_->get_job("pl_1")->status, PlanState::running);
+  EXPECT_EQ(store_->get_job("pl_1")->resource, R"({"id":"pl_1","attempt":1})");
   EXPECT_EQ(store_->claim("replica-b", 30, start)->id, "pl_2");
   EXPECT_FALSE(store_->claim("replica-b", 30, start));  // both held
   EXPECT_EQ(store_->queued_count(), 0);
 
   // The holder's heartbeat renews and carries progress; a cancel request shows in it.
-  StoredPlan beat = *first;
+  StoredJob beat = *first;
   beat.resource = R"({"id":"pl_1","progress":7})";
-  EXPECT_EQ(store_->update_plan(beat, PlanState::running, 30), std::optional<bool>(false));
+  EXPECT_EQ(store_->update_job(beat, PlanState::running, 30), std::optional<bool>(false));
   EXPECT_TRUE(store_->request_cancel("pl_1"));
-  EXPECT_EQ(store_->update_plan(beat, PlanState::running, 30), std::optional<bool>(true));
+  EXPECT_EQ(store_->update_job(beat, PlanState::running, 30), std::optional<bool>(true));
   EXPECT_FALSE(store_->request_cancel("pl_9"));
 
   // A stale attempt number is refused, and changes nothing.
-  StoredPlan stale = beat;
+  StoredJob stale = beat;
   stale.attempt = 0;
   stale.status = PlanState::succeeded;
   stale.resource = "{}";
-  EXPECT_FALSE(store_->update_plan(stale, PlanState::running, 0));
-  EXPECT_EQ(store_->get_plan("pl_1")->resource, R"({"id":"pl_1","progress":7})");
+  EXPECT_FALSE(store_->update_job(stale, PlanState::running, 0));
+  EXPECT_EQ(store_->get_job("pl_1")->resource, R"({"id":"pl_1","progress":7})");
   // The final write ends the lease: the plan is not claimable again.
-  StoredPlan end = beat;
+  StoredJob end = beat;
   end.status = PlanState::succeeded;
   end.resource = R"({"done":true})";
-  EXPECT_TRUE(store_->update_plan(end, PlanState::running, 0));
-  EXPECT_FALSE(store_->update_plan(end, PlanState::running, 0));  // already ended
+  EXPECT_TRUE(store_->update_job(end, PlanState::running, 0));
+  EXPECT_FALSE(store_->update_job(end, PlanState::running, 0));  // already ended
   EXPECT_FALSE(store_->request_cancel("pl_1"));
   EXPECT_FALSE(store_->claim("replica-b", 30, start));
 }
@@ -150,7 +149,7 @@ TEST_P(StoreContract, ALapsedLeaseIsClaimedAgainAndTheOldAttemptIsFencedOut) {
   EXPECT_FALSE(store_->claim("replica-b", 0.3, start));
   std::this_thread::sleep_for(std::chrono::milliseconds(600));  // replica-a stopped beating
   bool was_running = false;
-  const auto second = store_->claim("replica-b", 30, [&](StoredPlan& plan) {
+  const auto second = store_->claim("replica-b", 30, [&](StoredJob& plan) {
     was_running = plan.status == PlanState::running;
     EXPECT_EQ(plan.attempt, 1);  // as stored: the edit advances it
     start(plan);
@@ -159,30 +158,30 @@ TEST_P(StoreContract, ALapsedLeaseIsClaimedAgainAndTheOldAttemptIsFencedOut) {
   EXPECT_TRUE(was_running);
   EXPECT_EQ(second->attempt, 2);
   // replica-a wakes up: neither its heartbeat nor its result gets in.
-  StoredPlan late = *first;
+  StoredJob late = *first;
   late.resource = R"({"late":true})";
-  EXPECT_FALSE(store_->update_plan(late, PlanState::running, 30));
+  EXPECT_FALSE(store_->update_job(late, PlanState::running, 30));
   late.status = PlanState::succeeded;
-  EXPECT_FALSE(store_->update_plan(late, PlanState::running, 0));
-  StoredPlan end = *second;
+  EXPECT_FALSE(store_->update_job(late, PlanState::running, 0));
+  StoredJob end = *second;
   end.status = PlanState::succeeded;
   end.resource = R"({"attempt":2,"done":true})";
-  EXPECT_TRUE(store_->update_plan(end, PlanState::running, 0));
-  EXPECT_EQ(store_->get_plan("pl_1")->resource, R"({"attempt":2,"done":true})");
-  EXPECT_EQ(store_->get_plan("pl_1")->attempt, 2);
+  EXPECT_TRUE(store_->update_job(end, PlanState::running, 0));
+  EXPECT_EQ(store_->get_job("pl_1")->resource, R"({"attempt":2,"done":true})");
+  EXPECT_EQ(store_->get_job("pl_1")->attempt, 2);
 }
 
 TEST_P(StoreContract, AClaimEditMayEndThePlanInsteadOfRunningIt) {
   insert(*store_, queued("pl_1"));
-  const auto ended = store_->claim("replica-a", 30, [](StoredPlan& plan) {
+  const auto ended = store_->claim("replica-a", 30, [](StoredJob& plan) {
     plan.status = PlanState::failed;
     plan.resource = R"({"status":"failed"})";
   });
   ASSERT_TRUE(ended);
-  EXPECT_EQ(store_->get_plan("pl_1")->status, PlanState::failed);
+  EXPECT_EQ(store_->get_job("pl_1")->status, PlanState::failed);
   EXPECT_FALSE(store_->claim("replica-a", 30, start));
-  EXPECT_TRUE(store_->delete_finished_plan("pl_1"));
-  EXPECT_EQ(store_->deleted_plan_status("pl_1"), std::optional(PlanState::failed));
+  EXPECT_TRUE(store_->delete_finished_job("pl_1"));
+  EXPECT_EQ(store_->deleted_job_status("pl_1"), std::optional(PlanState::failed));
 }
 
 // --------------------------------------------------------------- backends
@@ -193,13 +192,13 @@ std::unique_ptr<Store> open_sqlite_memory() { return open_sqlite_store(":memory:
 // queue's counts and claims take both, and a row keeps its kind.
 TEST_P(StoreContract, PlansAndPortSearchesShareTheQueueAndListApart) {
   insert(*store_, queued("pl_1"));
-  StoredPlan search = queued("ps_1");
+  StoredJob search = queued("ps_1");
   search.kind = api::JobKind::port_search;
   insert(*store_, search);
   insert(*store_, queued("pl_2"));
   const auto ids = [&](std::optional<api::JobKind> kind) {
     std::vector<std::string> out;
-    for (const StoredPlan& p : store_->list_plans({std::nullopt, std::nullopt, kind}, 0, 10))
+    for (const StoredJob& p : store_->list_jobs({std::nullopt, std::nullopt, kind}, 0, 10))
       out.push_back(p.id);
     return out;
   };
@@ -207,8 +206,11 @@ TEST_P(StoreContract, PlansAndPortSearchesShareTheQueueAndListApart) {
   EXPECT_EQ(ids(api::JobKind::port_search), (std::vector<std::string>{"ps_1"}));
   EXPECT_EQ(ids(std::nullopt), (std::vector<std::string>{"pl_2", "ps_1", "pl_1"}));
   EXPECT_EQ(store_->queued_count(), 3);
-  EXPECT_EQ(store_->get_plan("ps_1")->kind, api::JobKind::port_search);
-  EXPECT_EQ(store_->get_plan("pl_1")->kind, api::JobKind::plan);
+  // Counted by kind and status, as /metrics shows them.
+  EXPECT_EQ(store_->job_counts(), (JobCounts{{{api::JobKind::plan, PlanState::queued}, 2},
+                                             {{api::JobKind::port_search, PlanState::queued}, 1}}));
+  EXPECT_EQ(store_->get_job("ps_1")->kind, api::JobKind::port_search);
+  EXPECT_EQ(store_->get_job("pl_1")->kind, api::JobKind::plan);
   // Oldest first, whatever the kind.
   std::vector<std::string> claimed;
   for (int i = 0; i < 3; ++i) {
@@ -218,6 +220,9 @@ TEST_P(StoreContract, PlansAndPortSearchesShareTheQueueAndListApart) {
     EXPECT_EQ(c->kind, c->id == "ps_1" ? api::JobKind::port_search : api::JobKind::plan);
   }
   EXPECT_EQ(claimed, (std::vector<std::string>{"pl_1", "ps_1", "pl_2"}));
+  EXPECT_EQ(store_->job_counts(),
+            (JobCounts{{{api::JobKind::plan, PlanState::running}, 2},
+                       {{api::JobKind::port_search, PlanState::running}, 1}}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Sqlite, StoreContract,
@@ -256,7 +261,7 @@ TEST(SqliteStore, KeepsRecordsAndTheLeaseColumnsAcrossReopening) {
     ASSERT_TRUE(store->claim("gone", 3600, start));
   }
   auto store = open_sqlite_store(dir.string());
-  EXPECT_EQ(store->get_plan("pl_1")->attempt, 1);
+  EXPECT_EQ(store->get_job("pl_1")->attempt, 1);
   // Held by a process that is gone: nobody may take it until the leases are released.
   EXPECT_FALSE(store->claim("next", 30, start));
   store->release_all_leases();

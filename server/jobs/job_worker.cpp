@@ -1,4 +1,4 @@
-// The worker side of the plan service: the dispatcher claims plans from the
+// The worker side of the job service: the dispatcher claims jobs from the
 // store's queue when a worker is free, the heartbeat renews their leases
 // (and carries progress and cancel requests), and each worker runs one plan
 // and writes its end, fenced by its attempt number.
@@ -6,7 +6,7 @@
 
 #include <mirsplan/api/documents.h>
 
-#include "server/jobs/plan_service.h"
+#include "server/jobs/job_service.h"
 #include "server/jobs/worker_priority.h"
 #include "server/process/clock.h"
 #include "server/process/log.h"
@@ -17,7 +17,7 @@ using api::PlanState;
 
 namespace {
 
-StoredPlan record_of(const api::PlanResource& r) {
+StoredJob record_of(const api::PlanResource& r) {
   return {r.id,       0,     r.scene_id, r.status, api::plan_resource_to_json(r).dump(),
           r.attempts, false, {},         r.kind};
 }
@@ -42,9 +42,9 @@ std::string result_summary(api::JobKind kind, const api::json& result) {
 
 }  // namespace
 
-std::optional<StoredPlan> PlanService::claim_next() {
+std::optional<StoredJob> JobService::claim_next() {
   bool rescue = false;
-  const auto claimed = store_.claim(options_.owner, options_.lease_seconds, [&](StoredPlan& p) {
+  const auto claimed = store_.claim(options_.owner, options_.lease_seconds, [&](StoredJob& p) {
     api::PlanResource r = api::plan_resource_from_json(api::parse_json_text(p.resource));
     rescue = p.status == PlanState::running;  // its lease lapsed: its replica is gone
     if (p.cancel_requested) {
@@ -83,7 +83,7 @@ std::optional<StoredPlan> PlanService::claim_next() {
   return claimed;
 }
 
-void PlanService::dispatch_loop() {
+void JobService::dispatch_loop() {
   ++running_workers_;
   bool store_down = false;  // log an outage once, and its end once
   while (!stopping_) {
@@ -92,7 +92,7 @@ void PlanService::dispatch_loop() {
       slot_free_.wait(lock, [this] { return in_flight_ < options_.workers || stopping_; });
     }
     if (stopping_) break;
-    std::optional<StoredPlan> claimed;
+    std::optional<StoredJob> claimed;
     try {
       claimed = claim_next();
       if (store_down) log_info("the store answers again; claiming plans");
@@ -108,7 +108,7 @@ void PlanService::dispatch_loop() {
       continue;
     }
     if (claimed->status != PlanState::running) continue;  // it ended at the claim
-    auto plan = std::make_shared<LivePlan>();
+    auto plan = std::make_shared<LiveJob>();
     try {
       plan->resource = api::plan_resource_from_json(api::parse_json_text(claimed->resource));
     } catch (const std::exception& e) {
@@ -130,12 +130,12 @@ void PlanService::dispatch_loop() {
   --running_workers_;
 }
 
-void PlanService::heartbeat_loop() {
+void JobService::heartbeat_loop() {
   const auto interval = heartbeat_interval(options_.lease_seconds);
   std::unique_lock lock(heartbeat_mutex_);
   while (!heartbeat_wake_.wait_for(lock, interval, [this] { return heartbeat_stop_; })) {
     lock.unlock();
-    std::vector<std::shared_ptr<LivePlan>> plans;
+    std::vector<std::shared_ptr<LiveJob>> plans;
     {
       std::lock_guard live_lock(live_mutex_);
       for (const auto& [id, plan] : live_) plans.push_back(plan);
@@ -155,12 +155,12 @@ void PlanService::heartbeat_loop() {
 
 // Writes the plan's progress and renews its lease; learns of a cancel
 // requested on any replica, and of a lease another attempt has taken.
-void PlanService::renew(LivePlan& plan) {
+void JobService::renew(LiveJob& plan) {
   // Busy: finish() is writing the end (and may be waiting for the store);
   // the other plans' beats must not wait behind it.
   std::unique_lock write_lock(plan.write_mutex, std::try_to_lock);
   if (!write_lock || plan.written_final || plan.lease_lost) return;
-  StoredPlan record;
+  StoredJob record;
   {
     std::lock_guard lock(plan.mutex);
     if (api::is_final(plan.resource.status)) return;  // finish() writes it
@@ -168,7 +168,7 @@ void PlanService::renew(LivePlan& plan) {
   }
   std::optional<bool> cancel;
   try {
-    cancel = store_.update_plan(record, PlanState::running, options_.lease_seconds);
+    cancel = store_.update_job(record, PlanState::running, options_.lease_seconds);
   } catch (const std::exception&) {
     return;  // the store is away: the lease holds until it lapses, and the next beat retries
   }
@@ -184,11 +184,11 @@ void PlanService::renew(LivePlan& plan) {
   if (*cancel) plan.cancel.cancel();
 }
 
-void PlanService::work(const std::shared_ptr<LivePlan>& plan) {
+void JobService::work(const std::shared_ptr<LiveJob>& plan) {
   lower_worker_priority();
   // Frees the slot however the job ends, a failing store included.
   struct Release {
-    PlanService& service;
+    JobService& service;
     ~Release() {
       --service.busy_;
       {
@@ -221,7 +221,7 @@ void PlanService::work(const std::shared_ptr<LivePlan>& plan) {
 // The plan's scene, waiting out a store that is away for up to half the lease
 // (a claimed plan must not fail for an outage); past that StoreUnavailable
 // goes up and work() lets the lease lapse, so the plan runs again later.
-std::shared_ptr<const Scene> PlanService::scene_for(LivePlan& plan, const std::string& scene_id) {
+std::shared_ptr<const Scene> JobService::scene_for(LiveJob& plan, const std::string& scene_id) {
   const auto give_up = std::chrono::steady_clock::now() +
                        std::chrono::milliseconds(static_cast<long>(options_.lease_seconds * 500));
   for (;;) {
@@ -235,13 +235,13 @@ std::shared_ptr<const Scene> PlanService::scene_for(LivePlan& plan, const std::s
 }
 
 // The server's cap bounds every plan's wall time, whatever the request says.
-double PlanService::cap_time_limit(OptimizerOptions& optimizer) const {
+double JobService::cap_time_limit(OptimizerOptions& optimizer) const {
   const double cap_ms = options_.max_plan_seconds * 1000.0;
   optimizer.time_limit_ms = std::min(optimizer.time_limit_ms.value_or(cap_ms), cap_ms);
   return cap_ms;
 }
 
-void PlanService::run(LivePlan& plan) {
+void JobService::run(LiveJob& plan) {
   std::string id, scene_id;
   api::JobKind kind;
   api::json request_doc;
@@ -259,7 +259,7 @@ void PlanService::run(LivePlan& plan) {
     plan.resource.error = std::move(error);
   };
   const std::shared_ptr<const Scene> scene = scene_for(plan, scene_id);
-  // A plan is stored only while its scene is (insert_plan), so a scene gone
+  // A plan is stored only while its scene is (insert_job), so a scene gone
   // now was deleted, and the deletion cancelled this plan: the heartbeat may
   // not have brought that cancel here yet (found by tests/soak).
   if (!scene || plan.cancel.cancelled()) return end(PlanState::cancelled, std::nullopt);
@@ -292,8 +292,8 @@ void PlanService::run(LivePlan& plan) {
 // Writes the final record, fenced, then lets go of the live one. A store
 // that is away is retried for as long as the lease would hold; past that
 // another replica re-runs the plan, so giving up loses nothing.
-void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
-  StoredPlan record;
+void JobService::finish(const std::shared_ptr<LiveJob>& plan) {
+  StoredJob record;
   std::string detail;
   {
     std::lock_guard lock(plan->mutex);
@@ -315,7 +315,7 @@ void PlanService::finish(const std::shared_ptr<LivePlan>& plan) {
         std::chrono::milliseconds(static_cast<long>(options_.lease_seconds * 1000));
     while (!plan->lease_lost) {
       try {
-        if (store_.update_plan(record, PlanState::running, 0)) {
+        if (store_.update_job(record, PlanState::running, 0)) {
           written = true;
         } else {
           plan->lease_lost = true;

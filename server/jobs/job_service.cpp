@@ -1,6 +1,6 @@
-// The request side of the plan service: submit, read, cancel, wait, stop.
-// The worker side (claims, leases, runs) is in plan_worker.cpp.
-#include "server/jobs/plan_service.h"
+// The request side of the job service: submit, read, cancel, wait, stop.
+// The worker side (claims, leases, runs) is in job_worker.cpp.
+#include "server/jobs/job_service.h"
 
 #include <algorithm>
 
@@ -13,12 +13,12 @@ namespace mirsplan::server {
 
 using api::PlanState;
 
-PlanService::PlanService(Store& store, SceneRegistry& scenes, PlanServiceOptions options)
+JobService::JobService(Store& store, SceneRegistry& scenes, JobServiceOptions options)
     : store_(store), scenes_(scenes), options_(std::move(options)) {}
 
-PlanService::~PlanService() { shutdown(std::chrono::seconds(0)); }
+JobService::~JobService() { shutdown(std::chrono::seconds(0)); }
 
-void PlanService::start() {
+void JobService::start() {
   store_.set_change_listener([this](const std::string& id, bool queued) {
     feed_.plan_changed(id);
     if (queued) feed_.work_queued();
@@ -29,8 +29,8 @@ void PlanService::start() {
   dispatcher_ = std::thread([this] { dispatch_loop(); });
 }
 
-PlanService::Submitted PlanService::submit(const api::PlanResource& plan,
-                                           const std::string& token_id) {
+JobService::Submitted JobService::submit(const api::PlanResource& plan,
+                                         const std::string& token_id) {
   if (stopping_) return Submitted::shutting_down;
   if (store_.queued_count() >= static_cast<long>(options_.queue_limit)) {
     log_job(plan.id, "rejected", "queue full");
@@ -43,10 +43,10 @@ PlanService::Submitted PlanService::submit(const api::PlanResource& plan,
     log_job(plan.id, "rejected", "token " + token_id + " has its plans queued or running");
     return Submitted::token_full;
   }
-  StoredPlan record{
+  StoredJob record{
       plan.id, 0,     plan.scene_id, PlanState::queued, api::plan_resource_to_json(plan).dump(),
       0,       false, token_id,      plan.kind};
-  if (!store_.insert_plan(record)) {
+  if (!store_.insert_job(record)) {
     log_job(plan.id, "rejected", "its scene was deleted meanwhile");
     return Submitted::scene_gone;
   }
@@ -55,30 +55,30 @@ PlanService::Submitted PlanService::submit(const api::PlanResource& plan,
   return Submitted::ok;
 }
 
-std::shared_ptr<LivePlan> PlanService::live(const std::string& id) {
+std::shared_ptr<LiveJob> JobService::live(const std::string& id) {
   std::lock_guard lock(live_mutex_);
   const auto it = live_.find(id);
   return it == live_.end() ? nullptr : it->second;
 }
 
-std::optional<std::string> PlanService::live_text(const std::string& id) {
+std::optional<std::string> JobService::live_text(const std::string& id) {
   const auto plan = live(id);
   if (!plan) return std::nullopt;
   std::lock_guard lock(plan->mutex);
   return api::plan_resource_to_json(plan->resource).dump();
 }
 
-std::optional<std::string> PlanService::resource_text(const std::string& id) {
+std::optional<std::string> JobService::resource_text(const std::string& id) {
   if (auto text = live_text(id)) return text;
-  if (auto stored = store_.get_plan(id)) return std::move(stored->resource);
+  if (auto stored = store_.get_job(id)) return std::move(stored->resource);
   return std::nullopt;
 }
 
-PlanService::CancelOutcome PlanService::cancel(const std::string& id) {
+JobService::CancelOutcome JobService::cancel(const std::string& id) {
   // Each pass reads the row and acts on what it saw; a pass loses only to a
   // concurrent claim or end, and the next one sees what that made of it.
   for (int pass = 0; pass < 3; ++pass) {
-    auto stored = store_.get_plan(id);
+    auto stored = store_.get_job(id);
     if (!stored) return {Cancelled::not_found, {}};
     if (api::is_final(stored->status)) return {Cancelled::finished, {}};
     if (stored->status == PlanState::queued) {
@@ -87,7 +87,7 @@ PlanService::CancelOutcome PlanService::cancel(const std::string& id) {
       r.finished_at = now_rfc3339();
       stored->status = r.status;
       stored->resource = api::plan_resource_to_json(r).dump();
-      if (store_.update_plan(*stored, PlanState::queued, 0)) {
+      if (store_.update_job(*stored, PlanState::queued, 0)) {
         feed_.plan_changed(id);
         log_job(id, api::plan_state_name(PlanState::cancelled), "in the queue");
         return {Cancelled::cancelling, std::move(stored->resource)};
@@ -107,29 +107,29 @@ PlanService::CancelOutcome PlanService::cancel(const std::string& id) {
   return {Cancelled::cancelling, std::move(*text)};
 }
 
-void PlanService::cancel_scene(const std::string& scene_id) {
-  for (const StoredPlan& p : store_.unfinished_plans())
+void JobService::cancel_scene(const std::string& scene_id) {
+  for (const StoredJob& p : store_.unfinished_jobs())
     if (p.scene_id == scene_id) (void)cancel(p.id);
 }
 
-ChangeFeed::Clock::duration PlanService::poll_interval() const {
+ChangeFeed::Clock::duration JobService::poll_interval() const {
   // Pushed changes make polling a fallback; without them it is the only path.
   return store_.changes_are_pushed() ? std::chrono::milliseconds(1000)
                                      : std::chrono::milliseconds(250);
 }
 
-std::unique_ptr<ChangeFeed::Watch> PlanService::watch(const std::string& id) {
+std::unique_ptr<ChangeFeed::Watch> JobService::watch(const std::string& id) {
   return std::make_unique<ChangeFeed::Watch>(feed_, id);
 }
 
-bool PlanService::wait(const std::string& id, ChangeFeed::Clock::time_point deadline) {
+bool JobService::wait(const std::string& id, ChangeFeed::Clock::time_point deadline) {
   ChangeFeed::Watch watch(feed_, id);
   for (;;) {
     try {
       // A plan running here has ended once finish() stored its end and let go
       // of it; then every replica reads the end from the store.
       if (!live(id)) {
-        const auto stored = store_.get_plan(id);
+        const auto stored = store_.get_job(id);
         if (!stored || api::is_final(stored->status)) return true;
       }
     } catch (const StoreUnavailable&) {
@@ -141,7 +141,7 @@ bool PlanService::wait(const std::string& id, ChangeFeed::Clock::time_point dead
   }
 }
 
-void PlanService::shutdown(std::chrono::duration<double> grace) {
+void JobService::shutdown(std::chrono::duration<double> grace) {
   if (stopping_.exchange(true)) {
     join_workers();
     return;
@@ -164,7 +164,7 @@ void PlanService::shutdown(std::chrono::duration<double> grace) {
   join_workers();
 }
 
-void PlanService::join_workers() {
+void JobService::join_workers() {
   std::lock_guard lock(join_mutex_);
   if (dispatcher_.joinable()) dispatcher_.join();
   if (pool_) pool_->join();  // runs what was handed to it (cancelled by now), then joins
@@ -177,7 +177,7 @@ void PlanService::join_workers() {
   store_.set_change_listener(nullptr);
 }
 
-PlanService::Counters PlanService::counters() const {
+JobService::Counters JobService::counters() const {
   return {attempts_, rescues_, interrupted_, renewals_, leases_lost_};
 }
 

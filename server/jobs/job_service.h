@@ -1,6 +1,7 @@
-// Plan jobs: submission to the store's queue, the worker pool that claims
-// and runs them on the shared core, leases and their heartbeat, progress,
-// cancellation and waiting, on this replica or any other.
+// Jobs, of two kinds (plans and port searches, api::JobKind): submission to
+// the store's queue, the worker pool that claims and runs them on the shared
+// core, leases and their heartbeat, progress, cancellation and waiting, on
+// this replica or any other.
 #pragma once
 
 #include <atomic>
@@ -26,8 +27,8 @@
 
 namespace mirsplan::server {
 
-// A plan this replica has claimed and runs.
-struct LivePlan {
+// A job (plan or port search) this replica has claimed and runs.
+struct LiveJob {
   std::mutex mutex;
   api::PlanResource resource;  // under `mutex`
   CancellationToken cancel;
@@ -43,7 +44,7 @@ struct LivePlan {
   std::atomic<bool> timed_out{false};
 };
 
-struct PlanServiceOptions {
+struct JobServiceOptions {
   int workers = 1;
   double max_plan_seconds = 600;
   std::size_t queue_limit = 64;   // queued plans, across replicas
@@ -53,10 +54,10 @@ struct PlanServiceOptions {
   std::string owner = "local";  // this replica's name in the leases it holds
 };
 
-class PlanService {
+class JobService {
  public:
-  PlanService(Store& store, SceneRegistry& scenes, PlanServiceOptions options);
-  ~PlanService();
+  JobService(Store& store, SceneRegistry& scenes, JobServiceOptions options);
+  ~JobService();
 
   // Connects the store's listener, frees leases a dead process left (SQLite)
   // and starts the dispatcher, the heartbeat and the workers.
@@ -111,28 +112,28 @@ class PlanService {
   Counters counters() const;
 
  private:
-  std::shared_ptr<LivePlan> live(const std::string& id);
-  std::optional<StoredPlan> claim_next();
+  std::shared_ptr<LiveJob> live(const std::string& id);
+  std::optional<StoredJob> claim_next();
   void dispatch_loop();
   void heartbeat_loop();
-  void renew(LivePlan& plan);
-  void work(const std::shared_ptr<LivePlan>& plan);
-  std::shared_ptr<const Scene> scene_for(LivePlan& plan, const std::string& scene_id);
-  void run(LivePlan& plan);
+  void renew(LiveJob& plan);
+  void work(const std::shared_ptr<LiveJob>& plan);
+  std::shared_ptr<const Scene> scene_for(LiveJob& plan, const std::string& scene_id);
+  void run(LiveJob& plan);
   // Caps the optimizer's time limit at --max-plan-seconds; returns the cap in ms.
   double cap_time_limit(OptimizerOptions& optimizer) const;
   // A port search's run (port_search_job.cpp): every candidate's plan, with
   // progress per batch; cancel, or the server's time cap, keeps the ports so far.
-  void run_port_search(LivePlan& plan, const Scene& scene, const api::json& request_doc);
-  void finish(const std::shared_ptr<LivePlan>& plan);
+  void run_port_search(LiveJob& plan, const Scene& scene, const api::json& request_doc);
+  void finish(const std::shared_ptr<LiveJob>& plan);
   void join_workers();
 
   Store& store_;
   SceneRegistry& scenes_;
-  PlanServiceOptions options_;
+  JobServiceOptions options_;
   ChangeFeed feed_;
   std::mutex live_mutex_;
-  std::map<std::string, std::shared_ptr<LivePlan>> live_;
+  std::map<std::string, std::shared_ptr<LiveJob>> live_;
   // The workers: one pool runs the plans and the tasks each plan splits off.
   // The dispatcher claims a plan only when fewer than `workers` are in
   // flight, so queued plans stay claimable by other replicas.

@@ -116,25 +116,25 @@ void create_job(const JobRoutes& k, Services& s, const httplib::Request& req,
   plan.scene_id = scene_id;
   plan.status = api::PlanState::queued;
   plan.created_at = now_rfc3339();
-  switch (s.plans.submit(plan, current_request().token_id)) {
-    case PlanService::Submitted::queue_full:
+  switch (s.jobs.submit(plan, current_request().token_id)) {
+    case JobService::Submitted::queue_full:
       res.set_header("Retry-After", "5");
       return send_problem(res, 429, "queue-full", "Too many plans queued",
                           "the queue holds " + std::to_string(s.config.queue_limit) +
                               " plans and port searches; retry later");
-    case PlanService::Submitted::token_full:
+    case JobService::Submitted::token_full:
       res.set_header("Retry-After", "5");
       return send_problem(res, 429, "token-limit", "Too many plans for this token",
                           "this token has " + std::to_string(s.config.max_plans_per_token) +
                               " plans and port searches queued or running"
                               " (--max-plans-per-token); retry later");
-    case PlanService::Submitted::shutting_down:
+    case JobService::Submitted::shutting_down:
       return send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
-    case PlanService::Submitted::scene_gone:
+    case JobService::Submitted::scene_gone:
       return send_problem(
           res, 409, "conflict", "Conflict",
           "scene '" + scene_id + "' was deleted while the " + k.noun + " was submitted");
-    case PlanService::Submitted::ok:
+    case JobService::Submitted::ok:
       break;
   }
   res.set_header("Location", std::string(k.collection) + "/" + id);
@@ -142,12 +142,12 @@ void create_job(const JobRoutes& k, Services& s, const httplib::Request& req,
   const LongRequestSlot slot;
   const bool ended =
       *wait > 0 && slot.held() &&
-      s.plans.wait(id, std::chrono::steady_clock::now() +
-                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                               std::chrono::duration<double>(*wait)));
+      s.jobs.wait(id, std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(*wait)));
   std::optional<std::string> text;
   try {
-    text = s.plans.resource_text(id);
+    text = s.jobs.resource_text(id);
   } catch (const StoreUnavailable&) {
     // It is stored and will run: a 503 would say nothing was changed. The
     // record as submitted tells the client where to look once the store is back.
@@ -167,7 +167,7 @@ void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
   const auto before =
       integer_parameter(req, res, "page_token", 0, 1, std::numeric_limits<long>::max());
   if (!before) return;
-  PlanFilter filter;
+  JobFilter filter;
   filter.kind = k.kind;
   if (req.has_param("scene_id")) filter.scene_id = req.get_param_value("scene_id");
   if (req.has_param("status")) {
@@ -180,11 +180,11 @@ void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
                           "status must be one of " + names);
     }
   }
-  const auto plans = s.store.list_plans(filter, *before, static_cast<int>(*limit));
+  const auto plans = s.store.list_jobs(filter, *before, static_cast<int>(*limit));
   api::json items = api::json::array();
-  for (const StoredPlan& p : plans) {
+  for (const StoredJob& p : plans) {
     // A plan running here has newer progress than its stored record.
-    const auto text = s.plans.live_text(p.id);
+    const auto text = s.jobs.live_text(p.id);
     api::json item = api::json::parse(text ? *text : p.resource);
     item.erase("result");
     // A port search's candidates may run to 10,000 points: a list names their count.
@@ -203,7 +203,7 @@ void list_jobs(const JobRoutes& k, Services& s, const httplib::Request& req,
 
 void get_job(const JobRoutes& k, Services& s, const httplib::Request& req, httplib::Response& res) {
   const std::string id = req.matches[1];
-  const auto text = s.plans.resource_text(id);
+  const auto text = s.jobs.resource_text(id);
   if (!text) return job_not_found(k, res, id);
   send_json(res, 200, *text);
 }
@@ -211,15 +211,14 @@ void get_job(const JobRoutes& k, Services& s, const httplib::Request& req, httpl
 void delete_job(const JobRoutes& k, Services& s, const httplib::Request& req,
                 httplib::Response& res) {
   const std::string id = req.matches[1];
-  const auto outcome = s.plans.cancel(id);
+  const auto outcome = s.jobs.cancel(id);
   switch (outcome.kind) {
-    case PlanService::Cancelled::not_found:
+    case JobService::Cancelled::not_found:
       return job_not_found(k, res, id);
-    case PlanService::Cancelled::cancelling:
+    case JobService::Cancelled::cancelling:
       return send_json(res, 202, outcome.resource);
-    case PlanService::Cancelled::finished:
-      if (!s.store.delete_finished_plan(id))
-        return job_not_found(k, res, id);  // another DELETE won
+    case JobService::Cancelled::finished:
+      if (!s.store.delete_finished_job(id)) return job_not_found(k, res, id);  // another DELETE won
       res.status = 204;
       return;
   }
@@ -237,7 +236,7 @@ std::string sse_event(const std::string& name, const api::json& data) {
 void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
                 httplib::Response& res) {
   const std::string id = req.matches[1];
-  const auto first = s.plans.resource_text(id);
+  const auto first = s.jobs.resource_text(id);
   if (!first) return job_not_found(k, res, id);
   const auto final_event = [id](api::PlanState status) {
     return sse_event("end", {{"id", id}, {"status", api::plan_state_name(status)}});
@@ -269,29 +268,29 @@ void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
   };
   auto state = std::make_shared<State>();
   state->slot = slot;
-  state->watch = s.plans.watch(id);
-  PlanService& plans = s.plans;
+  state->watch = s.jobs.watch(id);
+  JobService& jobs = s.jobs;
   Store& store = s.store;
   res.set_chunked_content_provider(
       "text/event-stream",
-      [id, state, end_event, final_event, &plans, &store](std::size_t, httplib::DataSink& sink) {
+      [id, state, end_event, final_event, &jobs, &store](std::size_t, httplib::DataSink& sink) {
         using clock = std::chrono::steady_clock;
         if (state->started) {
           // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
           std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
           state->watch->wait(clock::now() + std::min<clock::duration>(std::chrono::seconds(1),
-                                                                      plans.poll_interval()));
+                                                                      jobs.poll_interval()));
         }
         state->started = true;
         std::optional<std::string> current;
         std::string text;
         bool end = false;
         try {
-          current = plans.resource_text(id);
+          current = jobs.resource_text(id);
           if (!current) {
             // Deleted, so it had ended, since this stream's last read: its
             // tombstone says how.
-            const auto status = store.deleted_plan_status(id);
+            const auto status = store.deleted_job_status(id);
             if (!status) return false;  // deleted longer ago than a stream can wait
             text = final_event(*status);
             end = true;
@@ -315,7 +314,7 @@ void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
           }
         }
         if (text.empty())
-          text = plans.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
+          text = jobs.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
         if (!sink.write(text.data(), text.size())) return false;
         current_request().streamed_bytes += text.size();
         state->last_sent = clock::now();
