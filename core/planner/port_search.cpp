@@ -2,7 +2,9 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include <mirsplan/port_search.h>
 
@@ -95,148 +97,239 @@ PlanRequest port_plan_request(const PortSearchRequest& request, const Vec3& entr
   return r;
 }
 
-PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& request,
-                              const PortSearchControl& control) {
-  const auto started = std::chrono::steady_clock::now();
+namespace {
+
+void check_request(const PortSearchRequest& request) {
   if (request.top < 1) throw std::invalid_argument("top must be at least 1");
   if (!(request.start_depth >= 0.0)) throw std::invalid_argument("start_depth must be >= 0");
   if (!(request.max_angle >= 0.0 && request.max_angle <= 180.0))
     throw std::invalid_argument("max_angle must be within [0, 180] degrees");
   if (!(request.max_length > 0.0)) throw std::invalid_argument("max_length must be > 0");
-  const auto engine = engine_for(request.plan.engine, request.plan.probe.shape);
+}
 
-  PortSearchResult result;
+// The candidates that pass the geometric rules: each candidate's plan
+// request and end poses, and the viable ones in the order of their lower
+// bounds (the most promising planned first, so the top fills early).
+struct Screened {
+  std::vector<PlanRequest> plans;
+  std::vector<EndPoses> ends;
+  std::vector<int> viable;
+};
+
+// The candidate's entry point, start, length and (with a normal) the angle
+// between E -> goal and the inward normal.
+void describe_candidate(const PortSearchRequest& request, const PortCandidate& c,
+                        const PlanRequest& plan, PortCandidateResult& out) {
+  out.entry_point = c.entry_point;
+  out.start = plan.start;
+  const Vec3 towards = request.goal - c.entry_point;
+  out.length = towards.norm();
+  if (c.normal && out.length > 0.0) {
+    const double cosine = std::clamp(-c.normal->dot(towards) / out.length, -1.0, 1.0);
+    out.angle = std::acos(cosine) * 180.0 / M_PI;
+  }
+}
+
+// The first geometric rule a described candidate breaks, in the order angle,
+// length, too close, box; none when it is to be planned.
+std::optional<PortOutcome> broken_rule(const PortSearchRequest& request,
+                                       const PortCandidateResult& out) {
+  if (out.angle && *out.angle > request.max_angle) return PortOutcome::angle;
+  if (out.length > request.max_length) return PortOutcome::length;
+  if (out.length <= request.start_depth) return PortOutcome::too_close;
+  if (!request.plan.bounding_box.contains(out.start)) return PortOutcome::box;
+  return std::nullopt;
+}
+
+Screened screen_candidates(const Scene& scene, const PortSearchRequest& request,
+                           const PenetrationEngine& engine, PortSearchResult& result) {
   const int total = static_cast<int>(request.candidates.size());
   result.candidates.resize(total);
-  std::vector<PlanRequest> plans(total);
-  std::vector<EndPoses> ends(total);
-  std::vector<int> viable;
-  // The geometric rules first: each candidate is rejected for the first rule
-  // it breaks, in the order angle, length, too close, box.
+  Screened s{std::vector<PlanRequest>(total), std::vector<EndPoses>(total), {}};
   for (int i = 0; i < total; ++i) {
-    const PortCandidate& c = request.candidates[i];
     PortCandidateResult& out = result.candidates[i];
-    out.entry_point = c.entry_point;
-    plans[i] = port_plan_request(request, c.entry_point);
-    out.start = plans[i].start;
-    const Vec3 towards = request.goal - c.entry_point;
-    out.length = towards.norm();
-    if (c.normal && out.length > 0.0) {
-      const double cosine = std::clamp(-c.normal->dot(towards) / out.length, -1.0, 1.0);
-      out.angle = std::acos(cosine) * 180.0 / M_PI;
-    }
-    if (out.angle && *out.angle > request.max_angle) {
-      out.outcome = PortOutcome::angle;
-    } else if (out.length > request.max_length) {
-      out.outcome = PortOutcome::length;
-    } else if (out.length <= request.start_depth) {
-      out.outcome = PortOutcome::too_close;
-    } else if (!request.plan.bounding_box.contains(out.start)) {
-      out.outcome = PortOutcome::box;
+    s.plans[i] = port_plan_request(request, request.candidates[i].entry_point);
+    describe_candidate(request, request.candidates[i], s.plans[i], out);
+    if (const auto rule = broken_rule(request, out)) {
+      out.outcome = *rule;
     } else {
-      ends[i] = end_poses(scene, plans[i], *engine);
-      out.lower_bound = ends[i].lower_bound;
-      viable.push_back(i);
+      s.ends[i] = end_poses(scene, s.plans[i], engine);
+      out.lower_bound = s.ends[i].lower_bound;
+      s.viable.push_back(i);
     }
   }
+  std::stable_sort(s.viable.begin(), s.viable.end(),
+                   [&](int a, int b) { return s.ends[a].lower_bound < s.ends[b].lower_bound; });
+  return s;
+}
+
+void count_rejections(PortSearchResult& result) {
   for (const auto& c : result.candidates) {
     result.rejected_angle += c.outcome == PortOutcome::angle;
     result.rejected_length += c.outcome == PortOutcome::length;
     result.rejected_too_close += c.outcome == PortOutcome::too_close;
     result.rejected_box += c.outcome == PortOutcome::box;
   }
-  std::stable_sort(viable.begin(), viable.end(),
-                   [&](int a, int b) { return ends[a].lower_bound < ends[b].lower_bound; });
+}
 
-  int settled = total - static_cast<int>(viable.size());
-  std::vector<int> ranked;  // planned candidates, best first, at most `top`
-  std::vector<PlanResult> ranked_plans;
-  const auto report = [&] {
-    if (!control.progress) return;
-    PortSearchProgress p;
-    p.done = settled;
-    p.total = total;
-    if (!ranked.empty()) {
-      p.best_cost = result.candidates[ranked.front()].objective;
-      p.best_feasible = result.candidates[ranked.front()].feasible;
-    }
-    p.evaluations = result.evaluations;
-    p.elapsed_ms = milliseconds_since(started);
-    control.progress(p);
-  };
-  report();
-  // A candidate cannot enter a full top when the last one there is ranked
-  // before anything the candidate can still reach.
-  const auto cannot_enter = [&](int i) {
-    if (!request.prune || static_cast<int>(ranked.size()) < request.top) return false;
-    const PortCandidateResult& last = result.candidates[ranked.back()];
-    const double bound = *last.objective * (1 + kRelativeSlack) + 1e-12;
-    if (last.feasible) return ends[i].infeasible || ends[i].lower_bound > bound;
-    return ends[i].infeasible && ends[i].lower_bound > bound;
-  };
-
-  const SerialRunner serial;
-  const TaskRunner& runner = control.runner ? *control.runner : serial;
-  bool cancelled = false;
-  for (std::size_t next = 0; next < viable.size();) {
-    if (control.cancel && control.cancel->cancelled()) cancelled = true;
-    std::vector<int> batch;
-    for (; next < viable.size() && static_cast<int>(batch.size()) < kBatch; ++next) {
-      const int i = viable[next];
-      if (cancelled) {
-        result.candidates[i].outcome = PortOutcome::cancelled;  // not reached: not settled
-        continue;
-      } else if (cannot_enter(i)) {
-        result.candidates[i].outcome = PortOutcome::pruned;
-      } else {
-        batch.push_back(i);
-        continue;
-      }
-      ++settled;
-    }
-    if (batch.empty()) continue;
-    std::vector<PlanResult> done(batch.size());
-    runner.run(static_cast<int>(batch.size()), [&](int k) {
-      RunControl own;
-      own.cancel = control.cancel;
-      done[k] = plan(scene, plans[batch[k]], own);
-    });
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-      const int i = batch[k];
-      result.evaluations += done[k].evaluations;
-      PortCandidateResult& out = result.candidates[i];
-      if (done[k].status == PlanStatus::cancelled) {
-        out.outcome = PortOutcome::cancelled;  // its best so far is not its plan
-        cancelled = true;
-        continue;
-      }
-      ++settled;
-      out.outcome = PortOutcome::planned;
-      out.cost = done[k].cost;
-      out.objective = done[k].objective;
-      out.feasible = done[k].feasible;
-      // Into the ranking, which keeps the best `top`.
-      std::size_t at = 0;
-      while (at < ranked.size() && ranks_before(result.candidates[ranked[at]], ranked[at], out, i))
-        ++at;
-      if (static_cast<int>(at) >= request.top) continue;
-      ranked.insert(ranked.begin() + static_cast<long>(at), i);
-      ranked_plans.insert(ranked_plans.begin() + static_cast<long>(at), std::move(done[k]));
-      if (static_cast<int>(ranked.size()) > request.top) {
-        ranked.pop_back();
-        ranked_plans.pop_back();
-      }
-    }
-    report();
-  }
+void count_outcomes(PortSearchResult& result) {
   for (const auto& c : result.candidates) {
     result.planned += c.outcome == PortOutcome::planned;
     result.pruned += c.outcome == PortOutcome::pruned;
     result.cancelled += c.outcome == PortOutcome::cancelled;
   }
+}
+
+// The viable candidates' plans, in batches of kBatch in the order of their
+// lower bounds, keeping the best `top`; between batches a candidate that
+// cannot enter the full top is pruned, and after a cancel the rest are
+// cancelled. The result's candidates get their outcomes and costs.
+class BatchedPlans {
+ public:
+  BatchedPlans(const Scene& scene, const PortSearchRequest& request,
+               const PortSearchControl& control, const Screened& screened,
+               std::chrono::steady_clock::time_point started, PortSearchResult& result)
+      : scene_(scene),
+        request_(request),
+        control_(control),
+        screened_(screened),
+        started_(started),
+        result_(result),
+        settled_(static_cast<int>(result.candidates.size() - screened.viable.size())) {}
+
+  // Returns whether the search was cancelled.
+  bool run() {
+    const SerialRunner serial;
+    const TaskRunner& runner = control_.runner ? *control_.runner : serial;
+    report();
+    for (std::size_t next = 0; next < screened_.viable.size();) {
+      if (control_.cancel && control_.cancel->cancelled()) cancelled_ = true;
+      const std::vector<int> batch = next_batch(next);
+      if (batch.empty()) continue;
+      std::vector<PlanResult> done(batch.size());
+      runner.run(static_cast<int>(batch.size()), [&](int k) {
+        RunControl own;
+        own.cancel = control_.cancel;
+        done[k] = plan(scene_, screened_.plans[batch[k]], own);
+      });
+      for (std::size_t k = 0; k < batch.size(); ++k) record(batch[k], std::move(done[k]));
+      report();
+    }
+    return cancelled_;
+  }
+
+  // The ports ranked best first, with their plans.
+  std::vector<RankedPort> top() {
+    std::vector<RankedPort> out;
+    for (std::size_t k = 0; k < ranked_.size(); ++k)
+      out.push_back({ranked_[k], std::move(ranked_plans_[k])});
+    return out;
+  }
+
+ private:
+  void report() const {
+    if (!control_.progress) return;
+    PortSearchProgress p;
+    p.done = settled_;
+    p.total = static_cast<int>(result_.candidates.size());
+    if (!ranked_.empty()) {
+      p.best_cost = result_.candidates[ranked_.front()].objective;
+      p.best_feasible = result_.candidates[ranked_.front()].feasible;
+    }
+    p.evaluations = result_.evaluations;
+    p.elapsed_ms = milliseconds_since(started_);
+    control_.progress(p);
+  }
+
+  // A candidate cannot enter a full top when the last one there is ranked
+  // before anything the candidate can still reach.
+  bool cannot_enter(int i) const {
+    if (!request_.prune || static_cast<int>(ranked_.size()) < request_.top) return false;
+    const PortCandidateResult& last = result_.candidates[ranked_.back()];
+    const double bound = *last.objective * (1 + kRelativeSlack) + 1e-12;
+    const EndPoses& ends = screened_.ends[i];
+    if (last.feasible) return ends.infeasible || ends.lower_bound > bound;
+    return ends.infeasible && ends.lower_bound > bound;
+  }
+
+  // The next (at most kBatch) candidates to plan from viable[next...]; the
+  // pruned and cancelled ones on the way are marked and passed over.
+  std::vector<int> next_batch(std::size_t& next) {
+    std::vector<int> batch;
+    for (; next < screened_.viable.size() && static_cast<int>(batch.size()) < kBatch; ++next) {
+      const int i = screened_.viable[next];
+      if (cancelled_) {
+        result_.candidates[i].outcome = PortOutcome::cancelled;  // not reached: not settled
+      } else if (cannot_enter(i)) {
+        result_.candidates[i].outcome = PortOutcome::pruned;
+        ++settled_;
+      } else {
+        batch.push_back(i);
+      }
+    }
+    return batch;
+  }
+
+  void record(int i, PlanResult&& done) {
+    result_.evaluations += done.evaluations;
+    PortCandidateResult& out = result_.candidates[i];
+    if (done.status == PlanStatus::cancelled) {
+      out.outcome = PortOutcome::cancelled;  // its best so far is not its plan
+      cancelled_ = true;
+      return;
+    }
+    ++settled_;
+    out.outcome = PortOutcome::planned;
+    out.cost = done.cost;
+    out.objective = done.objective;
+    out.feasible = done.feasible;
+    rank(i, std::move(done));
+  }
+
+  // Into the ranking, which keeps the best `top`.
+  void rank(int i, PlanResult&& done) {
+    const PortCandidateResult& out = result_.candidates[i];
+    std::size_t at = 0;
+    while (at < ranked_.size() &&
+           ranks_before(result_.candidates[ranked_[at]], ranked_[at], out, i))
+      ++at;
+    if (static_cast<int>(at) >= request_.top) return;
+    ranked_.insert(ranked_.begin() + static_cast<long>(at), i);
+    ranked_plans_.insert(ranked_plans_.begin() + static_cast<long>(at), std::move(done));
+    if (static_cast<int>(ranked_.size()) > request_.top) {
+      ranked_.pop_back();
+      ranked_plans_.pop_back();
+    }
+  }
+
+  const Scene& scene_;
+  const PortSearchRequest& request_;
+  const PortSearchControl& control_;
+  const Screened& screened_;
+  const std::chrono::steady_clock::time_point started_;
+  PortSearchResult& result_;
+  int settled_;  // candidates rejected, pruned or planned
+  bool cancelled_ = false;
+  std::vector<int> ranked_;  // planned candidates, best first, at most `top`
+  std::vector<PlanResult> ranked_plans_;
+};
+
+}  // namespace
+
+PortSearchResult search_ports(const Scene& scene, const PortSearchRequest& request,
+                              const PortSearchControl& control) {
+  const auto started = std::chrono::steady_clock::now();
+  check_request(request);
+  const auto engine = engine_for(request.plan.engine, request.plan.probe.shape);
+
+  PortSearchResult result;
+  const Screened screened = screen_candidates(scene, request, *engine, result);
+  count_rejections(result);
+  BatchedPlans plans(scene, request, control, screened, started, result);
+  const bool cancelled = plans.run();
+  count_outcomes(result);
   result.status = cancelled ? PlanStatus::cancelled : PlanStatus::succeeded;
-  for (std::size_t k = 0; k < ranked.size(); ++k)
-    result.top.push_back({ranked[k], std::move(ranked_plans[k])});
+  result.top = plans.top();
   result.elapsed_ms = milliseconds_since(started);
   return result;
 }
