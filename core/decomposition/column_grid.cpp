@@ -12,7 +12,14 @@ double orient(const Vec3& p, const Vec3& q, double x, double y) {
   return (q.x() - p.x()) * (y - p.y()) - (q.y() - p.y()) * (x - p.x());
 }
 
-struct Crossing {
+// The bin of an offset from the grid's origin along x or y, clamped to the grid.
+int bin_of(double offset, double h, int bins) {
+  return std::clamp(static_cast<int>(std::floor(offset / h)) / kBin, 0, bins - 1);
+}
+
+}  // namespace
+
+struct ColumnGrid::Crossing {
   std::size_t column;
   double z;
   int weight;
@@ -21,8 +28,6 @@ struct Crossing {
     return column != o.column ? column < o.column : z < o.z;
   }
 };
-
-}  // namespace
 
 bool ColumnGrid::crossing(int t, double x, double y, double& z) const {
   const auto& tri = mesh_.triangles[t];
@@ -59,77 +64,80 @@ ColumnGrid::ColumnGrid(const TriangleMesh& mesh, double spacing) : mesh_(mesh), 
   bins_x_ = (nx_ + kBin - 1) / kBin;
   bins_y_ = (ny_ + kBin - 1) / kBin;
   std::vector<std::vector<int>> bins(static_cast<std::size_t>(bins_x_) * bins_y_);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    const Vec3& a = mesh.vertices[tri[0]];
-    const Vec3& b = mesh.vertices[tri[1]];
-    const Vec3& c = mesh.vertices[tri[2]];
-    const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (area == 0) continue;  // vertical: parallel to the lines
-    // Outward normal pointing down: a line going up enters here.
-    weight_[t] = area < 0 ? 1 : -1;
-    const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
-    const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
-    const int i0 = std::max(0, static_cast<int>(std::ceil((lo_x - x0_) / h_ - 0.5)));
-    const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((hi_x - x0_) / h_ - 0.5)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil((lo_y - y0_) / h_ - 0.5)));
-    const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((hi_y - y0_) / h_ - 0.5)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        double z;
-        if (crossing(static_cast<int>(t), x_centre(i), y_centre(j), z))
-          crossings.push_back({index(i, j), z, weight_[t], static_cast<int>(t)});
-      }
-    const int bx0 =
-        std::clamp(static_cast<int>(std::floor((lo_x - x0_) / h_)) / kBin, 0, bins_x_ - 1);
-    const int bx1 =
-        std::clamp(static_cast<int>(std::floor((hi_x - x0_) / h_)) / kBin, 0, bins_x_ - 1);
-    const int by0 =
-        std::clamp(static_cast<int>(std::floor((lo_y - y0_) / h_)) / kBin, 0, bins_y_ - 1);
-    const int by1 =
-        std::clamp(static_cast<int>(std::floor((hi_y - y0_) / h_)) / kBin, 0, bins_y_ - 1);
-    for (int by = by0; by <= by1; ++by)
-      for (int bx = bx0; bx <= bx1; ++bx)
-        bins[static_cast<std::size_t>(by) * bins_x_ + bx].push_back(static_cast<int>(t));
-  }
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    add_triangle(static_cast<int>(t), crossings, bins);
   bin_offsets_.assign(1, 0);
   for (const auto& bin : bins) {
     bin_triangles_.insert(bin_triangles_.end(), bin.begin(), bin.end());
     bin_offsets_.push_back(bin_triangles_.size());
   }
 
+  // Line by line, bottom to top.
   std::sort(crossings.begin(), crossings.end());
   offsets_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   std::size_t k = 0;
   for (std::size_t column = 0; column + 1 < offsets_.size(); ++column) {
     offsets_[column] = intervals_.size();
     const std::size_t first = k;
-    int winding = 0;
-    for (; k < crossings.size() && crossings[k].column == column; ++k)
-      winding += crossings[k].weight;
+    while (k < crossings.size() && crossings[k].column == column) ++k;
     if (k == first) continue;
     ++lines_;
-    if (winding == 0) {  // closed here: inside where the winding number is positive
-      int w = 0;
-      std::size_t start = first;
-      for (std::size_t m = first; m < k; ++m) {
-        const int before = w;
-        w += crossings[m].weight;
-        if (before <= 0 && w > 0) start = m;
-        if (before > 0 && w <= 0 && crossings[m].z > crossings[start].z)
-          intervals_.push_back({crossings[start].z, crossings[m].z, crossings[start].triangle,
-                                crossings[m].triangle});
-      }
-    } else {  // a hole in the surface: pair the crossings even-odd
-      ++open_lines_;
-      for (std::size_t m = first; m + 1 < k; m += 2)
-        if (crossings[m + 1].z > crossings[m].z)
-          intervals_.push_back({crossings[m].z, crossings[m + 1].z, crossings[m].triangle,
-                                crossings[m + 1].triangle});
-    }
+    add_intervals(crossings.data() + first, crossings.data() + k);
   }
   offsets_.back() = intervals_.size();
+}
+
+void ColumnGrid::add_triangle(int t, std::vector<Crossing>& crossings,
+                              std::vector<std::vector<int>>& bins) {
+  const auto& tri = mesh_.triangles[t];
+  if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) return;
+  const Vec3& a = mesh_.vertices[tri[0]];
+  const Vec3& b = mesh_.vertices[tri[1]];
+  const Vec3& c = mesh_.vertices[tri[2]];
+  const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  if (area == 0) return;  // vertical: parallel to the lines
+  // Outward normal pointing down: a line going up enters here.
+  weight_[t] = area < 0 ? 1 : -1;
+  const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
+  const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
+  // The lines through its projection's bounds: those whose centres lie within.
+  const int i0 = std::max(0, static_cast<int>(std::ceil((lo_x - x0_) / h_ - 0.5)));
+  const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((hi_x - x0_) / h_ - 0.5)));
+  const int j0 = std::max(0, static_cast<int>(std::ceil((lo_y - y0_) / h_ - 0.5)));
+  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((hi_y - y0_) / h_ - 0.5)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      double z;
+      if (crossing(t, x_centre(i), y_centre(j), z))
+        crossings.push_back({index(i, j), z, weight_[t], t});
+    }
+  // The bins its projection's bounds overlap, for contains().
+  const int bx0 = bin_of(lo_x - x0_, h_, bins_x_), bx1 = bin_of(hi_x - x0_, h_, bins_x_);
+  const int by0 = bin_of(lo_y - y0_, h_, bins_y_), by1 = bin_of(hi_y - y0_, h_, bins_y_);
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx)
+      bins[static_cast<std::size_t>(by) * bins_x_ + bx].push_back(t);
+}
+
+void ColumnGrid::add_intervals(const Crossing* first, const Crossing* last) {
+  int winding = 0;
+  for (const Crossing* m = first; m != last; ++m) winding += m->weight;
+  if (winding == 0) {  // closed here: inside where the winding number is positive
+    int w = 0;
+    const Crossing* start = first;
+    for (const Crossing* m = first; m != last; ++m) {
+      const int before = w;
+      w += m->weight;
+      if (before <= 0 && w > 0) start = m;
+      if (before > 0 && w <= 0 && m->z > start->z)
+        intervals_.push_back({start->z, m->z, start->triangle, m->triangle});
+    }
+  } else {  // a hole in the surface: pair the crossings even-odd
+    ++open_lines_;
+    for (const Crossing* m = first; last - m >= 2; m += 2)
+      if ((m + 1)->z > m->z)
+        intervals_.push_back({m->z, (m + 1)->z, m->triangle, (m + 1)->triangle});
+  }
 }
 
 bool ColumnGrid::contains(const Vec3& p) const {

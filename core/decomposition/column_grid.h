@@ -47,6 +47,13 @@ class ColumnGrid {
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
   // Whether triangle t covers (x, y) under the tie rule; if so its z there.
   bool crossing(int t, double x, double y, double& z) const;
+  // Where a line crosses the surface (column_grid.cpp).
+  struct Crossing;
+  // The constructor's stages: triangle t's weight, its crossings with the
+  // lines and its bins; then one line's intervals from its crossings sorted
+  // in z, [first, last).
+  void add_triangle(int t, std::vector<Crossing>& crossings, std::vector<std::vector<int>>& bins);
+  void add_intervals(const Crossing* first, const Crossing* last);
 
   const TriangleMesh& mesh_;
   std::vector<int> weight_;  // per triangle: +1 entering going up, -1 leaving, 0 vertical

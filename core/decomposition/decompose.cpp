@@ -241,6 +241,88 @@ TriangleMesh checked_outward(const TriangleMesh& input, double& volume) {
   return mesh;
 }
 
+// The shared state of a decomposition of `mesh` on `grid`.
+Work work_for(const TriangleMesh& mesh, const ColumnGrid& grid) {
+  Work work{mesh, grid, {}, std::vector<int>(mesh.triangles.size(), -1)};
+  work.triangle_bounds.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    Box b = Box::empty();
+    for (int k : t) b.extend(mesh.vertices[k]);
+    work.triangle_bounds.push_back(b);
+  }
+  return work;
+}
+
+// The whole grid as one cell, where the cuts start.
+Cell root_cell(Work& work, const Box& box, std::size_t budget) {
+  std::vector<int> all(work.mesh.triangles.size());
+  std::iota(all.begin(), all.end(), 0);
+  Cell root;
+  root.range = {0, work.grid.nx(), 0, work.grid.ny(), box.min.z(), box.max.z()};
+  if (!make_exact(work, all, root) || root.parts.hulls.empty())
+    throw DecompositionError("the surface encloses no volume (it is flat or not closed)");
+  if (root.parts.hulls.size() > budget) {
+    // More separate pieces than parts allowed: they share one hull.
+    std::vector<Vec3> points;
+    for (const PartHull& h : root.parts.hulls)
+      points.insert(points.end(), h.vertices.begin(), h.vertices.end());
+    root.parts.hulls.assign(1, *decomposition::part_hull(points));
+    root.hull_volume = root.parts.hulls[0].volume;
+  }
+  return root;
+}
+
+// The cell with the most excess among those a cut may still improve;
+// cells.size() when there is none.
+std::size_t worst_cell(const std::vector<Cell>& cells) {
+  std::size_t worst = cells.size();
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (!cells[k].whole && (worst == cells.size() || cells[k].excess() > cells[worst].excess()))
+      worst = k;
+  return worst;
+}
+
+// The best few cuts of cells[worst] by the sampled ranking, built exactly;
+// the one that leaves the least excess within the part budget replaces it
+// with its halves (the empty ones dropped). None better: the cell is whole.
+void cut_worst(Work& work, std::vector<Cell>& cells, std::size_t worst, std::size_t budget,
+               int surface_points) {
+  std::vector<Cut> cuts = ranked_cuts(work.grid, cells[worst].range, surface_points);
+  const std::size_t others = part_count(cells) - cells[worst].parts.hulls.size();
+  int best = -1;
+  double best_excess = cells[worst].excess();
+  for (int k = 0; k < kCutAttempts && k < static_cast<int>(cuts.size()); ++k) {
+    Cut& cut = cuts[k];
+    if (!make_exact(work, cells[worst].triangles, cut.low) ||
+        !make_exact(work, cells[worst].triangles, cut.high))
+      continue;
+    if (others + cut.low.parts.hulls.size() + cut.high.parts.hulls.size() > budget) continue;
+    const double excess = cut.low.excess() + cut.high.excess();
+    if (excess < best_excess) best_excess = excess, best = k;
+  }
+  if (best < 0) {
+    cells[worst].whole = true;
+    return;
+  }
+  Cut& cut = cuts[best];
+  const bool low = !cut.low.parts.hulls.empty(), high = !cut.high.parts.hulls.empty();
+  if (low && high) {
+    cells[worst] = std::move(cut.low);
+    cells.push_back(std::move(cut.high));
+  } else {
+    cells[worst] = std::move(low ? cut.low : cut.high);
+  }
+}
+
+// The cells' hulls as the result's parts.
+void collect_parts(std::vector<Cell>& cells, Decomposition& out) {
+  for (Cell& c : cells)
+    for (PartHull& h : c.parts.hulls) {
+      out.hull_vertices += h.vertices.size();
+      out.parts.push_back(PartSpec{std::move(h.vertices)});
+    }
+}
+
 }  // namespace
 
 Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
@@ -260,78 +342,23 @@ Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& o
                              " of " + std::to_string(grid.lines()) +
                              " vertical lines cross it an odd number of times");
 
-  Work work{mesh, grid, {}, std::vector<int>(mesh.triangles.size(), -1)};
-  work.triangle_bounds.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) {
-    Box b = Box::empty();
-    for (int k : t) b.extend(mesh.vertices[k]);
-    work.triangle_bounds.push_back(b);
-  }
-  std::vector<int> all(mesh.triangles.size());
-  std::iota(all.begin(), all.end(), 0);
-
-  Cell root;
-  root.range = {0, grid.nx(), 0, grid.ny(), box.min.z(), box.max.z()};
-  if (!make_exact(work, all, root) || root.parts.hulls.empty())
-    throw DecompositionError("the surface encloses no volume (it is flat or not closed)");
+  Work work = work_for(mesh, grid);
   const auto budget = static_cast<std::size_t>(options.max_parts);
-  if (root.parts.hulls.size() > budget) {
-    // More separate pieces than parts allowed: they share one hull.
-    std::vector<Vec3> points;
-    for (const PartHull& h : root.parts.hulls)
-      points.insert(points.end(), h.vertices.begin(), h.vertices.end());
-    root.parts.hulls.assign(1, *decomposition::part_hull(points));
-    root.hull_volume = root.parts.hulls[0].volume;
-  }
   std::vector<Cell> cells;
-  cells.push_back(std::move(root));
-
+  cells.push_back(root_cell(work, box, budget));
+  // Cut the worst cell until the excess is within target or the parts run out.
   const double target = options.max_excess * grid.volume();
   for (int round = 0; round < 4 * options.max_parts; ++round) {
     double total = 0;
     for (const Cell& c : cells) total += std::max(0.0, c.excess());
     if (total <= target || part_count(cells) >= budget) break;
-    std::size_t worst = cells.size();
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      if (!cells[k].whole && (worst == cells.size() || cells[k].excess() > cells[worst].excess()))
-        worst = k;
+    const std::size_t worst = worst_cell(cells);
     if (worst == cells.size() || cells[worst].excess() <= 0) break;
-
-    // The best few cuts by the sampled ranking, built exactly; the one that
-    // leaves the least excess within the part budget wins.
-    std::vector<Cut> cuts = ranked_cuts(grid, cells[worst].range, options.surface_points);
-    const std::size_t others = part_count(cells) - cells[worst].parts.hulls.size();
-    int best = -1;
-    double best_excess = cells[worst].excess();
-    for (int k = 0; k < kCutAttempts && k < static_cast<int>(cuts.size()); ++k) {
-      Cut& cut = cuts[k];
-      if (!make_exact(work, cells[worst].triangles, cut.low) ||
-          !make_exact(work, cells[worst].triangles, cut.high))
-        continue;
-      if (others + cut.low.parts.hulls.size() + cut.high.parts.hulls.size() > budget) continue;
-      const double excess = cut.low.excess() + cut.high.excess();
-      if (excess < best_excess) best_excess = excess, best = k;
-    }
-    if (best < 0) {
-      cells[worst].whole = true;
-      continue;
-    }
-    Cut& cut = cuts[best];
-    const bool low = !cut.low.parts.hulls.empty(), high = !cut.high.parts.hulls.empty();
-    if (low && high) {
-      cells[worst] = std::move(cut.low);
-      cells.push_back(std::move(cut.high));
-    } else {
-      cells[worst] = std::move(low ? cut.low : cut.high);
-    }
+    cut_worst(work, cells, worst, budget, options.surface_points);
   }
 
   measure(grid, cells, out);
-  for (Cell& c : cells)
-    for (PartHull& h : c.parts.hulls) {
-      out.hull_vertices += h.vertices.size();
-      out.parts.push_back(PartSpec{std::move(h.vertices)});
-    }
+  collect_parts(cells, out);
   return out;
 }
 

@@ -185,11 +185,38 @@ int face_index(double v, std::uint64_t vertex_count) {
   return static_cast<int>(v);
 }
 
-}  // namespace
+Encoding encoding_named(const std::string& name) {
+  if (name == "ascii") return Encoding::ascii;
+  if (name == "binary_little_endian") return Encoding::little;
+  if (name == "binary_big_endian") return Encoding::big;
+  fail("unknown encoding '" + name + "'");
+}
 
-PlyMesh read_ply(const std::string& bytes) {
-  std::size_t body = 0;
-  const std::vector<std::string> lines = header_lines(bytes, &body);
+// A property line's words: 'property <type> <name>' or 'property list <count
+// type> <item type> <name>'.
+Property property_of(const std::vector<std::string>& w, const std::string& line) {
+  if (w.size() == 5 && w[1] == "list") {
+    const auto count = type_named(w[2]), item = type_named(w[3]);
+    if (!count || !item) fail("unknown type in '" + line + "'");
+    if (*count == Type::f32 || *count == Type::f64) fail("a list count must be an integer type");
+    return {w[4], *item, count};
+  }
+  if (w.size() == 3) {
+    const auto type = type_named(w[1]);
+    if (!type) fail("unknown type '" + w[1] + "'");
+    return {w[2], *type, std::nullopt};
+  }
+  fail(
+      "a property line is not 'property <type> <name>' or 'property list <type> <type> "
+      "<name>'");
+}
+
+struct Header {
+  Encoding encoding;
+  std::vector<Element> elements;  // in the body's order
+};
+
+Header parse_header(const std::vector<std::string>& lines) {
   if (lines.empty() || lines[0] != "ply") fail("it does not begin with 'ply'");
   std::optional<Encoding> encoding;
   std::vector<Element> elements;
@@ -198,91 +225,80 @@ PlyMesh read_ply(const std::string& bytes) {
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (w.size() != 3 || w[2] != "1.0") fail("its format line is not 'format <encoding> 1.0'");
-      if (w[1] == "ascii")
-        encoding = Encoding::ascii;
-      else if (w[1] == "binary_little_endian")
-        encoding = Encoding::little;
-      else if (w[1] == "binary_big_endian")
-        encoding = Encoding::big;
-      else
-        fail("unknown encoding '" + w[1] + "'");
+      encoding = encoding_named(w[1]);
     } else if (w[0] == "element") {
       if (w.size() != 3) fail("an element line is not 'element <name> <count>'");
       elements.push_back({w[1], count_of(w[2]), {}});
     } else if (w[0] == "property") {
       if (elements.empty()) fail("a property comes before any element");
-      Property p;
-      if (w.size() == 5 && w[1] == "list") {
-        const auto count = type_named(w[2]), item = type_named(w[3]);
-        if (!count || !item) fail("unknown type in '" + lines[i] + "'");
-        if (*count == Type::f32 || *count == Type::f64)
-          fail("a list count must be an integer type");
-        p = {w[4], *item, count};
-      } else if (w.size() == 3) {
-        const auto type = type_named(w[1]);
-        if (!type) fail("unknown type '" + w[1] + "'");
-        p = {w[2], *type, std::nullopt};
-      } else {
-        fail(
-            "a property line is not 'property <type> <name>' or 'property list <type> <type> "
-            "<name>'");
-      }
-      elements.back().properties.push_back(p);
+      elements.back().properties.push_back(property_of(w, lines[i]));
     } else {
       fail("unknown header line '" + lines[i].substr(0, 60) + "'");
     }
   }
   if (!encoding) fail("its header has no format line");
+  return {*encoding, std::move(elements)};
+}
 
-  Reader in(bytes, body, *encoding);
+// What the mesh takes from the body: the vertices' positions, and the
+// faces' vertex indices (turned into triangles once every vertex is read).
+struct Body {
   PlyMesh mesh;
   std::uint64_t vertex_count = 0;
   std::vector<std::vector<double>> faces;
-  for (const Element& element : elements) {
-    const std::uint64_t least = least_bytes(element, in.ascii_encoded());
-    if (least > 0 && element.count > in.remaining() / least)
-      fail("the header declares " + std::to_string(element.count) + " " + element.name +
-           " items, more than the file's " + std::to_string(in.remaining()) + " bytes hold");
-    const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
-    int xyz[3] = {-1, -1, -1};
-    int indices = -1;
+};
+
+// Reads every item of `element`, keeping the vertices' x, y, z and the
+// faces' vertex_indices (or vertex_index) and skipping the other properties.
+void read_element(Reader& in, const Element& element, Body& body) {
+  const std::uint64_t least = least_bytes(element, in.ascii_encoded());
+  if (least > 0 && element.count > in.remaining() / least)
+    fail("the header declares " + std::to_string(element.count) + " " + element.name +
+         " items, more than the file's " + std::to_string(in.remaining()) + " bytes hold");
+  const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
+  int xyz[3] = {-1, -1, -1};
+  int indices = -1;
+  for (std::size_t k = 0; k < element.properties.size(); ++k) {
+    const Property& p = element.properties[k];
+    for (int c = 0; c < 3; ++c)
+      if (is_vertex && !p.list_count && p.name == std::string(1, char('x' + c))) xyz[c] = int(k);
+    if (is_face && p.list_count && (p.name == "vertex_indices" || p.name == "vertex_index"))
+      indices = int(k);
+  }
+  if (is_vertex) {
+    if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) fail("its vertex element lacks x, y or z");
+    body.vertex_count = element.count;
+    body.mesh.vertices.reserve(element.count);
+  }
+  for (std::uint64_t item = 0; item < element.count; ++item) {
+    std::array<float, 3> position{};
     for (std::size_t k = 0; k < element.properties.size(); ++k) {
       const Property& p = element.properties[k];
-      for (int c = 0; c < 3; ++c)
-        if (is_vertex && !p.list_count && p.name == std::string(1, char('x' + c))) xyz[c] = int(k);
-      if (is_face && p.list_count && (p.name == "vertex_indices" || p.name == "vertex_index"))
-        indices = int(k);
+      if (!p.list_count) {
+        const double v = in.value(p.type);
+        for (int c = 0; c < 3; ++c)
+          if (int(k) == xyz[c]) position[c] = static_cast<float>(v);
+        continue;
+      }
+      const double n = in.value(*p.list_count);
+      if (!(n >= 0) || n != std::floor(n) || n > double(in.remaining()))
+        fail("a list's length " + std::to_string(n) + " is not a count the file holds");
+      std::vector<double> items(static_cast<std::size_t>(n));
+      for (double& v : items) v = in.value(p.type);
+      if (int(k) == indices) body.faces.push_back(std::move(items));
     }
     if (is_vertex) {
-      if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) fail("its vertex element lacks x, y or z");
-      vertex_count = element.count;
-      mesh.vertices.reserve(element.count);
-    }
-    for (std::uint64_t item = 0; item < element.count; ++item) {
-      std::array<float, 3> position{};
-      for (std::size_t k = 0; k < element.properties.size(); ++k) {
-        const Property& p = element.properties[k];
-        if (!p.list_count) {
-          const double v = in.value(p.type);
-          for (int c = 0; c < 3; ++c)
-            if (int(k) == xyz[c]) position[c] = static_cast<float>(v);
-          continue;
-        }
-        const double n = in.value(*p.list_count);
-        if (!(n >= 0) || n != std::floor(n) || n > double(in.remaining()))
-          fail("a list's length " + std::to_string(n) + " is not a count the file holds");
-        std::vector<double> items(static_cast<std::size_t>(n));
-        for (double& v : items) v = in.value(p.type);
-        if (int(k) == indices) faces.push_back(std::move(items));
-      }
-      if (is_vertex) {
-        for (const float c : position)
-          if (!std::isfinite(c))
-            throw AnatomyFileError("a vertex has a non-finite coordinate (NaN or infinite)");
-        mesh.vertices.push_back(position);
-      }
+      for (const float c : position)
+        if (!std::isfinite(c))
+          throw AnatomyFileError("a vertex has a non-finite coordinate (NaN or infinite)");
+      body.mesh.vertices.push_back(position);
     }
   }
+}
+
+// Each face as a fan of triangles from its first vertex.
+void triangulate(const std::vector<std::vector<double>>& faces, std::uint64_t vertex_count,
+                 PlyMesh& mesh) {
   for (const std::vector<double>& face : faces) {
     if (face.size() < 3) continue;  // points and lines bound no volume
     const int first = face_index(face[0], vertex_count);
@@ -290,7 +306,18 @@ PlyMesh read_ply(const std::string& bytes) {
       mesh.triangles.push_back(
           {first, face_index(face[k], vertex_count), face_index(face[k + 1], vertex_count)});
   }
-  return mesh;
+}
+
+}  // namespace
+
+PlyMesh read_ply(const std::string& bytes) {
+  std::size_t start = 0;
+  const Header header = parse_header(header_lines(bytes, &start));
+  Reader in(bytes, start, header.encoding);
+  Body body;
+  for (const Element& element : header.elements) read_element(in, element, body);
+  triangulate(body.faces, body.vertex_count, body.mesh);
+  return std::move(body.mesh);
 }
 
 }  // namespace mirsplan
