@@ -11,7 +11,6 @@
 #                      nifticlib and zlib stay out of the core)
 #   synthetic/         the synthetic abdomen generator (its own target)
 #   thread_pool/       a TaskRunner with threads (its own target: the core has none)
-#   baseline/          the plain-libccd benchmark baseline (not installed)
 # The core has no JSON, no HTTP, no logging, no threads: value types in, value
 # types out. Private headers are included relative to this folder
 # ("narrow_phase/gjk.h") and are reachable only from the core's own targets
@@ -97,10 +96,3 @@ add_library(mirsplan_thread_pool thread_pool/thread_pool.cpp)
 add_library(mirsplan::thread_pool ALIAS mirsplan_thread_pool)
 set_target_properties(mirsplan_thread_pool PROPERTIES EXPORT_NAME thread_pool)
 target_link_libraries(mirsplan_thread_pool PUBLIC mirsplan_core PRIVATE Threads::Threads)
-
-# `mirsplan bench pd` and tests/bench/pd_benchmark.cpp measure the engines
-# against what a first user of libccd writes; it shares the core's libccd glue.
-add_library(mirsplan_pd_baseline STATIC baseline/pd_baseline.cpp)
-target_include_directories(mirsplan_pd_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/baseline
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mirsplan_pd_baseline PUBLIC mirsplan_core PRIVATE ccd)

@@ -16,7 +16,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 CORE_PRIVATE = ("geometry/", "narrow_phase/", "engines/", "cost/", "optimizers/", "planner/",
-                "synthetic/", "thread_pool/", "baseline/", "import/")
+                "synthetic/", "thread_pool/", "import/")
 # Headers allowed in a public header: the standard library, Eigen, our own
 # public ones, and nlohmann-json in the api's documents.
 PUBLIC_OK = re.compile(r"^(mirsplan/[a-z_/]+\.h|Eigen/\w+|nlohmann/json\.hpp|[a-z_]+)$")
@@ -48,8 +48,6 @@ def main():
                       f"api includes a layer above it: {name}")
                 check(path, not (layer == "server" and name.startswith("clients/")),
                       f"server includes a client: {name}")
-                check(path, not (layer != "clients" and name == "pd_baseline.h"),
-                      "the benchmark baseline is the CLI's")
     for path, text in sources("core"):
         own_threads = path.startswith(("core/thread_pool/", "core/include/mirsplan/thread_pool.h"))
         for kind, name in INCLUDE.findall(text):

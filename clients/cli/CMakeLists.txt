@@ -1,32 +1,30 @@
-# The mirsplan command: plan, evaluate, scene-gen and the benchmarks, on the
-# same api documents as the server, without the server.
-add_executable(mirsplan
+# The mirsplan command: plan, evaluate, ports, scene-gen and scene-import on
+# the same api documents as the server, without the server; `mirsplan bench`
+# is handed to the benchmarks in bench/, built apart (mirsplan_bench).
+
+# What every command shares, the benchmarks' too: the argument parser and
+# run_command, reading the scene and request documents, writing files, and
+# reading a surface mesh.
+add_library(mirsplan_cli_common STATIC
   arguments.cpp
-  bench_workloads.cpp
-  cmd_bench.cpp
-  cmd_bench_compare.cpp
-  cmd_bench_evaluate.cpp
-  cmd_bench_ingest.cpp
-  cmd_bench_optimum.cpp
-  cmd_bench_pd.cpp
-  cmd_bench_ports.cpp
-  cmd_bench_replan.cpp
+  files.cpp
+  inputs.cpp
+  run_command.cpp
+  surface_file.cpp)
+# The CLI's own headers are included as "clients/cli/...".
+target_include_directories(mirsplan_cli_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mirsplan_cli_common PUBLIC mirsplan::api mirsplan::core mirsplan::import
+                      mirsplan::synthetic mirsplan::thread_pool)
+
+add_subdirectory(bench)
+
+add_executable(mirsplan
   cmd_evaluate.cpp
   cmd_plan.cpp
   cmd_ports.cpp
   cmd_scene_gen.cpp
   cmd_scene_import.cpp
-  files.cpp
-  inputs.cpp
   interrupt.cpp
   main.cpp
-  method_spec.cpp
-  optima.cpp
-  png.cpp
-  run_command.cpp
-  summary.cpp
-  surface_file.cpp)
-# Its own headers are included as "clients/cli/...".
-target_include_directories(mirsplan PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mirsplan PRIVATE mirsplan::api mirsplan::core mirsplan::import mirsplan::synthetic
-                      mirsplan::thread_pool mirsplan_pd_baseline ZLIB::ZLIB)
+  summary.cpp)
+target_link_libraries(mirsplan PRIVATE mirsplan_cli_common mirsplan_bench)

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "clients/cli/bench/bench.h"
 #include "clients/cli/commands.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // Glue between libccd's C callbacks and our types: vector conversion and the
-// probe's support and centre, for every use of libccd (its engines here and
-// the plain baseline of `mirsplan bench pd`).
+// probe's support and centre, for the core's libccd engines. (The plain
+// baseline of `mirsplan bench pd`, outside the core, has its own copy.)
 #pragma once
 
 #include <ccd/ccd.h>

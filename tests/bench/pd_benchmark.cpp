@@ -1,7 +1,7 @@
 // Google Benchmark twin of `mirsplan bench pd`: one cost evaluation G (150
 // poses, every object part) on the synthetic abdomen with the default engine
 // and with the plain-libccd baseline, on the same fixed random trajectories
-// (clients/cli/pd_baseline.h), plus the default engine's scaling in points
+// (clients/cli/bench/pd_baseline.h), plus the default engine's scaling in points
 // per organ and in organs. Run: build/tests/pd_benchmark
 #include <map>
 #include <memory>
@@ -12,7 +12,7 @@
 #include <mirsplan/cost.h>
 #include <mirsplan/synthetic_scene.h>
 
-#include "pd_baseline.h"
+#include "clients/cli/bench/pd_baseline.h"
 
 namespace mirsplan {
 namespace {

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <exception>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/bench_workloads.h"
+#include "clients/cli/bench/method_spec.h"
+#include "clients/cli/bench/optima.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/method_spec.h"
-#include "clients/cli/optima.h"
 
 namespace mirsplan::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "pd_baseline.h"
+#include "clients/cli/bench/pd_baseline.h"
 
 #include <algorithm>
 
@@ -7,15 +7,27 @@
 #include <mirsplan/bezier.h>
 #include <mirsplan/random.h>
 
-#include "engines/ccd_adapter.h"
-
 namespace mirsplan::bench {
 namespace {
 
-using ccd_adapter::probe_center;
-using ccd_adapter::probe_support;
-using ccd_adapter::to_ccd;
-using ccd_adapter::to_vec;
+// The glue a user of libccd writes, the same as the core's libccd engine's
+// (core/engines/ccd_adapter.h, private to the core): vector conversion and
+// the probe's support and centre, libccd handing each callback its object.
+Vec3 to_vec(const ccd_vec3_t* v) { return Vec3(v->v[0], v->v[1], v->v[2]); }
+
+void to_ccd(const Vec3& p, ccd_vec3_t* v) {
+  v->v[0] = p.x();
+  v->v[1] = p.y();
+  v->v[2] = p.z();
+}
+
+void probe_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  to_ccd(static_cast<const ProbePose*>(object)->support(to_vec(dir)), out);
+}
+
+void probe_center(const void* object, ccd_vec3_t* out) {
+  to_ccd(static_cast<const ProbePose*>(object)->center(), out);
+}
 
 struct PointCloud {
   const std::vector<Vec3>& points;

@@ -27,12 +27,12 @@
 
 #include <mirsplan/planner.h>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/bench_workloads.h"
+#include "clients/cli/bench/pd_baseline.h"
+#include "clients/cli/bench/statistics.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/statistics.h"
-#include "pd_baseline.h"
 
 extern char** environ;
 

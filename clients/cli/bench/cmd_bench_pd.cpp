@@ -20,11 +20,11 @@
 #include <mirsplan/reference_depth.h>
 #include <mirsplan/synthetic_scene.h>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/bench_workloads.h"
+#include "clients/cli/bench/pd_baseline.h"
+#include "clients/cli/bench/statistics.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/statistics.h"
-#include "pd_baseline.h"
 
 namespace mirsplan::cli {
 namespace {

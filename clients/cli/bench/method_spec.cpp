@@ -1,4 +1,4 @@
-#include "clients/cli/method_spec.h"
+#include "clients/cli/bench/method_spec.h"
 
 #include <cstdlib>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "clients/cli/optima.h"
+#include "clients/cli/bench/optima.h"
 
 #include <cinttypes>
 #include <cstdio>

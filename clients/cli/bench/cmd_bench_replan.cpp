@@ -17,10 +17,10 @@
 #include <mirsplan/random.h>
 #include <mirsplan/thread_pool.h>
 
-#include "clients/cli/bench_workloads.h"
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/bench_workloads.h"
+#include "clients/cli/bench/statistics.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/statistics.h"
 
 namespace mirsplan::cli {
 namespace {

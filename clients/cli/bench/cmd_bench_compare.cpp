@@ -11,11 +11,11 @@
 #include <mirsplan/planner.h>
 #include <mirsplan/thread_pool.h>
 
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/method_spec.h"
+#include "clients/cli/bench/optima.h"
+#include "clients/cli/bench/statistics.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/method_spec.h"
-#include "clients/cli/optima.h"
-#include "clients/cli/statistics.h"
 
 namespace mirsplan::cli {
 namespace {

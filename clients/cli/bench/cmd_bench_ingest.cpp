@@ -16,10 +16,10 @@
 #include <mirsplan/synthetic_scene.h>
 #include <mirsplan/thread_pool.h>
 
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/statistics.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/statistics.h"
 
 namespace mirsplan::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "clients/cli/png.h"
+#include "clients/cli/bench/png.h"
 
 #include <stdexcept>
 

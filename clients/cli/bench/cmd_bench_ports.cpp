@@ -16,10 +16,10 @@
 #include <mirsplan/port_search.h>
 #include <mirsplan/thread_pool.h>
 
-#include "clients/cli/commands.h"
+#include "clients/cli/bench/bench_commands.h"
+#include "clients/cli/bench/png.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
-#include "clients/cli/png.h"
 #include "clients/cli/surface_file.h"
 
 namespace mirsplan::cli {

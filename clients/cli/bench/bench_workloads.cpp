@@ -1,4 +1,4 @@
-#include "clients/cli/bench_workloads.h"
+#include "clients/cli/bench/bench_workloads.h"
 
 namespace mirsplan::cli {
 
