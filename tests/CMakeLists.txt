@@ -171,3 +171,8 @@ if(TARGET mirsplan-server)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py --build ${PROJECT_BINARY_DIR})
   set_tests_properties(readme_commands PROPERTIES TIMEOUT 600)
 endif()
+
+# No function in the core, the api or the server runs over 80 lines.
+add_test(NAME function_length
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py
+                 --dirs core api server)

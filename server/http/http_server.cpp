@@ -212,99 +212,125 @@ void HttpServer::install_routes() {
   }
 }
 
-void HttpServer::install_hooks() {
+// Every request, before its route: its id, route label and timing start, the
+// server's own compression, CORS, the bearer token, and no writes once the
+// server drains.
+httplib::Server::HandlerResponse HttpServer::before_route(const httplib::Request& req,
+                                                          httplib::Response& res) {
   using Handled = httplib::Server::HandlerResponse;
-  server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    RequestContext& context = current_request();
-    context.start = std::chrono::steady_clock::now();
-    s_.connections.request_started(req);
-    const std::string given = req.get_header_value("X-Request-Id");
-    context.request_id = std::regex_match(given, kRequestId) ? given : random_id("rq_");
-    context.route = route_label(req.path);
-    res.set_header("X-Request-Id", context.request_id);
-    // Compression is the server's own (compression.h): httplib must not see
-    // Accept-Encoding, or it brotli-compresses at its slowest setting. The
-    // request object is httplib's own non-const one, handed to us as const.
-    context.accepts_gzip = accepts_gzip(req.get_header_value("Accept-Encoding"));
-    const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
-    add_cors_headers(req, res);
-    if (req.method == "OPTIONS") {
-      answer_options(req, res);
-      return Handled::Handled;
-    }
-    const bool api = req.path.rfind("/v1/", 0) == 0 || req.path == "/v1";
-    if (api && s_.auth.enabled()) {
-      const auto caller = s_.auth.authenticate(req.get_header_value("Authorization"));
-      if (!caller) {
-        res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");
-        send_problem(res, 401, "unauthorized", "Unauthorized",
-                     "this route needs Authorization: Bearer <token>");
-        return Handled::Handled;
-      }
-      context.token_id = caller->token_id;
-      if (!Authenticator::permits(caller->scope, req.method)) {
-        send_problem(res, 403, "forbidden", "Forbidden",
-                     "this token's scope is read: it may GET, not " + req.method);
-        return Handled::Handled;
-      }
-    }
-    if (api && req.method != "GET" && !s_.jobs.accepting()) {
-      send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
-      return Handled::Handled;
-    }
-    return Handled::Unhandled;
-  });
-  // Every error answer httplib writes itself (no route, body too large,
-  // unparsable request) becomes problem+json too.
-  server_->set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
-                                                                     httplib::Response& res) {
-    if (!res.body.empty()) return Handled::Unhandled;
-    if (current_request().request_id.empty()) current_request().request_id = random_id("rq_");
-    if (!res.has_header("X-Request-Id"))
-      res.set_header("X-Request-Id", current_request().request_id);
-    const std::string detail = res.status == 404   ? "no route for " + req.method + " " + req.path
-                               : res.status == 413 ? "the body is larger than the server accepts"
-                                                   : std::string(title_for(res.status));
-    send_problem(res, res.status, kind_for(res.status), title_for(res.status), detail);
+  RequestContext& context = current_request();
+  context.start = std::chrono::steady_clock::now();
+  s_.connections.request_started(req);
+  const std::string given = req.get_header_value("X-Request-Id");
+  context.request_id = std::regex_match(given, kRequestId) ? given : random_id("rq_");
+  context.route = route_label(req.path);
+  res.set_header("X-Request-Id", context.request_id);
+  // Compression is the server's own (compression.h): httplib must not see
+  // Accept-Encoding, or it brotli-compresses at its slowest setting. The
+  // request object is httplib's own non-const one, handed to us as const.
+  context.accepts_gzip = accepts_gzip(req.get_header_value("Accept-Encoding"));
+  const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
+  add_cors_headers(req, res);
+  if (req.method == "OPTIONS") {
+    answer_options(req, res);
     return Handled::Handled;
-  }));
-  server_->set_exception_handler([](const httplib::Request&, httplib::Response& res,
-                                    std::exception_ptr e) {
-    std::string what = "unknown error";
-    try {
-      std::rethrow_exception(e);
-    } catch (const StoreUnavailable& ex) {
-      // The database is away (restarting, partitioned): nothing was changed; retry.
-      log_error(std::string("store unavailable: ") + ex.what());
-      res.set_header("Retry-After", "2");
-      return send_problem(res, 503, "store-unavailable", "Store unavailable",
-                          "the database cannot be reached; nothing was changed, retry later");
-    } catch (const std::exception& ex) {
-      what = ex.what();
-    } catch (...) {
-    }
-    log_error("handler failed: " + what);
-    send_problem(res, 500, "internal", "Internal error", "the request failed inside the server");
+  }
+  const bool api = req.path.rfind("/v1/", 0) == 0 || req.path == "/v1";
+  if (api && s_.auth.enabled() && !authorised(req, res, context)) return Handled::Handled;
+  if (api && req.method != "GET" && !s_.jobs.accepting()) {
+    send_problem(res, 503, "shutting-down", "Shutting down", "the server is stopping");
+    return Handled::Handled;
+  }
+  return Handled::Unhandled;
+}
+
+// The bearer token of a /v1 request: false, with the 401 or 403 written, when
+// it has none that the server knows or its scope does not allow the method.
+bool HttpServer::authorised(const httplib::Request& req, httplib::Response& res,
+                            RequestContext& context) const {
+  const auto caller = s_.auth.authenticate(req.get_header_value("Authorization"));
+  if (!caller) {
+    res.set_header("WWW-Authenticate", "Bearer realm=\"mirsplan\"");
+    send_problem(res, 401, "unauthorized", "Unauthorized",
+                 "this route needs Authorization: Bearer <token>");
+    return false;
+  }
+  context.token_id = caller->token_id;
+  if (!Authenticator::permits(caller->scope, req.method)) {
+    send_problem(res, 403, "forbidden", "Forbidden",
+                 "this token's scope is read: it may GET, not " + req.method);
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Every error answer httplib writes itself (no route, body too large,
+// unparsable request) becomes problem+json too.
+httplib::Server::HandlerResponse answer_httplib_error(const httplib::Request& req,
+                                                      httplib::Response& res) {
+  if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+  if (current_request().request_id.empty()) current_request().request_id = random_id("rq_");
+  if (!res.has_header("X-Request-Id")) res.set_header("X-Request-Id", current_request().request_id);
+  const std::string detail = res.status == 404   ? "no route for " + req.method + " " + req.path
+                             : res.status == 413 ? "the body is larger than the server accepts"
+                                                 : std::string(title_for(res.status));
+  send_problem(res, res.status, kind_for(res.status), title_for(res.status), detail);
+  return httplib::Server::HandlerResponse::Handled;
+}
+
+// A handler that threw: 503 when the database is away (nothing was changed,
+// the client may retry), 500 for anything else, logged either way.
+void answer_exception(httplib::Response& res, const std::exception_ptr& e) {
+  std::string what = "unknown error";
+  try {
+    std::rethrow_exception(e);
+  } catch (const StoreUnavailable& ex) {
+    log_error(std::string("store unavailable: ") + ex.what());
+    res.set_header("Retry-After", "2");
+    return send_problem(res, 503, "store-unavailable", "Store unavailable",
+                        "the database cannot be reached; nothing was changed, retry later");
+  } catch (const std::exception& ex) {
+    what = ex.what();
+  } catch (...) {
+  }
+  log_error("handler failed: " + what);
+  send_problem(res, 500, "internal", "Internal error", "the request failed inside the server");
+}
+
+}  // namespace
+
+// Once the answer is written: the metrics and the log line, then the end of a
+// connection whose body was left unread, or of any connection once the server
+// drains.
+void HttpServer::after_answer(const httplib::Request& req, const httplib::Response& res) {
+  RequestContext& context = current_request();
+  // A request httplib could not parse never reached the pre-routing hook:
+  // it has no start time, and its method is whatever bytes the client sent.
+  const bool parsed = context.start != std::chrono::steady_clock::time_point{};
+  const double seconds =
+      parsed
+          ? std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count()
+          : 0.0;
+  const std::string method = known_method(req.method) ? req.method : "other";
+  s_.metrics.observe(context.route, method, res.status, seconds);
+  log_request(context.request_id, method, parsed ? req.path : "-", res.status,
+              res.body.size() + context.streamed_bytes, seconds * 1000.0, context.token_id);
+  context = RequestContext{};
+  if (s_.connections.request_answered()) abandon_connection();
+  end_abandoned_connection(req);
+}
+
+void HttpServer::install_hooks() {
+  server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    return before_route(req, res);
   });
+  server_->set_error_handler(httplib::Server::HandlerWithResponse(answer_httplib_error));
+  server_->set_exception_handler([](const httplib::Request&, httplib::Response& res,
+                                    std::exception_ptr e) { answer_exception(res, e); });
   server_->set_logger([this](const httplib::Request& req, const httplib::Response& res) {
-    RequestContext& context = current_request();
-    // A request httplib could not parse never reached the pre-routing hook:
-    // it has no start time, and its method is whatever bytes the client sent.
-    const bool parsed = context.start != std::chrono::steady_clock::time_point{};
-    const double seconds =
-        parsed ? std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start)
-                     .count()
-               : 0.0;
-    const std::string method = known_method(req.method) ? req.method : "other";
-    s_.metrics.observe(context.route, method, res.status, seconds);
-    log_request(context.request_id, method, parsed ? req.path : "-", res.status,
-                res.body.size() + context.streamed_bytes, seconds * 1000.0, context.token_id);
-    context = RequestContext{};
-    // httplib calls this once the answer is written: the moment to end a
-    // connection whose body was left unread, or any connection once the
-    // server drains.
-    if (s_.connections.request_answered()) abandon_connection();
-    end_abandoned_connection(req);
+    after_answer(req, res);
   });
   // After httplib has added its own connection headers, before they are
   // written: an answer that ends its connection says so, and only so.

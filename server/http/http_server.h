@@ -30,6 +30,11 @@ class HttpServer {
  private:
   void install_routes();
   void install_hooks();
+  httplib::Server::HandlerResponse before_route(const httplib::Request& req,
+                                                httplib::Response& res);
+  bool authorised(const httplib::Request& req, httplib::Response& res,
+                  RequestContext& context) const;
+  void after_answer(const httplib::Request& req, const httplib::Response& res);
   struct RouteInfo {
     std::regex pattern;
     std::string label;  // as the metrics name it

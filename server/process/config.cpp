@@ -58,126 +58,112 @@ bool to_double(const std::string& s, double min, double max, double* out) {
   return true;
 }
 
+using Setter = std::function<bool(ServerConfig&, const std::string&)>;
+
+// Setters for the common kinds of value: an integer or a number in a range,
+// a text that must not be empty.
+template <typename T>
+Setter integer(T ServerConfig::*field, long min, long max) {
+  return [=](ServerConfig& c, const std::string& v) {
+    long n;
+    return to_long(v, min, max, &n) && (c.*field = static_cast<T>(n), true);
+  };
+}
+
+Setter number(double ServerConfig::*field, double min, double max) {
+  return [=](ServerConfig& c, const std::string& v) { return to_double(v, min, max, &(c.*field)); };
+}
+
+Setter text(std::string ServerConfig::*field) {
+  return [=](ServerConfig& c, const std::string& v) { return !v.empty() && (c.*field = v, true); };
+}
+
+bool set_database(ServerConfig& c, const std::string& v) {
+  const bool url = v.rfind("postgresql://", 0) == 0 || v.rfind("postgres://", 0) == 0;
+  return (v.empty() || url) && (c.database = v, true);
+}
+
+bool set_replica_name(ServerConfig& c, const std::string& v) {
+  return !v.empty() && v.size() <= 200 && (c.replica_name = v, true);
+}
+
+bool set_log_format(ServerConfig& c, const std::string& v) {
+  return (v == "text" || v == "json") && (c.log_format = v, true);
+}
+
+// In the order --help lists them.
 const std::vector<Flag>& flags() {
+  using C = ServerConfig;
   static const std::vector<Flag> table = {
       {"host", "MIRSPLAN_HOST",
-       "address to listen on (default 127.0.0.1; 0.0.0.0 in the container)",
-       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.host = v, true); }},
+       "address to listen on (default 127.0.0.1; 0.0.0.0 in the container)", text(&C::host)},
       {"port", "MIRSPLAN_PORT", "TCP port (default 8080; 0 picks a free one)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 0, 65535, &n) && (c.port = static_cast<int>(n), true);
-       }},
+       integer(&C::port, 0, 65535)},
       {"workers", "MIRSPLAN_WORKERS", "planning threads (default: the machine's cores)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 256, &n) && (c.workers = static_cast<int>(n), true);
-       }},
+       integer(&C::workers, 1, 256)},
       {"queue-limit", "MIRSPLAN_QUEUE_LIMIT",
        "queued plans before POST /v1/plans answers 429 (default 64)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 1000000, &n) && (c.queue_limit = static_cast<std::size_t>(n), true);
-       }},
+       integer(&C::queue_limit, 1, 1000000)},
       {"max-plans-per-token", "MIRSPLAN_MAX_PLANS_PER_TOKEN",
        "plans one bearer token may have queued or running, on all replicas, before POST "
        "/v1/plans answers 429 (default 32; 0: no limit)",
-       [](ServerConfig& c, const std::string& v) {
-         return to_long(v, 0, 1000000, &c.max_plans_per_token);
-       }},
+       integer(&C::max_plans_per_token, 0, 1000000)},
       {"max-plan-seconds", "MIRSPLAN_MAX_PLAN_SECONDS", "wall-time cap of one plan (default 600)",
-       [](ServerConfig& c, const std::string& v) {
-         return to_double(v, 0.001, 86400, &c.max_plan_seconds);
-       }},
+       number(&C::max_plan_seconds, 0.001, 86400)},
       {"max-wait-seconds", "MIRSPLAN_MAX_WAIT_SECONDS", "cap of POST /v1/plans?wait= (default 60)",
-       [](ServerConfig& c, const std::string& v) {
-         return to_double(v, 0, 3600, &c.max_wait_seconds);
-       }},
+       number(&C::max_wait_seconds, 0, 3600)},
       {"max-body-bytes", "MIRSPLAN_MAX_BODY_BYTES",
        "largest request body (default 67108864 = 64 MiB)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1024, 1L << 34, &n) &&
-                (c.max_body_bytes = static_cast<std::size_t>(n), true);
-       }},
+       integer(&C::max_body_bytes, 1024, 1L << 34)},
       {"max-scene-points", "MIRSPLAN_MAX_SCENE_POINTS",
        "surface points a scene may have in all; more is a 422 (default 2000000)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 1000000000, &n) &&
-                (c.max_scene_points = static_cast<std::size_t>(n), true);
-       }},
+       integer(&C::max_scene_points, 1, 1000000000)},
       {"scene-cache-mb", "MIRSPLAN_SCENE_CACHE_MB",
        "MiB of built scenes kept in memory; the least recently used is evicted and rebuilt "
        "from the store when next needed (default: a quarter of the machine's or container's "
        "memory)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 1L << 30, &n) &&
-                (c.scene_cache_mb = static_cast<std::size_t>(n), true);
-       }},
+       integer(&C::scene_cache_mb, 1, 1L << 30)},
       {"data-dir", "MIRSPLAN_DATA_DIR",
-       "folder of the SQLite store (default ./data; :memory: keeps nothing)",
-       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.data_dir = v, true); }},
+       "folder of the SQLite store (default ./data; :memory: keeps nothing)", text(&C::data_dir)},
       {"database", "MIRSPLAN_DATABASE",
        "postgresql://user@host:port/db (libpq's URL): scenes, plans and the queue in PostgreSQL, "
        "shared by every replica (default: SQLite in --data-dir)",
-       [](ServerConfig& c, const std::string& v) {
-         const bool url = v.rfind("postgresql://", 0) == 0 || v.rfind("postgres://", 0) == 0;
-         return (v.empty() || url) && (c.database = v, true);
-       }},
+       set_database},
       {"lease-seconds", "MIRSPLAN_LEASE_SECONDS",
        "a running plan's lease: unrenewed this long, another replica re-runs it (default 30)",
-       [](ServerConfig& c, const std::string& v) {
-         return to_double(v, 0.5, 3600, &c.lease_seconds);
-       }},
+       number(&C::lease_seconds, 0.5, 3600)},
       {"max-attempts", "MIRSPLAN_MAX_ATTEMPTS",
        "times a plan is started before it ends failed: interrupted (default 3)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 100, &n) && (c.max_attempts = static_cast<int>(n), true);
-       }},
+       integer(&C::max_attempts, 1, 100)},
       {"replica-name", "MIRSPLAN_REPLICA_NAME",
        "this replica's name in leases and logs (default: host name and process id)",
-       [](ServerConfig& c, const std::string& v) {
-         return !v.empty() && v.size() <= 200 && (c.replica_name = v, true);
-       }},
+       set_replica_name},
       {"auth-token-file", "MIRSPLAN_AUTH_TOKEN_FILE",
        "file of bearer tokens, one a line as TOKEN [read|write] (read: GET only); /v1 then needs "
        "one",
-       [](ServerConfig& c, const std::string& v) { return c.auth_token_file = v, true; }},
+       [](C& c, const std::string& v) { return c.auth_token_file = v, true; }},
       {"tls-cert", "MIRSPLAN_TLS_CERT",
-       "PEM certificate (chain) to serve HTTPS with; needs --tls-key",
-       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.tls_cert = v, true); }},
-      {"tls-key", "MIRSPLAN_TLS_KEY", "PEM private key of --tls-cert",
-       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.tls_key = v, true); }},
-      {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json",
-       [](ServerConfig& c, const std::string& v) {
-         return (v == "text" || v == "json") && (c.log_format = v, true);
-       }},
+       "PEM certificate (chain) to serve HTTPS with; needs --tls-key", text(&C::tls_cert)},
+      {"tls-key", "MIRSPLAN_TLS_KEY", "PEM private key of --tls-cert", text(&C::tls_key)},
+      {"log-format", "MIRSPLAN_LOG_FORMAT", "text (default) or json", set_log_format},
       {"shutdown-grace-seconds", "MIRSPLAN_SHUTDOWN_GRACE_SECONDS",
        "on SIGTERM, how long running plans may go on before they are cancelled (default 10); "
        "idle connections are closed at once",
-       [](ServerConfig& c, const std::string& v) {
-         return to_double(v, 0, 3600, &c.shutdown_grace_seconds);
-       }},
+       number(&C::shutdown_grace_seconds, 0, 3600)},
       {"keep-alive-seconds", "MIRSPLAN_KEEP_ALIVE_SECONDS",
        "how long an idle kept-alive connection stays open (default 120: longer than client and "
        "proxy pools keep theirs, so the client closes it; while every HTTP thread is taken, the "
        "connection idle longest is closed for a new one)",
-       [](ServerConfig& c, const std::string& v) {
-         long n;
-         return to_long(v, 1, 3600, &n) && (c.keep_alive_seconds = static_cast<int>(n), true);
-       }},
+       integer(&C::keep_alive_seconds, 1, 3600)},
       {"web-root", "MIRSPLAN_WEB_ROOT",
        "folder of the built web UI served at / (default: share/mirsplan/web of the install)",
-       [](ServerConfig& c, const std::string& v) { return !v.empty() && (c.web_root = v, true); }},
+       text(&C::web_root)},
       {"no-web", "MIRSPLAN_NO_WEB", "serve no web UI at / (a flag; its variable is 1 or 0)",
-       [](ServerConfig& c, const std::string& v) { return to_bool(v, &c.no_web); }, true},
+       [](C& c, const std::string& v) { return to_bool(v, &c.no_web); }, true},
       {"cors-origin", "MIRSPLAN_CORS_ORIGINS",
        "an origin (https://host[:port], or *) whose pages may call the API; repeatable "
        "(the variable takes a comma-separated list)",
-       [](ServerConfig& c, const std::string& v) { return add_origins(c, v); }},
+       add_origins},
   };
   return table;
 }

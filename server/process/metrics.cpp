@@ -30,24 +30,8 @@ void gauge(std::ostream& out, const char* name, const char* help, long value) {
       << name << " " << value << "\n";
 }
 
-}  // namespace
-
-std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry& scenes,
-                            const Connections& connections) const {
-  std::ostringstream out;
-  out.precision(10);
-  {
-    std::lock_guard lock(mutex_);
-    out << "# HELP mirsplan_http_requests_total HTTP requests by route pattern, method and "
-           "status.\n"
-           "# TYPE mirsplan_http_requests_total counter\n";
-    for (const auto& [key, n] : requests_)
-      out << "mirsplan_http_requests_total{route=\"" << std::get<0>(key) << "\",method=\""
-          << std::get<1>(key) << "\",status=\"" << std::get<2>(key) << "\"} " << n << "\n";
-  }
-  durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
-                    "Time to answer a request, by route pattern.");
-  const Connections::Stats http = connections.stats();
+// The HTTP connections and their threads (connections.h).
+void render_connections(std::ostream& out, const Connections::Stats& http) {
   gauge(out, "mirsplan_http_threads", "Threads serving HTTP connections, one connection each.",
         static_cast<long>(http.threads));
   out << "# HELP mirsplan_http_connections Open HTTP connections: busy (a request read, its "
@@ -66,7 +50,10 @@ std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry&
       << "\n"
       << "mirsplan_http_idle_connections_closed_total{reason=\"shutdown\"} "
       << http.closed_for_shutdown << "\n";
-  const JobCounts counts = store.job_counts();
+}
+
+// Jobs by kind and status, and the queue they wait in.
+void render_job_counts(std::ostream& out, const JobCounts& counts) {
   out << "# HELP mirsplan_plans Jobs known to the store, by kind (plan, port_search) and "
          "status.\n"
          "# TYPE mirsplan_plans gauge\n";
@@ -84,7 +71,9 @@ std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry&
         "Jobs (plans and port searches) waiting for a worker (on "
         "any replica).",
         queued);
-  const SceneCacheStats cache = scenes.stats();
+}
+
+void render_scene_cache(std::ostream& out, const SceneCacheStats& cache) {
   gauge(out, "mirsplan_scene_cache_bytes", "Bytes of built scenes in the cache.",
         static_cast<long>(cache.bytes));
   gauge(out, "mirsplan_scene_cache_limit_bytes", "The cache's limit (--scene-cache-mb).",
@@ -98,6 +87,28 @@ std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry&
           cache.rebuilds);
   counter(out, "mirsplan_scene_cache_evictions_total",
           "Scenes evicted, least recently used first, to stay under the limit.", cache.evictions);
+}
+
+}  // namespace
+
+std::string Metrics::render(JobService& jobs, Store& store, const SceneRegistry& scenes,
+                            const Connections& connections) const {
+  std::ostringstream out;
+  out.precision(10);
+  {
+    std::lock_guard lock(mutex_);
+    out << "# HELP mirsplan_http_requests_total HTTP requests by route pattern, method and "
+           "status.\n"
+           "# TYPE mirsplan_http_requests_total counter\n";
+    for (const auto& [key, n] : requests_)
+      out << "mirsplan_http_requests_total{route=\"" << std::get<0>(key) << "\",method=\""
+          << std::get<1>(key) << "\",status=\"" << std::get<2>(key) << "\"} " << n << "\n";
+  }
+  durations_.render(out, "mirsplan_http_request_duration_seconds", "route",
+                    "Time to answer a request, by route pattern.");
+  render_connections(out, connections.stats());
+  render_job_counts(out, store.job_counts());
+  render_scene_cache(out, scenes.stats());
   gauge(out, "mirsplan_workers", "Planning threads.", jobs.workers());
   gauge(out, "mirsplan_workers_busy", "Planning threads running a job.", jobs.busy_workers());
   counter(out, "mirsplan_cost_evaluations_total",

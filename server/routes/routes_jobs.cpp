@@ -228,25 +228,102 @@ std::string sse_event(const std::string& name, const api::json& data) {
   return "event: " + name + "\ndata: " + data.dump() + "\n\n";
 }
 
-// The stream: progress at most every 100 ms while something changes, then
-// one `end` event. It reads the plan as GET does (this replica's live record,
-// or the store's, which the replica running it updates every heartbeat), and
-// sleeps on the plan's change feed in between; writes happen outside any lock,
-// so a slow client never holds up a worker.
+std::string final_event(const std::string& id, api::PlanState status) {
+  return sse_event("end", {{"id", id}, {"status", api::plan_state_name(status)}});
+}
+
+// The `end` event of a job that has ended; nothing while it has not.
+std::optional<std::string> end_event(const std::string& id, const api::json& job) {
+  const auto status = api::parse_plan_state(job.at("status").get<std::string>());
+  if (!status || !api::is_final(*status)) return std::nullopt;
+  return final_event(id, *status);
+}
+
+// One job's event stream: progress at most every 100 ms while something
+// changes, then one `end` event. It reads the job as GET does (this replica's
+// live record, or the store's, which the replica running it updates every
+// heartbeat), and sleeps on the job's change feed in between; writes happen
+// outside any lock, so a slow client never holds up a worker.
+class EventStream {
+ public:
+  EventStream(std::string id, std::shared_ptr<LongRequestSlot> slot, JobService& jobs, Store& store)
+      : id_(std::move(id)),
+        slot_(std::move(slot)),
+        watch_(jobs.watch(id_)),
+        jobs_(jobs),
+        store_(store) {}
+
+  // httplib's content provider: false ends the stream.
+  bool next(httplib::DataSink& sink) {
+    if (started_) wait_for_change();
+    started_ = true;
+    bool end = false;
+    std::optional<std::string> text = read_event(&end);
+    if (!text) return false;
+    if (text->empty())
+      *text = jobs_.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
+    if (!sink.write(text->data(), text->size())) return false;
+    current_request().streamed_bytes += text->size();
+    last_sent_ = std::chrono::steady_clock::now();
+    if (end) sink.done();
+    return true;
+  }
+
+ private:
+  // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
+  void wait_for_change() {
+    using clock = std::chrono::steady_clock;
+    std::this_thread::sleep_until(last_sent_ + std::chrono::milliseconds(100));
+    watch_->wait(clock::now() +
+                 std::min<clock::duration>(std::chrono::seconds(1), jobs_.poll_interval()));
+  }
+
+  // The next event's text ("" for none yet; nullopt: the stream ends with no
+  // more to say), with *end set when it is the last.
+  std::optional<std::string> read_event(bool* end) {
+    std::optional<std::string> current;
+    try {
+      current = jobs_.resource_text(id_);
+      if (!current) {
+        // Deleted, so it had ended, since this stream's last read: its
+        // tombstone says how.
+        const auto status = store_.deleted_job_status(id_);
+        if (!status) return std::nullopt;  // deleted longer ago than a stream can wait
+        *end = true;
+        return final_event(id_, *status);
+      }
+    } catch (const StoreUnavailable&) {
+      return std::string();  // the database is away: keep the stream; the job goes on
+    }
+    const api::json job = api::json::parse(*current);
+    if (auto e = end_event(id_, job)) {
+      *end = true;
+      return e;
+    }
+    api::json data = job.at("progress");
+    data["status"] = job.at("status");
+    std::string progress = data.dump();
+    if (progress == last_progress_) return std::string();
+    last_progress_ = std::move(progress);
+    return sse_event("progress", data);
+  }
+
+  const std::string id_;
+  const std::shared_ptr<LongRequestSlot> slot_;  // released with the stream
+  const std::unique_ptr<ChangeFeed::Watch> watch_;
+  JobService& jobs_;
+  Store& store_;
+  std::string last_progress_;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point last_sent_;
+};
+
 void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
                 httplib::Response& res) {
   const std::string id = req.matches[1];
   const auto first = s.jobs.resource_text(id);
   if (!first) return job_not_found(k, res, id);
-  const auto final_event = [id](api::PlanState status) {
-    return sse_event("end", {{"id", id}, {"status", api::plan_state_name(status)}});
-  };
-  const auto end_event = [final_event](const api::json& plan) -> std::optional<std::string> {
-    const auto status = api::parse_plan_state(plan.at("status").get<std::string>());
-    if (!status || !api::is_final(*status)) return std::nullopt;
-    return final_event(*status);
-  };
-  if (const auto end = end_event(api::json::parse(*first))) {
+  if (const auto end = end_event(id, api::json::parse(*first))) {
     res.set_header("Cache-Control", "no-store");
     res.set_content(*end, "text/event-stream");
     return;
@@ -259,68 +336,10 @@ void job_events(const JobRoutes& k, Services& s, const httplib::Request& req,
                             " waiting requests and streams; retry later");
   }
   res.set_header("Cache-Control", "no-store");
-  struct State {
-    std::shared_ptr<LongRequestSlot> slot;  // released with the stream
-    std::unique_ptr<ChangeFeed::Watch> watch;
-    std::string last_progress;
-    bool started = false;
-    std::chrono::steady_clock::time_point last_sent;
-  };
-  auto state = std::make_shared<State>();
-  state->slot = slot;
-  state->watch = s.jobs.watch(id);
-  JobService& jobs = s.jobs;
-  Store& store = s.store;
+  auto stream = std::make_shared<EventStream>(id, std::move(slot), s.jobs, s.store);
   res.set_chunked_content_provider(
       "text/event-stream",
-      [id, state, end_event, final_event, &jobs, &store](std::size_t, httplib::DataSink& sink) {
-        using clock = std::chrono::steady_clock;
-        if (state->started) {
-          // Throttle, then wait (in short slices, so shutdown is not held up) for a change.
-          std::this_thread::sleep_until(state->last_sent + std::chrono::milliseconds(100));
-          state->watch->wait(clock::now() + std::min<clock::duration>(std::chrono::seconds(1),
-                                                                      jobs.poll_interval()));
-        }
-        state->started = true;
-        std::optional<std::string> current;
-        std::string text;
-        bool end = false;
-        try {
-          current = jobs.resource_text(id);
-          if (!current) {
-            // Deleted, so it had ended, since this stream's last read: its
-            // tombstone says how.
-            const auto status = store.deleted_job_status(id);
-            if (!status) return false;  // deleted longer ago than a stream can wait
-            text = final_event(*status);
-            end = true;
-          }
-        } catch (const StoreUnavailable&) {
-          // The database is away: keep the stream; the plan goes on.
-        }
-        if (current) {
-          const api::json plan = api::json::parse(*current);
-          if (auto e = end_event(plan)) {
-            text = std::move(*e);
-            end = true;
-          } else {
-            api::json data = plan.at("progress");
-            data["status"] = plan.at("status");
-            std::string progress = data.dump();
-            if (progress != state->last_progress) {
-              text = sse_event("progress", data);
-              state->last_progress = std::move(progress);
-            }
-          }
-        }
-        if (text.empty())
-          text = jobs.accepting() ? ": keep-alive\n\n" : ": the server is stopping\n\n";
-        if (!sink.write(text.data(), text.size())) return false;
-        current_request().streamed_bytes += text.size();
-        state->last_sent = clock::now();
-        if (end) sink.done();
-        return true;
-      });
+      [stream](std::size_t, httplib::DataSink& sink) { return stream->next(sink); });
 }
 
 std::vector<Route> job_routes(const JobRoutes& k, Services& s) {
