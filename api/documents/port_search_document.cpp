@@ -4,6 +4,7 @@
 // settings, read as a plan request reads them.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,65 +86,75 @@ std::optional<TriangleMesh> read_surface(const json& value, const std::string& p
   return mesh;
 }
 
-// The candidates: {"points": [...], "normals": [...]} or {"surface": {...},
-// "spacing": 10, "near": [...], "radius": 150}.
-std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors) {
-  const std::string pointer = "/candidates";
-  ObjectReader reader(value, pointer, errors,
-                      {"points", "normals", "surface", "spacing", "near", "radius"});
-  if (!reader.valid()) return {};
-  const json* points = reader.get("points");
-  const json* surface = reader.get("surface");
-  if ((points != nullptr) == (surface != nullptr)) {
-    errors.add(pointer, "must have either \"points\" or \"surface\"");
-    return {};
+// A normal is a direction: [0, 0, 0] has none, and any other length is
+// scaled to 1.
+void normalise_normals(std::vector<Vec3>& normals, const ObjectReader& reader, ErrorList& errors) {
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    // stableNorm: no overflow for [1e200, 0, 0], no underflow for [1e-200, 0, 0].
+    if (!(normals[i].stableNorm() > 0.0)) {
+      errors.add(child_pointer(reader.pointer_to("normals"), i), "must not be [0, 0, 0]");
+    } else if (std::abs(normals[i].squaredNorm() - 1.0) >
+               8 * std::numeric_limits<double>::epsilon()) {
+      // A unit normal is kept as given, so that a request written back by
+      // port_search_request_to_json reads as the same request, bit for bit.
+      normals[i].stableNormalize();
+    }
   }
+}
+
+// "normals", one for each of the `point_count` points (0 when the points did
+// not read, so that their errors are not repeated as a count mismatch).
+std::vector<Vec3> read_normals(const json& value, const ObjectReader& reader,
+                               std::size_t point_count, ErrorList& errors) {
+  std::vector<Vec3> normals =
+      read_points(value, reader.pointer_to("normals"), errors, kMaxPortCandidates, "normals");
+  if (point_count != 0 && !normals.empty() && normals.size() != point_count) {
+    errors.add(reader.pointer_to("normals"), std::to_string(normals.size()) + " normals for " +
+                                                 std::to_string(point_count) + " points");
+    normals.clear();
+  }
+  normalise_normals(normals, reader, errors);
+  return normals;
+}
+
+// {"points": [...], "normals": [...]}: the candidates as given. The fields
+// that shape a surface's sampling are errors here rather than ignored.
+std::vector<PortCandidate> read_point_candidates(const ObjectReader& reader, const json& points,
+                                                 ErrorList& errors) {
+  for (const char* name : {"spacing", "near", "radius"}) {
+    if (reader.get(name))
+      errors.add(reader.pointer_to(name), "belongs to a \"surface\", not to \"points\"");
+  }
+  const std::vector<Vec3> entries =
+      read_points(points, reader.pointer_to("points"), errors, kMaxPortCandidates, "points");
+  std::vector<Vec3> normals;
+  if (const json* n = reader.get("normals"))
+    normals = read_normals(*n, reader, entries.size(), errors);
   std::vector<PortCandidate> out;
-  if (points) {
-    for (const char* name : {"spacing", "near", "radius"}) {
-      if (reader.get(name))
-        errors.add(reader.pointer_to(name), "belongs to a \"surface\", not to \"points\"");
-    }
-    const std::vector<Vec3> entries =
-        read_points(*points, reader.pointer_to("points"), errors, kMaxPortCandidates, "points");
-    std::vector<Vec3> normals;
-    if (const json* n = reader.get("normals")) {
-      normals =
-          read_points(*n, reader.pointer_to("normals"), errors, kMaxPortCandidates, "normals");
-      if (!entries.empty() && !normals.empty() && normals.size() != entries.size()) {
-        errors.add(reader.pointer_to("normals"), std::to_string(normals.size()) + " normals for " +
-                                                     std::to_string(entries.size()) + " points");
-        normals.clear();
-      }
-      for (std::size_t i = 0; i < normals.size(); ++i) {
-        // stableNorm: no overflow for [1e200, 0, 0], no underflow for [1e-200, 0, 0].
-        if (!(normals[i].stableNorm() > 0.0)) {
-          errors.add(child_pointer(reader.pointer_to("normals"), i), "must not be [0, 0, 0]");
-        } else if (std::abs(normals[i].squaredNorm() - 1.0) >
-                   8 * std::numeric_limits<double>::epsilon()) {
-          // A unit normal is kept as given, so that a request written back by
-          // port_search_request_to_json reads as the same request, bit for bit.
-          normals[i].stableNormalize();
-        }
-      }
-    }
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      PortCandidate c{entries[i], std::nullopt};
-      if (i < normals.size()) c.normal = normals[i];
-      out.push_back(c);
-    }
-    return out;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    PortCandidate c{entries[i], std::nullopt};
+    if (i < normals.size()) c.normal = normals[i];
+    out.push_back(c);
   }
-  if (reader.get("normals"))
-    errors.add(reader.pointer_to("normals"),
-               "belongs to \"points\"; a surface's normals come from its triangles");
-  const auto mesh = read_surface(*surface, reader.pointer_to("surface"), errors);
+  return out;
+}
+
+// How a surface is sampled: one point per `spacing` mm, within `region` when
+// given. Not valid when a field is bad or "near" and "radius" are not a pair.
+struct SamplingOptions {
   double spacing = kDefaultPortSpacing;
-  bool spacing_ok = true;
+  std::optional<SamplingRegion> region;
+  bool valid = true;
+};
+
+// "spacing", and "near" with "radius": the region is a sphere, so each of the
+// two needs the other.
+SamplingOptions read_sampling_options(const ObjectReader& reader, ErrorList& errors) {
+  SamplingOptions options;
   if (const json* v = reader.get("spacing")) {
     const auto s = read_number(*v, reader.pointer_to("spacing"), errors, at_least(kMinPortSpacing));
-    spacing_ok = s.has_value();
-    if (s) spacing = *s;
+    options.valid = s.has_value();
+    if (s) options.spacing = *s;
   }
   std::optional<Vec3> near;
   std::optional<double> radius;
@@ -155,18 +166,29 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
                "needs \"radius\" (mm): the region is the sphere around it");
   if (reader.get("radius") && !reader.get("near"))
     errors.add(reader.pointer_to("radius"), "needs \"near\", the centre of the region");
-  if (!mesh || !spacing_ok || (reader.get("near") && (!near || !radius)) ||
-      (reader.get("radius") && !near))
-    return {};
-  std::optional<SamplingRegion> region;
-  if (near) region = SamplingRegion{*near, *radius};
-  for (const SurfacePoint& p : sample_surface(*mesh, spacing, region)) {
+  if ((reader.get("near") && (!near || !radius)) || (reader.get("radius") && !near))
+    options.valid = false;
+  else if (near)
+    options.region = SamplingRegion{*near, *radius};
+  return options;
+}
+
+// The surface's sample points, with its normals, as the candidates. None is
+// an error at the candidates; more than a search takes is one at the spacing,
+// the field that decides how many there are.
+std::vector<PortCandidate> sample_candidates(const TriangleMesh& mesh,
+                                             const SamplingOptions& options,
+                                             const ObjectReader& reader, ErrorList& errors) {
+  std::vector<PortCandidate> out;
+  for (const SurfacePoint& p : sample_surface(mesh, options.spacing, options.region)) {
     out.push_back({p.point, p.normal});
   }
+  const std::optional<SamplingRegion>& region = options.region;
   if (out.empty()) {
-    errors.add(pointer, region ? "the surface has no point within radius " +
-                                     format_number(*radius) + " mm of near " + format_vec3(*near)
-                               : std::string("the surface has no triangle of non-zero area"));
+    errors.add(reader.pointer(),
+               region ? "the surface has no point within radius " + format_number(region->radius) +
+                            " mm of near " + format_vec3(region->center)
+                      : std::string("the surface has no triangle of non-zero area"));
   } else if (out.size() > kMaxPortCandidates) {
     errors.add(reader.pointer_to("spacing"), "gives " + std::to_string(out.size()) +
                                                  " candidates, more than " +
@@ -175,6 +197,35 @@ std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors)
     out.clear();
   }
   return out;
+}
+
+// {"surface": {...}, "spacing": 10, "near": [...], "radius": 150}: candidates
+// sampled on the surface. Nothing is sampled unless every field read.
+std::vector<PortCandidate> read_surface_candidates(const ObjectReader& reader, const json& surface,
+                                                   ErrorList& errors) {
+  if (reader.get("normals"))
+    errors.add(reader.pointer_to("normals"),
+               "belongs to \"points\"; a surface's normals come from its triangles");
+  const auto mesh = read_surface(surface, reader.pointer_to("surface"), errors);
+  const SamplingOptions options = read_sampling_options(reader, errors);
+  if (!mesh || !options.valid) return {};
+  return sample_candidates(*mesh, options, reader, errors);
+}
+
+// The candidates: {"points": [...], "normals": [...]} or {"surface": {...},
+// "spacing": 10, "near": [...], "radius": 150}.
+std::vector<PortCandidate> read_candidates(const json& value, ErrorList& errors) {
+  ObjectReader reader(value, "/candidates", errors,
+                      {"points", "normals", "surface", "spacing", "near", "radius"});
+  if (!reader.valid()) return {};
+  const json* points = reader.get("points");
+  const json* surface = reader.get("surface");
+  if ((points != nullptr) == (surface != nullptr)) {
+    errors.add(reader.pointer(), "must have either \"points\" or \"surface\"");
+    return {};
+  }
+  return points ? read_point_candidates(reader, *points, errors)
+                : read_surface_candidates(reader, *surface, errors);
 }
 
 json candidate_to_json(const PortCandidateResult& c, const std::optional<Vec3>& normal) {

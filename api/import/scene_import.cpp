@@ -100,13 +100,10 @@ Surface surface_of(const ImportManifest& manifest, const ImportObject& object,
   return s;
 }
 
-}  // namespace
-
-SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& files,
-                         const TaskRunner* runner, const ImportProgress& progress) {
-  const auto started = std::chrono::steady_clock::now();
-  ErrorList errors;
-  const std::vector<ManifestFile> named = manifest_files(manifest);
+// Every file the manifest names is given, and only those: a missing file is
+// an error at its first mention, an extra one at the whole manifest.
+void check_given_files(const std::vector<ManifestFile>& named, const ImportFiles& files,
+                       ErrorList& errors) {
   std::set<std::string> named_paths;
   for (const ManifestFile& f : named) {
     named_paths.insert(f.path);
@@ -116,40 +113,67 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
   for (const auto& [path, bytes] : files)
     if (!named_paths.count(path))
       errors.add("", path + ": this file was given but the manifest does not name it");
-  errors.throw_if_any();
+}
 
-  // Read every file once; a bad file is reported at its first mention.
+// One file's content, read by its field (mesh or labelmap) and its suffix.
+// Throws AnatomyFileError.
+LoadedFile load_file(const ManifestFile& f, const std::string& bytes,
+                     std::vector<std::string>& warnings) {
+  LoadedFile file;
+  if (f.field == "labelmap") {
+    if (!ends_with(f.path, ".nii") && !ends_with(f.path, ".nii.gz"))
+      throw AnatomyFileError("unknown labelmap format: expected a NIfTI file, .nii or .nii.gz");
+    file.labelmap = read_nifti(bytes);
+    if (file.labelmap->form_disagreement_voxels && *file.labelmap->form_disagreement_voxels > 0.5)
+      warnings.push_back(f.path + ": its sform and qform disagree by " +
+                         std::to_string(*file.labelmap->form_disagreement_voxels) +
+                         " voxels; the sform was used");
+    return file;
+  }
+  const auto format = mesh_format_of(f.path);
+  if (!format) throw AnatomyFileError("unknown mesh format: expected .stl, .obj or .ply");
+  file.mesh = read_mesh(bytes, *format);
+  return file;
+}
+
+// Reads every file once, however many objects use it; a bad file is an error
+// at its first mention.
+std::map<std::string, LoadedFile> load_files(const std::vector<ManifestFile>& named,
+                                             const ImportFiles& files, ErrorList& errors,
+                                             std::vector<std::string>& warnings) {
   std::map<std::string, LoadedFile> loaded;
-  std::vector<std::string> warnings;
   for (const ManifestFile& f : named) {
     const std::string& bytes = files.at(f.path);
-    const bool labelmap = f.field == "labelmap";
     try {
-      LoadedFile file;
-      if (labelmap) {
-        if (!ends_with(f.path, ".nii") && !ends_with(f.path, ".nii.gz"))
-          throw AnatomyFileError("unknown labelmap format: expected a NIfTI file, .nii or .nii.gz");
-        file.labelmap = read_nifti(bytes);
-        if (file.labelmap->form_disagreement_voxels &&
-            *file.labelmap->form_disagreement_voxels > 0.5)
-          warnings.push_back(f.path + ": its sform and qform disagree by " +
-                             std::to_string(*file.labelmap->form_disagreement_voxels) +
-                             " voxels; the sform was used");
-      } else {
-        const auto format = mesh_format_of(f.path);
-        if (!format) throw AnatomyFileError("unknown mesh format: expected .stl, .obj or .ply");
-        file.mesh = read_mesh(bytes, *format);
-      }
-      loaded.emplace(f.path, std::move(file));
+      loaded.emplace(f.path, load_file(f, bytes, warnings));
     } catch (const AnatomyFileError& e) {
       errors.add(f.pointer, f.path + ": " + e.what());
     }
   }
-  errors.throw_if_any();
+  return loaded;
+}
 
-  const std::size_t count = manifest.objects.size();
-  std::vector<Surface> surfaces(count);
-  for (std::size_t i = 0; i < count; ++i) {
+// An organ outside 1 mm .. 1 m across is a unit mistake, not anatomy: an error
+// at the field that names its file, naming the manifest's units for a mesh.
+void check_organ_size(const ImportManifest& manifest, const ImportObject& o,
+                      const std::string& pointer, const TriangleMesh& mesh, ErrorList& errors) {
+  const Box box = bounds(mesh);
+  const double size = mesh.vertices.empty() ? 0 : box.extent().maxCoeff();
+  if (!(size >= kMinOrganSize && size <= kMaxOrganSize)) {
+    std::ostringstream message;
+    message << o.file << ": the organ is " << size << " mm across, outside 1 mm .. 1 m"
+            << (o.file_field == "mesh" ? " (check \"units\": " + manifest.units + ")" : "");
+    errors.add(pointer, message.str());
+  }
+}
+
+// Every object's surface in LPS millimetres. A label that no voxel carries is
+// an error at the object's label (and the object gets no surface).
+std::vector<Surface> read_surfaces(const ImportManifest& manifest,
+                                   const std::map<std::string, LoadedFile>& loaded,
+                                   ErrorList& errors, std::vector<std::string>& warnings) {
+  std::vector<Surface> surfaces(manifest.objects.size());
+  for (std::size_t i = 0; i < manifest.objects.size(); ++i) {
     const ImportObject& o = manifest.objects[i];
     const std::string pointer = "/objects/" + std::to_string(i) + "/" + o.file_field;
     const LoadedFile& file = loaded.at(o.file);
@@ -160,30 +184,67 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
       continue;
     }
     surfaces[i] = surface_of(manifest, o, file, warnings);
-    const Box box = bounds(surfaces[i].mesh);
-    const double size = surfaces[i].mesh.vertices.empty() ? 0 : box.extent().maxCoeff();
-    if (!(size >= kMinOrganSize && size <= kMaxOrganSize)) {
-      std::ostringstream message;
-      message << o.file << ": the organ is " << size << " mm across, outside 1 mm .. 1 m"
-              << (o.file_field == "mesh" ? " (check \"units\": " + manifest.units + ")" : "");
-      errors.add(pointer, message.str());
-    }
+    check_organ_size(manifest, o, pointer, surfaces[i].mesh, errors);
   }
-  errors.throw_if_any();
+  return surfaces;
+}
 
-  // Decompose, in parallel when a runner is given; tasks must not throw.
-  std::vector<Decomposition> parts(count);
-  std::vector<std::string> failures(count);
-  std::vector<double> seconds(count);
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  std::vector<json> object_reports(count);
-  // Largest surfaces first, so that a parallel runner does not end on one long organ.
-  std::vector<std::size_t> order(count);
+// The objects by decreasing triangle count: a parallel runner that starts the
+// largest surfaces first does not end waiting on one long organ.
+std::vector<std::size_t> largest_first(const std::vector<Surface>& surfaces) {
+  std::vector<std::size_t> order(surfaces.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return surfaces[a].mesh.triangles.size() > surfaces[b].mesh.triangles.size();
   });
+  return order;
+}
+
+// One object's entry in the report: how its surface was read and, when it
+// decomposed (`d` is null when it did not), what the decomposition reached
+// against the object's goals.
+json object_report(const ImportObject& o, const Surface& surface, const Decomposition* d,
+                   double seconds) {
+  json r = surface.report;
+  r["name"] = o.name;
+  r["file"] = o.file;
+  r["triangles"] = surface.mesh.triangles.size();
+  if (d) {
+    r["volume_mm3"] = d->volume;
+    r["parts"] = d->parts.size();
+    r["points"] = d->hull_vertices;
+    r["excess"] = d->excess;
+    r["coverage"] = d->coverage;
+    r["resolution_mm"] = d->resolution;
+    r["open_lines"] = d->open_lines;
+    r["max_parts"] = o.decomposition.max_parts;
+    r["max_excess"] = o.decomposition.max_excess;
+    r["excess_goal_met"] = d->excess <= o.decomposition.max_excess;
+  }
+  r["seconds"] = seconds;
+  return r;
+}
+
+// By object, in the manifest's order: its convex parts, or why it could not
+// be decomposed, and its entry in the report.
+struct Decompositions {
+  std::vector<Decomposition> parts;
+  std::vector<std::string> failures;  // "" where the object decomposed
+  std::vector<json> reports;
+};
+
+// Decomposes every object, in parallel when a runner is given. Tasks must not
+// throw, so a failure is kept as its message; progress hears, one call at a
+// time, of each object that decomposed.
+Decompositions decompose_objects(const ImportManifest& manifest,
+                                 const std::vector<Surface>& surfaces, const TaskRunner* runner,
+                                 const ImportProgress& progress) {
+  const std::size_t count = manifest.objects.size();
+  Decompositions out{std::vector<Decomposition>(count), std::vector<std::string>(count),
+                     std::vector<json>(count)};
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const std::vector<std::size_t> order = largest_first(surfaces);
   const SerialRunner serial;
   (runner ? *runner : static_cast<const TaskRunner&>(serial))
       .run(static_cast<int>(count), [&](int task) {
@@ -191,86 +252,122 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
         const ImportObject& o = manifest.objects[k];
         const auto t0 = std::chrono::steady_clock::now();
         try {
-          parts[k] = decompose(surfaces[k].mesh, o.decomposition);
+          out.parts[k] = decompose(surfaces[k].mesh, o.decomposition);
         } catch (const std::exception& e) {
-          failures[k] = e.what();
+          out.failures[k] = e.what();
         }
-        seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        json r = surfaces[k].report;
-        r["name"] = o.name;
-        r["file"] = o.file;
-        r["triangles"] = surfaces[k].mesh.triangles.size();
-        if (failures[k].empty()) {
-          const Decomposition& d = parts[k];
-          r["volume_mm3"] = d.volume;
-          r["parts"] = d.parts.size();
-          r["points"] = d.hull_vertices;
-          r["excess"] = d.excess;
-          r["coverage"] = d.coverage;
-          r["resolution_mm"] = d.resolution;
-          r["open_lines"] = d.open_lines;
-          r["max_parts"] = o.decomposition.max_parts;
-          r["max_excess"] = o.decomposition.max_excess;
-          r["excess_goal_met"] = d.excess <= o.decomposition.max_excess;
-        }
-        r["seconds"] = seconds[k];
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const bool decomposed = out.failures[k].empty();
+        json r = object_report(o, surfaces[k], decomposed ? &out.parts[k] : nullptr, seconds);
         std::lock_guard<std::mutex> lock(progress_mutex);
-        object_reports[k] = r;
+        out.reports[k] = r;
         ++done;
-        if (progress && failures[k].empty()) progress(done, count, r);
+        if (progress && decomposed) progress(done, count, r);
       });
-  for (std::size_t i = 0; i < count; ++i)
-    if (!failures[i].empty())
-      errors.add("/objects/" + std::to_string(i) + "/" + manifest.objects[i].file_field,
-                 manifest.objects[i].file + ": " + failures[i]);
-  errors.throw_if_any();
+  return out;
+}
 
+// A failed decomposition is an error at the object's file, in the manifest's
+// order whatever order the runner finished them in.
+void check_decompositions(const ImportManifest& manifest, const Decompositions& decompositions,
+                          ErrorList& errors) {
+  for (std::size_t i = 0; i < manifest.objects.size(); ++i)
+    if (!decompositions.failures[i].empty())
+      errors.add("/objects/" + std::to_string(i) + "/" + manifest.objects[i].file_field,
+                 manifest.objects[i].file + ": " + decompositions.failures[i]);
+}
+
+// The scene object without its parts: stiffness and max_penetration from the
+// manifest, else from the organ's preset, and the report says which.
+ObjectSpec scene_object(const ImportObject& o, json& r) {
+  const std::optional<OrganPreset> preset = organ_preset(o.label_name.value_or(o.name));
+  ObjectSpec object;
+  object.name = o.name;
+  object.stiffness = o.stiffness ? *o.stiffness : preset->stiffness;
+  r["stiffness"] = object.stiffness;
+  r["stiffness_from"] = o.stiffness ? "manifest" : "preset";
+  if (o.max_penetration_given) {
+    object.max_penetration = o.max_penetration;
+    r["max_penetration_from"] = "manifest";
+  } else if (preset && preset->max_penetration) {
+    object.max_penetration = preset->max_penetration;
+    r["max_penetration_from"] = "preset";
+  }
+  if (object.max_penetration) r["max_penetration"] = *object.max_penetration;
+  return object;
+}
+
+// A decomposition that is usable but not what was asked for is a warning: a
+// surface with holes, or an excess above the goal with every part used.
+void warn_about_decomposition(const ImportObject& o, const Decomposition& d,
+                              std::vector<std::string>& warnings) {
+  if (d.open_lines > 0)
+    warnings.push_back(o.file + ": the surface is not closed; " + std::to_string(d.open_lines) +
+                       " of " + std::to_string(d.lines) +
+                       " measuring lines cross it an odd number of times");
+  if (d.excess > o.decomposition.max_excess)
+    warnings.push_back(o.name + ": excess " + std::to_string(d.excess) + " is above max_excess " +
+                       std::to_string(o.decomposition.max_excess) + " with all max_parts (" +
+                       std::to_string(o.decomposition.max_parts) + ") used");
+}
+
+// The scene, each object with its convex parts, and the report over them all
+// (but its time, which the caller measures last).
+SceneImport assemble_import(const ImportManifest& manifest, Decompositions& decompositions,
+                            std::vector<std::string>& warnings) {
   SceneImport result;
   result.scene.name = manifest.name;
   std::size_t total_parts = 0, total_points = 0;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < manifest.objects.size(); ++i) {
     const ImportObject& o = manifest.objects[i];
-    const std::optional<OrganPreset> preset = organ_preset(o.label_name.value_or(o.name));
-    ObjectSpec object;
-    object.name = o.name;
-    json& r = object_reports[i];
-    object.stiffness = o.stiffness ? *o.stiffness : preset->stiffness;
-    r["stiffness"] = object.stiffness;
-    r["stiffness_from"] = o.stiffness ? "manifest" : "preset";
-    if (o.max_penetration_given) {
-      object.max_penetration = o.max_penetration;
-      r["max_penetration_from"] = "manifest";
-    } else if (preset && preset->max_penetration) {
-      object.max_penetration = preset->max_penetration;
-      r["max_penetration_from"] = "preset";
-    }
-    if (object.max_penetration) r["max_penetration"] = *object.max_penetration;
-    if (parts[i].open_lines > 0)
-      warnings.push_back(
-          o.file + ": the surface is not closed; " + std::to_string(parts[i].open_lines) + " of " +
-          std::to_string(parts[i].lines) + " measuring lines cross it an odd number of times");
-    if (parts[i].excess > o.decomposition.max_excess)
-      warnings.push_back(o.name + ": excess " + std::to_string(parts[i].excess) +
-                         " is above max_excess " + std::to_string(o.decomposition.max_excess) +
-                         " with all max_parts (" + std::to_string(o.decomposition.max_parts) +
-                         ") used");
-    object.parts = std::move(parts[i].parts);
+    Decomposition& d = decompositions.parts[i];
+    ObjectSpec object = scene_object(o, decompositions.reports[i]);
+    warn_about_decomposition(o, d, warnings);
+    object.parts = std::move(d.parts);
     total_parts += object.parts.size();
-    total_points += parts[i].hull_vertices;
+    total_points += d.hull_vertices;
     result.scene.objects.push_back(std::move(object));
   }
   json& report = result.report;
   if (!manifest.name.empty()) report["name"] = manifest.name;
   report["coordinate_system"] = "LPS";
   report["units"] = "mm";
-  report["objects"] = object_reports;
+  report["objects"] = decompositions.reports;
   report["parts"] = total_parts;
   report["points"] = total_points;
   report["excess_method"] =
       "vertical lines spaced resolution_mm apart in x and y (LPS), each cut exactly with the "
       "organ's surface and with every part's hull";
   report["warnings"] = warnings;
-  report["seconds"] =
+  return result;
+}
+
+}  // namespace
+
+// Each stage works on what the one before checked, so the import stops at the
+// first stage with errors, reporting all of that stage's at once.
+SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& files,
+                         const TaskRunner* runner, const ImportProgress& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  ErrorList errors;
+  const std::vector<ManifestFile> named = manifest_files(manifest);
+  check_given_files(named, files, errors);
+  errors.throw_if_any();
+
+  std::vector<std::string> warnings;
+  const std::map<std::string, LoadedFile> loaded = load_files(named, files, errors, warnings);
+  errors.throw_if_any();
+
+  const std::vector<Surface> surfaces = read_surfaces(manifest, loaded, errors, warnings);
+  errors.throw_if_any();
+
+  Decompositions decompositions = decompose_objects(manifest, surfaces, runner, progress);
+  check_decompositions(manifest, decompositions, errors);
+  errors.throw_if_any();
+
+  SceneImport result = assemble_import(manifest, decompositions, warnings);
+  result.report["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
