@@ -26,6 +26,8 @@ add_library(mirsplan_core
   geometry/labelmap.cpp
   geometry/broad_phase.cpp
   geometry/probe.cpp
+  geometry/probe_distance.cpp
+  geometry/swept_volume.cpp
   geometry/scene.cpp
   geometry/surface_sampling.cpp
   decomposition/column_grid.cpp

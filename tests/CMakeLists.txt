@@ -33,7 +33,7 @@ mirsplan_layer_tests(core
   test_nelder_mead.cpp test_nifti_reader.cpp test_nlopt_optimizer.cpp
   test_objective.cpp test_penetration_accuracy.cpp test_penetration_floor.cpp
   test_penetration_known.cpp test_penetration_warm.cpp test_scene.cpp test_scene_parallel.cpp
-  test_port_search.cpp test_surface_sampling.cpp test_synthetic_scene.cpp
+  test_port_search.cpp test_surface_sampling.cpp test_swept_volume.cpp test_synthetic_scene.cpp
   test_warm_start.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(core_tests PRIVATE mirsplan::thread_pool mirsplan::import)

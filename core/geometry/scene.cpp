@@ -84,6 +84,7 @@ Scene Scene::build(const SceneSpec& spec, const TaskRunner* runner) {
 
   Scene scene;
   scene.name_ = spec.name;
+  scene.coordinate_system_ = spec.coordinate_system;
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const ObjectSpec& o = spec.objects[i];
     const int oi = static_cast<int>(i);

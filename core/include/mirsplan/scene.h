@@ -26,9 +26,13 @@ struct ObjectSpec {
   std::vector<PartSpec> parts;
 };
 
+// The patient frame the scene's coordinates are in (docs/model.md, "The
+// scene's coordinate system"): "LPS" or "RAS", empty when the scene does not
+// say (unknown). Only exports read it; nothing is converted.
 struct SceneSpec {
   std::string name;
   std::vector<ObjectSpec> objects;
+  std::string coordinate_system = "";  // (initialised: aggregate initialisers may omit it)
 };
 
 struct Part {
@@ -71,6 +75,7 @@ class Scene {
   static Scene build(const SceneSpec& spec, const TaskRunner* runner = nullptr);
 
   const std::string& name() const { return name_; }
+  const std::string& coordinate_system() const { return coordinate_system_; }  // "" if unknown
   const std::vector<Object>& objects() const { return objects_; }
   const Box& bounds() const { return bounds_; }
   std::size_t part_count() const;
@@ -83,6 +88,7 @@ class Scene {
 
  private:
   std::string name_;
+  std::string coordinate_system_;
   std::vector<Object> objects_;
   Box bounds_ = Box::empty();
   BroadPhase broad_phase_;
