@@ -6,6 +6,9 @@ add_library(mirsplan_api
   error_list.cpp
   errors.cpp
   evaluate_document.cpp
+  export_csv.cpp
+  export_slicer.cpp
+  export_stl.cpp
   import_manifest.cpp
   json_failure_pointer.cpp
   json_pointer.cpp
@@ -17,6 +20,7 @@ add_library(mirsplan_api
   organ_presets.cpp
   patient_frame.cpp
   plan_document.cpp
+  plan_export.cpp
   plan_settings.cpp
   port_search_document.cpp
   probe_document.cpp
@@ -24,6 +28,7 @@ add_library(mirsplan_api
   result_document.cpp
   scene_import.cpp
   scene_document.cpp
+  scene_coordinate_system.cpp
   scene_geometry.cpp
   scene_text_reader.cpp
   scene_text_writer.cpp

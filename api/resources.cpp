@@ -34,13 +34,16 @@ json scene_summary_to_json(const std::string& id, const std::string& created_at,
     total_parts += o.parts.size();
     total_points += points;
   }
-  return {{"id", id},
-          {"name", scene.name()},
-          {"created_at", created_at},
-          {"objects", objects},
-          {"parts", total_parts},
-          {"points", total_points},
-          {"bounds", box_to_json(scene.bounds())}};
+  json summary = {{"id", id},
+                  {"name", scene.name()},
+                  {"created_at", created_at},
+                  {"objects", objects},
+                  {"parts", total_parts},
+                  {"points", total_points},
+                  {"bounds", box_to_json(scene.bounds())}};
+  // Only when the scene says: a summary of a scene without it is as before.
+  if (!scene.coordinate_system().empty()) summary["coordinate_system"] = scene.coordinate_system();
+  return summary;
 }
 
 JobKind job_kind_of_id(const std::string& id) {

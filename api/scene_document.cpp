@@ -7,6 +7,7 @@
 #include "json_pointer.h"
 #include "json_reader.h"
 #include "json_writer.h"
+#include "scene_coordinate_system.h"
 
 namespace mirsplan::api {
 
@@ -101,12 +102,14 @@ bool uses_shorthand(const json* doc, std::size_t index) {
 
 SceneSpec parse_scene(const json& doc) {
   ErrorList errors;
-  ObjectReader reader(doc, "", errors, {"name", "objects"});
+  ObjectReader reader(doc, "", errors, {"name", "coordinate_system", "objects"});
   SceneSpec spec;
   if (const json* name = reader.get("name")) {
     if (std::optional<std::string> n = read_name(*name, reader.pointer_to("name"), errors))
       spec.name = *n;
   }
+  if (const json* frame = reader.get("coordinate_system"))
+    spec.coordinate_system = read_scene_coordinate_system(*frame, errors);
   if (const json* objects = reader.require("objects")) {
     if (read_array(*objects, "/objects", errors)) {
       if (objects->empty()) errors.add("/objects", "at least one object is required");
@@ -168,6 +171,7 @@ Scene build_scene_from_text(const SceneSpec& spec, const std::string& text,
 json scene_to_json(const SceneSpec& spec) {
   json doc = json::object();
   if (!spec.name.empty()) doc["name"] = spec.name;
+  if (!spec.coordinate_system.empty()) doc["coordinate_system"] = spec.coordinate_system;
   json objects = json::array();
   for (const ObjectSpec& object : spec.objects) {
     json o = {{"name", object.name}, {"stiffness", object.stiffness}};

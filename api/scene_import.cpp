@@ -227,6 +227,7 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
 
   SceneImport result;
   result.scene.name = manifest.name;
+  result.scene.coordinate_system = "LPS";  // every file is converted to it below
   std::size_t total_parts = 0, total_points = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const ImportObject& o = manifest.objects[i];

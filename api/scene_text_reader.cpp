@@ -11,6 +11,7 @@
 #include <mirsplan/api/documents.h>
 
 #include "json_reader.h"
+#include "scene_coordinate_system.h"
 
 namespace mirsplan::api {
 namespace {
@@ -24,13 +25,18 @@ class SceneTextReader {
 
   bool scene(SceneSpec* spec) {
     if (!take('{')) return false;
-    bool has_name = false, has_objects = false;
+    bool has_name = false, has_objects = false, has_frame = false;
     do {
       std::string_view key;
       if (!string(&key) || !take(':')) return false;
       if (key == "name" && !has_name) {
         has_name = true;
         if (!name(&spec->name)) return false;
+      } else if (key == "coordinate_system" && !has_frame) {
+        has_frame = true;
+        std::string_view frame;
+        if (!string(&frame) || !is_scene_coordinate_system(frame)) return false;
+        spec->coordinate_system = std::string(frame);
       } else if (key == "objects" && !has_objects) {
         has_objects = true;
         if (!objects(&spec->objects)) return false;

@@ -14,6 +14,7 @@ std::string scene_text(const SceneSpec& spec) {
   JsonTextWriter w(out, -1);
   // The keys in nlohmann's (sorted) order, as scene_to_json's dump() has them.
   w.begin_object();
+  if (!spec.coordinate_system.empty()) w.key("coordinate_system"), w.string(spec.coordinate_system);
   if (!spec.name.empty()) w.key("name"), w.string(spec.name);
   w.key("objects");
   w.begin_array();

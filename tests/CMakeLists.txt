@@ -43,8 +43,9 @@ target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
 
 mirsplan_layer_tests(api
   errors_test.cpp evaluate_document_test.cpp json_text_test.cpp optimizer_methods_test.cpp
-  plan_document_test.cpp plan_warm_start_test.cpp port_search_document_test.cpp result_document_test.cpp
-  scene_document_test.cpp scene_import_test.cpp scene_text_test.cpp
+  plan_document_test.cpp plan_export_test.cpp plan_warm_start_test.cpp port_search_document_test.cpp
+  result_document_test.cpp scene_coordinate_system_test.cpp scene_document_test.cpp
+  scene_import_test.cpp scene_text_test.cpp
   totalsegmentator_labels_test.cpp)
 target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/api)
 
