@@ -1,5 +1,4 @@
 // The probe's swept volume as a binary STL (plan_export.h).
-#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -9,10 +8,6 @@
 
 namespace mirsplan::api {
 namespace {
-
-// Grid cells along the path's longest side at most: a probe far thinner
-// than its path (radius / 5 < side / 4000) is meshed coarser than that.
-constexpr double kMaxCellsAcross = 4000;
 
 void put_u32(std::string& out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out += static_cast<char>((v >> (8 * k)) & 0xff);
@@ -38,15 +33,8 @@ std::string header(const PlanExport& plan, const Scene& scene) {
 }  // namespace
 
 std::string swept_volume_stl(const PlanExport& plan, const Scene& scene) {
-  Box box = Box::empty();
-  box.extend(plan.entry_point);
-  for (const Vec3& p : plan.control_points) box.extend(p);
-  const double cell =
-      std::max(default_sweep_cell(plan.probe), box.extent().maxCoeff() / kMaxCellsAcross);
-  // Tips two cells apart: between two, the probe misses a sliver of depth
-  // (2 cell)^2 / (8 radius) = cell / 10 at most, below the grid's own error.
   const TriangleMesh mesh =
-      swept_volume(plan.probe, plan.entry_point, sweep_tips(plan.control_points, 2 * cell), cell);
+      path_swept_volume(plan.probe, plan.entry_point, plan.control_points, kStlMaxTriangles);
   std::string out = header(plan, scene);
   out.reserve(84 + 50 * mesh.triangles.size());
   put_u32(out, static_cast<std::uint32_t>(mesh.triangles.size()));

@@ -755,6 +755,113 @@ paths:
           $ref: '#/components/responses/ShuttingDown'
         default:
           $ref: '#/components/responses/UnexpectedProblem'
+  /v1/plans/{id}/export:
+    parameters:
+      - $ref: '#/components/parameters/PlanId'
+    get:
+      tags: [plans]
+      operationId: exportPlan
+      summary: A finished plan as a file for 3D Slicer and other tools
+      description: |
+        The plan's result as a file to download (`Content-Disposition:
+        attachment`, named after the plan), the same bytes that
+        `mirsplan export` writes for it (docs/export.md):
+
+        - `slicer`: a 3D Slicer markups file (`.mrk.json`, valid against
+          Slicer's `markups-schema-v1.0.3.json`): the trace's tips, in order,
+          as a `Curve`, and the entry point as a `Fiducial`. Open it with
+          File > Add Data, or drop it on Slicer's window.
+        - `stl`: the probe's swept volume, a closed binary STL in mm: the
+          union of the probe's poses while its tip follows the Bézier path,
+          meshed on a grid of a fifth of the probe's radius.
+        - `csv`: the trace, one row a sample (RFC 4180, CRLF):
+          `u,tip_x,tip_y,tip_z,pd_<object>...`, each object's unweighted
+          depth in mm (0 where it is not penetrated), numbers in their
+          shortest round-trip form.
+
+        Coordinates are the scene's, never converted, and labelled with the
+        scene's `coordinate_system`: `coordinateSystem` in the markups, a
+        `SPACE=LPS` or `SPACE=RAS` note in the STL header (3D Slicer's
+        convention). A scene without a `coordinate_system` (unknown) is
+        exported as it is and labelled `LPS`, 3D Slicer's default; the
+        markups' `mirsplan.note` says so, and the STL has no note (Slicer
+        then reads it as LPS).
+
+        A plan that is queued, running, failed, or cancelled before it had a
+        result is a 409 naming its state; so is a plan whose scene was
+        deleted. Port searches are not plans: they have no export.
+      parameters:
+        - name: format
+          in: query
+          required: true
+          description: The file's format. Missing or any other value is a 400 naming `format`.
+          schema:
+            type: string
+            enum: [slicer, stl, csv]
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The file.
+          headers:
+            Content-Disposition:
+              description: '`attachment; filename="pl_….mrk.json"` (`.stl`, `.csv`).'
+              required: true
+              schema:
+                type: string
+                pattern: '^attachment; filename="pl_[0-9a-f]{32}\.(mrk\.json|stl|csv)"$'
+            ETag:
+              description: >-
+                A strong validator of the plan and the format (a finished plan
+                never changes); weak when the answer is gzipped.
+              schema:
+                type: string
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SlicerMarkups'
+            model/stl:
+              schema:
+                type: string
+                contentMediaType: model/stl
+                description: |
+                  Binary STL: an 80-byte header (starting `SPACE=LPS ` or
+                  `SPACE=RAS ` when the scene's frame is known, then
+                  `mirsplan swept volume of pl_…`), a little-endian uint32
+                  triangle count, 50 bytes a triangle (outward unit normal,
+                  three corners counter-clockwise seen from outside, float32;
+                  a zero attribute count). Every edge is shared by exactly two
+                  triangles.
+            text/csv:
+              schema:
+                type: string
+                contentMediaType: text/csv
+                description: 'Header `u,tip_x,tip_y,tip_z,pd_<object>...` in the scene''s object order, then one row a trace sample.'
+        '304':
+          description: '`If-None-Match` names the current ETag. No body.'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: >-
+            The plan has no result to export (`conflict`; the detail names its
+            state: queued, running, failed or cancelled), or its scene was
+            deleted.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
   /v1/port-searches:
     post:
       tags: [port-searches]
@@ -1378,11 +1485,24 @@ components:
       properties:
         name:
           $ref: '#/components/schemas/Name'
+        coordinate_system:
+          $ref: '#/components/schemas/SceneCoordinateSystem'
         objects:
           type: array
           minItems: 1
           items:
             $ref: '#/components/schemas/SceneObject'
+    SceneCoordinateSystem:
+      type: string
+      enum: [LPS, RAS]
+      description: |
+        The patient frame the scene's coordinates (and so its plans' points)
+        are in: `LPS` (+x left, +y posterior, +z superior: DICOM, 3D
+        Slicer's files) or `RAS` (+x right, +y anterior, +z superior: NIfTI,
+        3D Slicer's world). Optional: without it the frame is **unknown**.
+        Nothing is ever converted; exports label their coordinates with it
+        (`GET /v1/plans/{id}/export`). `POST /v1/scenes:import` converts every
+        file to LPS and records `LPS`.
     SceneObject:
       type: object
       description: One organ. It has either `parts` or `points` (shorthand for a single part), not both.
@@ -1476,6 +1596,9 @@ components:
           description: Points over all objects.
         bounds:
           $ref: '#/components/schemas/Box'
+        coordinate_system:
+          $ref: '#/components/schemas/SceneCoordinateSystem'
+          description: Only when the scene's document gives it (an imported scene's is `LPS`); absent means unknown.
         document:
           $ref: '#/components/schemas/SceneDocument'
           description: Only with `?include=points`; every object in the `parts` form.
@@ -2523,6 +2646,63 @@ components:
           type: [string, 'null']
           description: Pass as `page_token` for the next page; null on the last page.
     # ------------------------------------------------------------ events
+    SlicerMarkups:
+      type: object
+      description: |
+        A 3D Slicer markups file as `GET /v1/plans/{id}/export?format=slicer`
+        writes it. It follows Slicer's published schema
+        (`Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json`
+        of github.com/Slicer/Slicer, named in `@schema`); this is the part of
+        it mirsplan fills. `mirsplan` is an extra top-level field, which the
+        schema allows and Slicer ignores.
+      required: ['@schema', markups, mirsplan]
+      properties:
+        '@schema':
+          type: string
+          const: https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#
+        markups:
+          type: array
+          description: The tip path (`Curve`), then the entry point (`Fiducial`).
+          minItems: 2
+          maxItems: 2
+          items:
+            type: object
+            required: [type, name, coordinateSystem, coordinateUnits, controlPoints]
+            properties:
+              type:
+                enum: [Curve, Fiducial]
+              name:
+                type: string
+              coordinateSystem:
+                enum: [LPS, RAS]
+              coordinateUnits:
+                const: mm
+              controlPoints:
+                type: array
+                items:
+                  type: object
+                  required: [id, label, position]
+                  properties:
+                    id:
+                      type: string
+                    label:
+                      type: string
+                    position:
+                      $ref: '#/components/schemas/Vec3'
+        mirsplan:
+          type: object
+          additionalProperties: false
+          required: [plan, coordinate_system]
+          properties:
+            plan:
+              $ref: '#/components/schemas/PlanIdValue'
+            coordinate_system:
+              type: string
+              enum: [LPS, RAS, unknown]
+              description: The scene's; `unknown` when it records none (the markups then say `LPS`).
+            note:
+              type: string
+              description: Only for an unknown coordinate system.
     ProgressEvent:
       description: The data of an SSE `progress` event.
       type: object

@@ -39,6 +39,7 @@ add_library(mirsplan_server STATIC
   plan_worker.cpp
   port_search_job.cpp
   postgres_store.cpp
+  routes_export.cpp
   routes_operations.cpp
   routes_plans.cpp
   routes_scene_import.cpp

@@ -260,4 +260,12 @@ TriangleMesh swept_volume(const ProbeSpec& probe, const Vec3& entry, const std::
   return Mesher(grid).run();
 }
 
+TriangleMesh path_swept_volume(const ProbeSpec& probe, const Vec3& entry,
+                               const std::vector<Vec3>& control_points, double max_triangles) {
+  const double finest = default_sweep_cell(probe);
+  const double cell =
+      sweep_cell(probe, entry, sweep_tips(control_points, 2 * finest), max_triangles);
+  return swept_volume(probe, entry, sweep_tips(control_points, 2 * cell), cell);
+}
+
 }  // namespace mirsplan

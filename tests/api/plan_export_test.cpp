@@ -228,9 +228,8 @@ TEST(PlanExport, StlIsTheSweptVolumeClosedAndFacingOut) {
     ASSERT_EQ(uses.count({edge.second, edge.first}), 1u);
   }
   // The core's mesh, rounded to floats: the same volume.
-  const double cell = default_sweep_cell(p.request.probe);
-  const double exact = signed_volume(swept_volume(p.request.probe, p.request.entry_point,
-                                                  sweep_tips(e.control_points, 2 * cell), cell));
+  const double exact = signed_volume(path_swept_volume(p.request.probe, p.request.entry_point,
+                                                       e.control_points, kStlMaxTriangles));
   EXPECT_GT(exact, 0);
   EXPECT_NEAR(signed_volume(mesh), exact, 1e-5 * exact);
   // The normals face out: along the winding.

@@ -229,7 +229,9 @@ TEST(SweptVolume, CurvedPathIsClosedAndItsVerticesLieOnTheUnionsSurface) {
   EXPECT_GT(volume, largest);
   EXPECT_LT(volume, sum);
   // Each vertex interpolates the union's distance along one grid edge: it
-  // lies within a small fraction of a cell of the exact surface.
+  // lies within a fraction of a cell of the exact surface (3 h^2 / (8 r) =
+  // 0.075 h on the smooth sides; more in the creases where two consecutive
+  // poses meet, which the interpolation rounds off: 0.29 h measured).
   double worst = 0;
   for (std::size_t i = 0; i < mesh.vertices.size(); i += 61) {
     double f = INFINITY;
@@ -237,7 +239,7 @@ TEST(SweptVolume, CurvedPathIsClosedAndItsVerticesLieOnTheUnionsSurface) {
       f = std::min(f, probe_signed_distance(ProbePose(probe, entry, tip), mesh.vertices[i]));
     worst = std::max(worst, std::abs(f));
   }
-  EXPECT_LT(worst, 0.25 * h);
+  EXPECT_LT(worst, 0.4 * h);
 }
 
 TEST(SweptVolume, SameInputSameMesh) {

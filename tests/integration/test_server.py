@@ -378,6 +378,7 @@ class ServiceTest(ServerTestCase):
             "/v1/plans": {"get", "post"},
             "/v1/plans/{id}": {"get", "delete"},
             "/v1/plans/{id}/events": {"get"},
+            "/v1/plans/{id}/export": {"get"},
             "/v1/port-searches": {"get", "post"},
             "/v1/port-searches/{id}": {"get", "delete"},
             "/v1/port-searches/{id}/events": {"get"},

@@ -47,9 +47,8 @@ struct PlanExport {
 // missing or malformed control_points or trace, or a trace naming an object
 // the scene does not have (the result is of another scene), is a
 // ValidationError at its pointer, each prefixed with `pointer` ("/result").
-PlanExport read_plan_export(const std::string& name, const PlanRequest& request,
-                            const json& result, const Scene& scene,
-                            const std::string& pointer = "");
+PlanExport read_plan_export(const std::string& name, const PlanRequest& request, const json& result,
+                            const Scene& scene, const std::string& pointer = "");
 
 // The frame an export's coordinates are labelled with: the scene's
 // coordinate_system, or "LPS" when it is unknown.
@@ -66,10 +65,15 @@ ExportedFile export_plan(const PlanExport& plan, const Scene& scene, ExportForma
 // 3D Slicer's markups file (schema markups-schema-v1.0.3.json): a Curve
 // through every trace tip, in order, and a Fiducial at the entry point.
 json slicer_markups(const PlanExport& plan, const Scene& scene);
-// Binary STL of swept_volume() along the Bézier path, float coordinates,
+// Binary STL of path_swept_volume() (swept_volume.h), float coordinates,
 // outward facet normals, the header noting SPACE=LPS or SPACE=RAS (3D
 // Slicer's convention) when the scene's frame is known.
 std::string swept_volume_stl(const PlanExport& plan, const Scene& scene);
+// Its triangles, about: 12 MB of STL. A long, wide sweep is meshed coarser
+// than a fifth of the probe's radius (a cholecystectomy plan whose tip runs
+// 460 mm up to 190 mm from the trocar, at 1 mm) rather than written in a
+// file of 50 MB, which took 20 s.
+constexpr double kStlMaxTriangles = 250000;
 // u,tip_x,tip_y,tip_z,pd_<object>... (RFC 4180, CRLF): one row a trace
 // sample, each object's unweighted depth in mm (0 where the result lists
 // none), numbers in their shortest round-trip form.
