@@ -12,6 +12,7 @@ add_executable(mirsplan
   cmd_bench_ports.cpp
   cmd_bench_replan.cpp
   cmd_evaluate.cpp
+  cmd_export.cpp
   cmd_plan.cpp
   cmd_ports.cpp
   cmd_scene_gen.cpp

@@ -14,6 +14,8 @@ void usage() {
       "commands:\n"
       "  plan       --scene S.json --request R.json [--out result.json] [--quiet]\n"
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
+      "  export     --result R.json --scene S.json [--request Q.json] --format slicer|stl|csv "
+      "--out FILE\n"
       "  ports      --scene S.json --request P.json [--surface skin.stl] [--out ports.json] "
       "[--quiet]\n"
       "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] "
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
   mirsplan::cli::Arguments args(argc - 2, argv + 2);
   if (command == "plan") return mirsplan::cli::run_plan(args);
   if (command == "evaluate") return mirsplan::cli::run_evaluate(args);
+  if (command == "export") return mirsplan::cli::run_export(args);
   if (command == "ports") return mirsplan::cli::run_ports(args);
   if (command == "scene-gen") return mirsplan::cli::run_scene_gen(args);
   if (command == "scene-import") return mirsplan::cli::run_scene_import(args);

@@ -1,9 +1,13 @@
 // The `mirsplan` binary end to end: exit codes, outputs, no partial files.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -467,6 +471,139 @@ TEST_F(Cli, BenchPdComparesTheEnginesAndScalesAsJson) {
         EXPECT_GT(row["engine_ms_per_g"].get<double>(), 0.0) << row.dump();
         EXPECT_GT(row["parts"].get<int>(), 0) << row.dump();
       }
+}
+
+// mirsplan export (issue 27, item 7): a small plan, then its three files.
+class CliExport : public Cli {
+ protected:
+  void planned() {
+    small_scene();
+    api::json request = api::parse_json_text(test::read_file(path("r.json")));
+    request["steps"] = 20;
+    request["optimizer"]["max_evaluations"] = 60;
+    write("r20.json", request.dump());
+    const CommandRun r = run("plan --scene s.json --request r20.json --out result.json --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  CommandRun export_as(const std::string& format, const std::string& out) const {
+    return run("export --result result.json --scene s.json --request r20.json --format " + format +
+               " --out " + out);
+  }
+  // Every file of the test's folder: what a run left behind.
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+TEST_F(CliExport, WritesEachFormatAndTheMarkupsFollowSlicersSchema) {
+  planned();
+  for (const char* format : {"slicer", "stl", "csv"}) {
+    const CommandRun r = export_as(format, std::string("plan.") + format);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("records no coordinate_system"), std::string::npos) << r.err;
+  }
+  // The markups against 3D Slicer's published schema, by python3-jsonschema.
+  const std::string schema =
+      test::source_dir() + "/tests/support/slicer/markups-schema-v1.0.3.json";
+  write("validate.py",
+        "import json, sys\n"
+        "from jsonschema import Draft7Validator\n"
+        "schema = json.load(open(sys.argv[1]))\n"
+        "errors = [e.message for e in "
+        "Draft7Validator(schema).iter_errors(json.load(open(sys.argv[2])))]\n"
+        "print(errors)\n"
+        "sys.exit(1 if errors else 0)\n");
+  const std::string command = "cd '" + dir_.string() + "' && /usr/bin/python3 validate.py '" +
+                              schema + "' plan.slicer > validate.txt 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << test::read_file(path("validate.txt"));
+  const api::json markups = api::parse_json_text(test::read_file(path("plan.slicer")));
+  const api::json result = api::parse_json_text(test::read_file(path("result.json")));
+  ASSERT_EQ(markups["markups"][0]["controlPoints"].size(), 20u);
+  for (std::size_t i = 0; i < 20; ++i)
+    EXPECT_EQ(markups["markups"][0]["controlPoints"][i]["position"], result["trace"][i]["tip"]);
+  EXPECT_EQ(markups["markups"][0]["name"], "result tip path");  // named after the result file
+  const std::string stl = test::read_file(path("plan.stl"));
+  ASSERT_GE(stl.size(), 84u);
+  const std::uint32_t triangles = std::uint8_t(stl[80]) | std::uint8_t(stl[81]) << 8 |
+                                  std::uint8_t(stl[82]) << 16 |
+                                  std::uint32_t(std::uint8_t(stl[83])) << 24;
+  EXPECT_GT(triangles, 1000u);
+  EXPECT_EQ(stl.size(), 84 + 50 * std::size_t(triangles));
+  const std::string csv = test::read_file(path("plan.csv"));
+  std::string header = "u,tip_x,tip_y,tip_z";
+  const api::json scene = api::parse_json_text(test::read_file(path("s.json")));
+  for (const api::json& o : scene["objects"]) header += ",pd_" + o["name"].get<std::string>();
+  EXPECT_EQ(csv.substr(0, csv.find("\r\n")), header);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 21);
+}
+
+TEST_F(CliExport, TakesThePlanAsTheServerGivesIt) {
+  planned();
+  const Scene scene =
+      api::build_scene(api::parse_scene(api::parse_json_text(test::read_file(path("s.json")))));
+  const api::json request = api::parse_json_text(test::read_file(path("r20.json")));
+  const api::json plan = {
+      {"id", "pl_0123456789abcdef0123456789abcdef"},
+      {"status", "succeeded"},
+      {"request", api::plan_request_to_json(api::parse_plan_request(request, scene))},
+      {"result", api::parse_json_text(test::read_file(path("result.json")))}};
+  write("plan.json", plan.dump());
+  const CommandRun r =
+      run("export --result plan.json --scene s.json --format slicer --out plan.mrk.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json markups = api::parse_json_text(test::read_file(path("plan.mrk.json")));
+  EXPECT_EQ(markups["mirsplan"]["plan"], "pl_0123456789abcdef0123456789abcdef");
+  ASSERT_EQ(export_as("csv", "a.csv").exit_code, 0);
+  ASSERT_EQ(run("export --result plan.json --scene s.json --format csv --out b.csv").exit_code, 0);
+  EXPECT_EQ(test::read_file(path("a.csv")), test::read_file(path("b.csv")));
+  // A plan without a result has nothing to export.
+  api::json queued = plan;
+  queued["status"] = "queued";
+  queued["result"] = nullptr;
+  write("queued.json", queued.dump());
+  const CommandRun none =
+      run("export --result queued.json --scene s.json --format csv --out c.csv");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("has no result (status \"queued\")"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(path("c.csv")));
+}
+
+TEST_F(CliExport, BadInputExitsTwoNamingTheFlagAndWritesNothing) {
+  planned();
+  const std::vector<std::string> before = files();
+  const CommandRun format = export_as("obj", "out.obj");
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_NE(format.err.find("--format must be one of slicer, stl, csv, got 'obj'"),
+            std::string::npos)
+      << format.err;
+  const CommandRun no_request =
+      run("export --result result.json --scene s.json --format stl --out out.stl");
+  EXPECT_EQ(no_request.exit_code, 2);
+  EXPECT_NE(no_request.err.find("--request is required"), std::string::npos) << no_request.err;
+  const CommandRun no_out =
+      run("export --result result.json --scene s.json --request r20.json --format csv");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("--out is required"), std::string::npos) << no_out.err;
+  // A result of another scene: its depths name organs this scene does not have.
+  write("other.json", R"({"objects": [{"name": "liver", "stiffness": 2, "points": [[0,0,0],[90,0,0],
+      [0,90,0],[0,0,90],[90,90,90]]}]})");
+  const CommandRun other =
+      run("export --result result.json --scene other.json --request r20.json --format csv "
+          "--out out.csv");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("the scene has no object of this name"), std::string::npos) << other.err;
+  // Nothing half-written either when the file cannot be written at all.
+  const CommandRun unwritable = export_as("csv", "missing/out.csv");
+  EXPECT_EQ(unwritable.exit_code, 1);
+  EXPECT_NE(unwritable.err.find("cannot write 'missing/out.csv'"), std::string::npos)
+      << unwritable.err;
+  std::vector<std::string> after = files();
+  after.erase(std::remove(after.begin(), after.end(), "other.json"), after.end());
+  EXPECT_EQ(after, before);
 }
 
 }  // namespace

@@ -12,18 +12,29 @@ import json
 import math
 import os
 import struct
+import subprocess
 import sys
+import tempfile
 import unittest
 
 from jsonschema import Draft7Validator
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+from anatomy_fixtures import binary_stl, box_triangles, multipart  # noqa: E402
+from mirsplan_http import server_binary  # noqa: E402
 from test_server import PROBLEM, ServerTestCase, abdomen_scene_path, long_request, small_request  # noqa: E402
 
 ROUTE = "/v1/plans/{id}/export"
 HERE = os.path.dirname(os.path.abspath(__file__))
 SLICER_SCHEMA_PATH = os.path.join(HERE, "..", "support", "slicer", "markups-schema-v1.0.3.json")
+
+
+def cli_binary():
+    """`mirsplan` from $MIRSPLAN_CLI, else beside the server in its build tree (None if absent)."""
+    path = os.environ.get("MIRSPLAN_CLI") or os.path.join(
+        os.path.dirname(os.path.dirname(server_binary())), "clients", "cli", "mirsplan")
+    return path if os.access(path, os.X_OK) else None
 
 
 def slicer_validator():
@@ -238,6 +249,44 @@ class ExportTest(ServerTestCase):
         resp, doc = self.export(plan["id"], "slicer", expect=409)
         self.assert_problem(resp, doc, 409, "conflict")
         self.assertIn("was deleted", doc["detail"])
+
+    def test_the_cli_writes_the_same_bytes_from_the_plan_the_server_gives(self):
+        cli = cli_binary()
+        if cli is None:
+            self.skipTest("no mirsplan CLI built beside the server (set MIRSPLAN_CLI)")
+        scene, plan = self.finished_plan(block_scene("RAS"), small_request(straight_request(), steps=12))
+        _, full = self.call("GET", "/v1/scenes/{id}", id=scene["id"], query={"include": "points"}, expect=200)
+        self.assertEqual(full["document"]["coordinate_system"], "RAS")
+        with tempfile.TemporaryDirectory() as tmp:
+            with open(os.path.join(tmp, "plan.json"), "w") as f:
+                json.dump(plan, f)
+            with open(os.path.join(tmp, "scene.json"), "w") as f:
+                json.dump(full["document"], f)
+            for fmt in ("slicer", "stl", "csv"):
+                out = os.path.join(tmp, "out." + fmt)
+                run = subprocess.run([cli, "export", "--result", "plan.json", "--scene", "scene.json",
+                                      "--format", fmt, "--out", out], cwd=tmp, capture_output=True, text=True)
+                self.assertEqual(run.returncode, 0, run.stderr)
+                resp, _ = self.export(plan["id"], fmt)
+                with open(out, "rb") as f:
+                    self.assertEqual(f.read(), resp.body, fmt)
+
+    def test_an_imported_scene_records_lps_and_an_upload_what_it_says(self):
+        manifest = {"name": "box", "coordinate_system": "RAS", "objects": [
+            {"name": "liver", "mesh": "box.stl", "stiffness": 2.0}]}
+        body, content_type = multipart([
+            ("manifest", "manifest.json", json.dumps(manifest).encode()),
+            ("file", "box.stl", binary_stl(box_triangles((0, 0, 0), (20, 20, 20))))])
+        _, answer = self.call("POST", "/v1/scenes:import", body=body, content_type=content_type, expect=201)
+        self.assertEqual(answer["coordinate_system"], "LPS", "an import converts every file to LPS")
+        _, full = self.call("GET", "/v1/scenes/{id}", id=answer["id"], query={"include": "points"}, expect=200)
+        self.assertEqual(full["coordinate_system"], "LPS")
+        self.assertEqual(full["document"]["coordinate_system"], "LPS")
+        self.assertEqual(self.upload(block_scene("RAS"))["coordinate_system"], "RAS")
+        bad = block_scene()
+        bad["coordinate_system"] = "LSA"
+        resp, doc = self.call("POST", "/v1/scenes", body=bad, expect=422)
+        self.assert_problem(resp, doc, 422, "validation", "/coordinate_system")
 
 
 if __name__ == "__main__":
