@@ -36,6 +36,7 @@ from mirsplan_client import (  # noqa: E402
     ApiError,
     BadRequestError,
     Client,
+    ConflictError,
     ConnectionFailedError,
     Event,
     MirsplanError,
@@ -228,6 +229,50 @@ class ClientTest(ServerCase):
                 self.assertIn("within 1 s", str(e))
                 self.assertIn(self.client.get_plan(e.plan_id)["status"], ("queued", "running"))
                 self.assertEqual(self.client.cancel_plan(e.plan_id, timeout=60)["status"], "cancelled")
+
+    def test_export_plan_gives_the_servers_file_and_writes_it(self):
+        plan = self.client.plan(self.scene["id"], example_request())
+        raw = Http(self.server.base_url)
+        folder = tempfile.mkdtemp(dir=self.tmp)
+        for fmt, suffix in (("slicer", ".mrk.json"), ("stl", ".stl"), ("csv", ".csv")):
+            data = self.client.export_plan(plan["id"], fmt)
+            fetched = raw.request("GET", "/v1/plans/%s/export?format=%s" % (plan["id"], fmt))
+            self.assertEqual(fetched.status, 200, repr(fetched))
+            self.assertEqual(data, fetched.body)
+            # Into a folder: under the server's name; to a path: there.
+            self.assertEqual(self.client.export_plan(plan["id"], fmt, path=folder), data)
+            with open(os.path.join(folder, plan["id"] + suffix), "rb") as f:
+                self.assertEqual(f.read(), data)
+            target = os.path.join(folder, "chosen" + suffix)
+            self.client.export_plan(plan["id"], fmt, path=target)
+            with open(target, "rb") as f:
+                self.assertEqual(f.read(), data)
+        self.assertEqual(sorted(os.listdir(folder)), sorted(
+            [plan["id"] + s for s in (".mrk.json", ".stl", ".csv")] + ["chosen" + s for s in (".mrk.json", ".stl", ".csv")]))
+        markups = strict_json(self.client.export_plan(plan["id"], "slicer"))
+        self.assertEqual([p["position"] for p in markups["markups"][0]["controlPoints"]],
+                         [s["tip"] for s in plan["result"]["trace"]])
+        lines = self.client.export_plan(plan["id"], "csv").decode("utf-8").split("\r\n")
+        self.assertEqual(lines[0], ",".join(["u", "tip_x", "tip_y", "tip_z"] +
+                                            ["pd_" + o["name"] for o in self.scene["objects"]]))
+
+    def test_export_plan_errors_are_typed(self):
+        with self.assertRaises(NotFoundError):
+            self.client.export_plan("pl_" + "0" * 32, "csv")
+        plan = self.client.plan(self.scene["id"], example_request())
+        with self.assertRaises(BadRequestError) as caught:
+            self.client.export_plan(plan["id"], "obj")
+        self.assertEqual(caught.exception.detail, "format must be one of slicer, stl, csv, got 'obj'")
+        submitted = self.client.submit_plan(self.scene["id"], timed_request(60000))
+        try:
+            with self.assertRaises(ConflictError) as caught:
+                self.client.export_plan(submitted["id"], "slicer", path=self.tmp)
+            e = caught.exception
+            self.assertEqual((e.status, e.kind), (409, "conflict"))
+            self.assertRegex(e.detail, r"is (queued|running) and has no result")
+            self.assertFalse([n for n in os.listdir(self.tmp) if n.startswith(submitted["id"])])
+        finally:
+            self.client.cancel_plan(submitted["id"], timeout=60)
 
     # ----------------------------------------------------- port searches
 

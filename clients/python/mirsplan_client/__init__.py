@@ -17,6 +17,7 @@ from .client import FINISHED, Client
 from .errors import (
     ApiError,
     BadRequestError,
+    ConflictError,
     ConnectionFailedError,
     MirsplanError,
     NotFoundError,
@@ -37,6 +38,7 @@ __all__ = [
     "ApiError",
     "BadRequestError",
     "Client",
+    "ConflictError",
     "ConnectionFailedError",
     "Event",
     "FINISHED",

@@ -5,6 +5,9 @@ api/openapi.yaml, so the server's documentation is this client's too and a
 new field needs no client release.
 """
 
+import os
+import re
+import threading
 import time
 import urllib.parse
 from typing import Any, Callable, Dict, Iterator, Mapping, Optional
@@ -37,6 +40,27 @@ PORT_SEARCHES = _JobKind("/v1/port-searches", "port search")
 
 def _segment(value: str) -> str:
     return urllib.parse.quote(str(value), safe="")
+
+
+def _attachment_name(headers: Mapping[str, str], fallback: str) -> str:
+    """The file name of Content-Disposition, without any folder in it."""
+    match = re.search(r'filename="([^"]+)"', headers.get("Content-Disposition") or "")
+    name = os.path.basename(match.group(1)) if match else ""
+    return name if name not in ("", ".", "..") else fallback
+
+
+def _write_atomically(path: str, data: bytes) -> None:
+    """Through a temporary file beside it (created as open() creates files,
+    under the umask) and a rename."""
+    temporary = "%s.tmp.%d.%d" % (path, os.getpid(), threading.get_ident())
+    try:
+        with open(temporary, "xb") as f:
+            f.write(data)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        raise
 
 
 class Client:
@@ -173,6 +197,26 @@ class Client:
         a plan that had already ended is removed instead (DELETE's meaning
         on the server), and None is returned."""
         return self._cancel(PLANS, plan_id, timeout)
+
+    def export_plan(self, plan_id: str, format: str, path: Optional[str] = None,
+                    timeout: Optional[float] = None) -> bytes:
+        """A finished plan as a file, the bytes `mirsplan export` writes:
+        `format` is "slicer" (a 3D Slicer markups file, .mrk.json: the tip
+        path as a curve, the entry point as a point; slicer.util.loadMarkups
+        opens it), "stl" (the probe's swept volume, binary STL) or "csv" (the
+        trace: u, the tip, each organ's depth). Returns the file's bytes; with
+        `path` also writes them there, through a temporary file (a failed call
+        leaves nothing half-written), or into `path` under the server's file
+        name (pl_....mrk.json, .stl, .csv) when it is a folder. A plan without
+        a result raises ConflictError (the message names its state), a format
+        the server does not know BadRequestError."""
+        reply = self._http.send("GET", PLANS.path + "/" + _segment(plan_id) + "/export",
+                                query={"format": format}, timeout=timeout, accept="*/*")
+        if path is not None:
+            if os.path.isdir(path):
+                path = os.path.join(path, _attachment_name(reply.headers, plan_id))
+            _write_atomically(path, reply.body)
+        return reply.body
 
     # ------------------------------------------------------ port searches
 

@@ -89,6 +89,11 @@ class NotFoundError(ApiError):
     """404: no such scene or plan (or path)."""
 
 
+class ConflictError(ApiError):
+    """409: the resource is not in a state for this call (a plan without a
+    result to export, a scene deleted meanwhile); the detail says which."""
+
+
 class PayloadTooLargeError(ApiError):
     """413: the body is over the server's --max-body-bytes."""
 
@@ -138,6 +143,7 @@ _BY_STATUS = {
     400: BadRequestError,
     401: UnauthorizedError,
     404: NotFoundError,
+    409: ConflictError,
     413: PayloadTooLargeError,
     422: ValidationError,
     429: QueueFullError,

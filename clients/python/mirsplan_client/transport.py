@@ -124,12 +124,13 @@ class Transport:
             raise failure(e, method, url, timeout) from None
 
     def send(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
-             timeout: Optional[float] = None, content_type: str = "application/json") -> Reply:
+             timeout: Optional[float] = None, content_type: str = "application/json",
+             accept: str = "application/json") -> Reply:
         """A whole exchange: the status, headers and body of a successful answer."""
         seconds = self.timeout if timeout is None else float(timeout)
         url = self.url(path, query)
         data = body if body is None or isinstance(body, (bytes, bytearray)) else encode_json(body)
-        with self.open(method, url, data, seconds, "application/json", content_type) as response:
+        with self.open(method, url, data, seconds, accept, content_type) as response:
             return Reply(response.status, response.headers, read_all(response, method, url, seconds))
 
     def send_json(self, method: str, path: str, query: Optional[Dict[str, Any]] = None, body: Any = None,
