@@ -1,6 +1,7 @@
 // The REST client: relative /v1 paths on the page's origin, the bearer token
 // when one is set, problem+json errors as ApiError, numbers' source kept.
 
+import { attachmentName, type ExportFormat } from "./exports";
 import { parseWithRaw, type RawJson } from "./json-raw";
 import { SseParser, type SseEvent } from "./sse";
 import type { Page, Plan, PlanStatus, PortSearch, Problem, SceneGeometry, SceneSummary } from "./types";
@@ -114,6 +115,11 @@ export const api = {
     const text = await res.text();
     const parsed = parseWithRaw(text);
     return { plan: parsed.value as unknown as Plan, text, raw: parsed.raw, source: parsed.source };
+  },
+  /** GET /v1/plans/{id}/export: a finished plan's file, under the name the server gives it (else `fallback`). */
+  async exportPlan(id: string, format: ExportFormat, fallback: string): Promise<{ blob: Blob; filename: string }> {
+    const res = await call("GET", `/v1/plans/${enc(id)}/export?format=${enc(format)}`, undefined, undefined, { Accept: "*/*" });
+    return { blob: await res.blob(), filename: attachmentName(res.headers.get("Content-Disposition"), fallback) };
   },
   /** DELETE: cancels a queued or running plan (202), removes a finished one (204). */
   cancelPlan: (id: string) => json<Plan | undefined>("DELETE", `/v1/plans/${enc(id)}`),

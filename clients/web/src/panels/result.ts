@@ -8,6 +8,7 @@ import { nearestSample, stackedPd } from "../lib/plotdata";
 import type { PlanResult, Vec3 } from "../lib/types";
 import { PdPlot } from "../view/plots";
 import type { Viewer } from "../view/viewer";
+import { exportMenu } from "./export-menu";
 import { costList, organTable, type OrganInfo } from "./summary";
 
 export interface ResultHost {
@@ -96,7 +97,7 @@ export class ResultPanel {
     );
     if (stack.names.length === 0) plotEl.append(h("p", { class: "muted" }, "No pose penetrates any organ."));
 
-    this.body.append(h("div", { class: "row", style: { marginTop: "10px" } }, dl, replan));
+    this.body.append(h("div", { class: "row", style: { marginTop: "10px" } }, dl, replan), exportMenu(plan.id));
     this.setU(0);
   }
 
