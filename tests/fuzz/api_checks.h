@@ -15,7 +15,9 @@ namespace mirsplan::fuzz {
 inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 inline bool same_spec(const SceneSpec& a, const SceneSpec& b) {
-  if (a.name != b.name || a.objects.size() != b.objects.size()) return false;
+  if (a.name != b.name || a.coordinate_system != b.coordinate_system ||
+      a.objects.size() != b.objects.size())
+    return false;
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const ObjectSpec &x = a.objects[i], &y = b.objects[i];
     if (x.name != y.name || !same_bits(x.stiffness, y.stiffness) ||

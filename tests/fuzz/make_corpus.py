@@ -49,6 +49,8 @@ def scene_seeds():
         "all-fields": (' {\n\t"name" : "abdomen-1.v2",\r\n "objects": [ {"parts": [{"points": [' + kcube +
                        ']}, {"points": [' + kcube + ',[0.5,0.5,2]]}], "max_penetration": 0, "stiffness": 2.5,'
                        ' "name": "liver"}, {"name": "kidney_L", "stiffness": 1e1, "points": [' + kcube + ']}]} \n').encode(),
+        "coordinate-system": ('{"coordinate_system": "RAS", "name": "ras", "objects": [{"name": "liver", '
+                              '"stiffness": 2, "points": [' + kcube + ']}]}').encode(),
         "number-edges": obj(kcube + ",[-0,-0.0,-0e0],[0.1,1E2,1e+2],[1.5e-3,-2.5E-7,123456789012345678901]").encode(),
         "double-range": obj(kcube + ",[4.9e-324,2.2250738585072014e-308,1.7976931348623157e308]").encode(),
         "big-integers": obj(kcube + ",[9007199254740993,-9223372036854775809,18446744073709551617]").encode(),
