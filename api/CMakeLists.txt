@@ -1,6 +1,6 @@
 # The wire format: JSON documents <-> core types, validation with JSON pointers.
 # Public headers: include/mirsplan/api/ (installed; <mirsplan/api/...>); the
-# folders json/, documents/ and import/ are private, included by folder
+# folders json/, documents/, import/ and export/ are private, included by folder
 # ("json/json_reader.h"; docs/layout.md).
 add_library(mirsplan_api
   # json/: reading and writing JSON: pointers, readers, writers, error lists
@@ -22,6 +22,7 @@ add_library(mirsplan_api
   documents/probe_document.cpp
   documents/resources.cpp
   documents/result_document.cpp
+  documents/scene_coordinate_system.cpp
   documents/scene_document.cpp
   documents/scene_geometry.cpp
   documents/scene_text_reader.cpp
@@ -31,7 +32,12 @@ add_library(mirsplan_api
   import/organ_presets.cpp
   import/patient_frame.cpp
   import/scene_import.cpp
-  import/totalsegmentator_labels.cpp)
+  import/totalsegmentator_labels.cpp
+  # export/: a finished plan as files for other tools: Slicer markups, STL, CSV
+  export/export_csv.cpp
+  export/export_slicer.cpp
+  export/export_stl.cpp
+  export/plan_export.cpp)
 add_library(mirsplan::api ALIAS mirsplan_api)
 set_target_properties(mirsplan_api PROPERTIES EXPORT_NAME api)
 target_include_directories(mirsplan_api

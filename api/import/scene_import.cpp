@@ -318,6 +318,7 @@ SceneImport assemble_import(const ImportManifest& manifest, Decompositions& deco
                             std::vector<std::string>& warnings) {
   SceneImport result;
   result.scene.name = manifest.name;
+  result.scene.coordinate_system = "LPS";  // every file is converted to it
   std::size_t total_parts = 0, total_points = 0;
   for (std::size_t i = 0; i < manifest.objects.size(); ++i) {
     const ImportObject& o = manifest.objects[i];

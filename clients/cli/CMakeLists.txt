@@ -20,6 +20,7 @@ add_subdirectory(bench)
 
 add_executable(mirsplan
   cmd_evaluate.cpp
+  cmd_export.cpp
   cmd_plan.cpp
   cmd_ports.cpp
   cmd_scene_gen.cpp

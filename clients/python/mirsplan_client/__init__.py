@@ -16,6 +16,7 @@ from .client import FINISHED, Client
 from .errors import (
     ApiError,
     BadRequestError,
+    ConflictError,
     ConnectionFailedError,
     MirsplanError,
     NotFoundError,
@@ -36,6 +37,7 @@ __all__ = [
     "ApiError",
     "BadRequestError",
     "Client",
+    "ConflictError",
     "ConnectionFailedError",
     "Event",
     "FINISHED",
