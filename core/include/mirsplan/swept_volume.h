@@ -39,7 +39,7 @@ double sweep_cell(const ProbeSpec& probe, const Vec3& entry, const std::vector<V
 // by marching tetrahedra (6 a cube, along its main diagonal); the same input
 // gives the same mesh. Its error is second order in `cell`: about 3 cell^2 /
 // (8 radius) across the curved sides, and a corner of ~cell^2 cut off each
-// rim and edge (tests/core/test_swept_volume.cpp derives the tolerance).
+// rim and edge (tests/core/geometry/test_swept_volume.cpp derives the tolerance).
 // Throws std::invalid_argument for a cell that is not a positive length, or
 // one so small that the grid would pass 1 GiB.
 TriangleMesh swept_volume(const ProbeSpec& probe, const Vec3& entry, const std::vector<Vec3>& tips,

@@ -1,7 +1,7 @@
 // The exports of a plan (plan_export.h): what they read of the result, the
 // CSV's round trip, the markups' points, the STL's layout and volume. The
 // markups are checked against 3D Slicer's schema by an independent
-// validator in tests/integration/test_export.py and tests/cli/test_cli.cpp.
+// validator in tests/integration/test_export.py and tests/clients/cli/test_cli.cpp.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
