@@ -12,11 +12,13 @@
 namespace mirsplan::server {
 namespace {
 
+using Setter = std::function<bool(ServerConfig&, const std::string&)>;
+
 struct Flag {
   const char* name;
   const char* env;
   const char* help;
-  std::function<bool(ServerConfig&, const std::string&)> set;
+  Setter set;
   bool boolean = false;  // given alone; its variable is 1, true, 0 or false
 };
 
@@ -57,8 +59,6 @@ bool to_double(const std::string& s, double min, double max, double* out) {
   *out = v;
   return true;
 }
-
-using Setter = std::function<bool(ServerConfig&, const std::string&)>;
 
 // Setters for the common kinds of value: an integer or a number in a range,
 // a text that must not be empty.
