@@ -15,6 +15,7 @@ parallel is fine). Public headers show no private dependency (libccd, qhull,
 NLopt): a user of the package needs only what its headers name. Unit tests
 mirror the source tree: tests/<layer>/<folder>/test_*.cpp for <layer>/<folder>/.
 """
+import functools
 import os
 import re
 import sys
@@ -32,11 +33,12 @@ TEST_MIRRORS = {"tests/core": "core", "tests/api": "api", "tests/server": "serve
                 "tests/clients": "clients"}
 
 
+@functools.lru_cache(maxsize=None)
 def folders(layer):
     """The private folders of a layer: every folder in it but include/."""
     top = os.path.join(ROOT, layer)
-    return sorted(d for d in os.listdir(top)
-                  if os.path.isdir(os.path.join(top, d)) and d != "include")
+    return tuple(sorted(d for d in os.listdir(top)
+                        if os.path.isdir(os.path.join(top, d)) and d != "include"))
 
 
 def sources(folder):
