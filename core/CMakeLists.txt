@@ -34,6 +34,11 @@ add_library(mirsplan_core
   decomposition/cell_points.cpp
   decomposition/cell_parts.cpp
   decomposition/decompose.cpp
+  decomposition/decompose_tube.cpp
+  decomposition/hull_columns.cpp
+  decomposition/tube_nodes.cpp
+  decomposition/tube_part.cpp
+  decomposition/voxel_solid.cpp
   narrow_phase/gjk_simplex.cpp
   narrow_phase/epa_polytope.cpp
   narrow_phase/clearance.cpp

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # clients/examples/import-hubmap.sh end to end on the real meshes in ../shared:
-# every organ covered, the issue's excess goals met where they are reachable,
-# and the cholecystectomy planned feasibly on the imported scene.
+# every organ covered, the excess goals met (issue 28's for the tubes), the
+# solid organs' parts byte for byte those of the cell decomposition before
+# tubes were decomposed along their centrelines, and both of the data set's
+# requests planned feasibly on the imported scene.
 # Usage: tests/import_hubmap.sh MIRSPLAN_CLI
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -10,31 +12,51 @@ trap 'rm -rf "$out"' EXIT
 MIRSPLAN_CLI="$1" OUT="$out" bash "$here/../clients/examples/import-hubmap.sh" > "$out/table.txt"
 cat "$out/table.txt"
 python3 - "$out" <<'PY'
-import json, sys
+import hashlib, json, sys
 out = sys.argv[1]
 report = json.load(open(out + "/report.json"))
-solid = {"liver", "gallbladder", "spleen", "pancreas", "kidney_left", "kidney_right",
-         "urinary_bladder"}
-tubes = {"large_intestine", "ureter_left", "ureter_right"}
+scene = json.load(open(out + "/scene.json"))
+# SHA-256 of each solid organ's parts (json.dumps, sorted keys) as the cell
+# decomposition gave them at commit bf60a3c, before tubes had a method of
+# their own: a solid organ must be decomposed as before.
+solid = {
+    "liver": "55f142bc4fbdbf9759b80f5630c9a2cc4852611015c383fe1588b2088f0d6971",
+    "gallbladder": "fd70e7261b688687a8d7a90a32b3fbbae3a897ad3454636c81c7140ed5158ebc",
+    "spleen": "0315d32cd23c71a4519d0fea54eece0dd077665b2a93bc6dc3c232e03c3ad126",
+    "pancreas": "364bf80b9744eaa89a667025a180b5732cfd6a1536edf4533eeb43619298ba34",
+    "kidney_left": "f17152ecb99f0451f4fd964c2998f0c3c3b0071553cc75951aaee9be38fd5628",
+    "kidney_right": "ca78a82b05f248d751564415c294af01590e4c19144f034e4d96c5f835044faa",
+    "urinary_bladder": "1483b3a3bf8b17f211803ddc6373896492d53b10e048f4eadfb19bb88307942a",
+}
+# The tubes and their excess goals (issue 28).
+tubes = {"small_intestine": 0.20, "large_intestine": 0.15, "ureter_left": 0.15,
+         "ureter_right": 0.15}
 failures = []
 objects = {o["name"]: o for o in report["objects"]}
-if set(objects) != solid | tubes | {"small_intestine"}:
+parts = {o["name"]: o["parts"] for o in scene["objects"]}
+if set(objects) != set(solid) | set(tubes):
     failures.append("organs: %s" % sorted(objects))
 for name, o in objects.items():
     if o["coverage"] < 0.999:
         failures.append("%s: coverage %.5f" % (name, o["coverage"]))
-    limit_parts, limit_excess = (32, 0.10) if name in solid else (64, 0.25)
-    if o["parts"] > limit_parts:
-        failures.append("%s: %d parts" % (name, o["parts"]))
-    # The small intestine, a 10 mm tube coiled into a mass, misses 25 % with
-    # 64 parts (docs/import.md); it is held to what the decomposition reaches.
-    if name == "small_intestine":
-        limit_excess = 1.25
-    if o["excess"] > limit_excess:
-        failures.append("%s: excess %.3f > %.2f" % (name, o["excess"], limit_excess))
-plan = json.load(open(out + "/plan-imported.json"))
-if not plan["feasible"]:
-    failures.append("the cholecystectomy plan on the imported scene is not feasible")
+    if name in solid:
+        digest = hashlib.sha256(json.dumps(parts[name], sort_keys=True).encode()).hexdigest()
+        if digest != solid[name]:
+            failures.append("%s: its parts changed (sha256 %s)" % (name, digest))
+        if o["method"] != "cells" or o["parts"] > 32 or o["excess"] > 0.10:
+            failures.append("%s: %s, %d parts, excess %.3f" % (name, o["method"], o["parts"],
+                                                              o["excess"]))
+    else:
+        if o["method"] != "centreline" or o["shape_from"] != "preset":
+            failures.append("%s: method %s, shape from %s" % (name, o["method"], o["shape_from"]))
+        if o["excess"] > tubes[name]:
+            failures.append("%s: excess %.3f > %.2f" % (name, o["excess"], tubes[name]))
+        if o["parts"] > 1024:
+            failures.append("%s: %d parts" % (name, o["parts"]))
+for request in ("cholecystectomy", "kidney-approach"):
+    plan = json.load(open("%s/plan-%s-imported.json" % (out, request)))
+    if not plan["feasible"]:
+        failures.append("the %s plan on the imported scene is not feasible" % request)
 if failures:
     sys.exit("\n".join(failures))
 PY

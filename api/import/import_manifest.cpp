@@ -16,7 +16,8 @@ namespace {
 
 constexpr int kMaxParts = 1024;
 constexpr int kMaxSurfacePoints = 1000000;
-constexpr double kMaxResolution = 100.0;  // mm
+constexpr double kMaxResolution = 100.0;      // mm
+constexpr double kMaxSegmentLength = 1000.0;  // mm
 
 // A relative path, '/'-separated, printable ASCII. The CLI reads it from the
 // manifest's folder; the server only matches it against the uploaded parts'
@@ -36,8 +37,9 @@ bool safe_relative_path(const std::string& path) {
 
 void read_decomposition(const json& value, const std::string& pointer, ErrorList& errors,
                         DecompositionOptions* options) {
-  ObjectReader reader(value, pointer, errors,
-                      {"max_parts", "max_excess", "surface_points", "resolution"});
+  ObjectReader reader(
+      value, pointer, errors,
+      {"max_parts", "max_excess", "surface_points", "resolution", "segment_length"});
   if (const json* v = reader.get("max_parts"))
     if (auto n = read_integer(*v, reader.pointer_to("max_parts"), errors, 1, kMaxParts))
       options->max_parts = static_cast<int>(*n);
@@ -53,6 +55,12 @@ void read_decomposition(const json& value, const std::string& pointer, ErrorList
     limits.max = kMaxResolution;
     if (auto x = read_number(*v, reader.pointer_to("resolution"), errors, limits))
       options->resolution = *x;
+  }
+  if (const json* v = reader.get("segment_length")) {
+    NumberLimits limits = greater_than(0.0);
+    limits.max = kMaxSegmentLength;
+    if (auto x = read_number(*v, reader.pointer_to("segment_length"), errors, limits))
+      options->segment_length = *x;
   }
 }
 
@@ -77,9 +85,9 @@ ImportObject read_object(const json& value, const std::string& pointer, ErrorLis
                          const DecompositionOptions& defaults,
                          std::unordered_map<std::string, std::size_t>* first_index,
                          std::size_t index) {
-  ObjectReader reader(
-      value, pointer, errors,
-      {"name", "mesh", "labelmap", "label", "stiffness", "max_penetration", "decomposition"});
+  ObjectReader reader(value, pointer, errors,
+                      {"name", "mesh", "labelmap", "label", "shape", "stiffness", "max_penetration",
+                       "decomposition"});
   ImportObject object;
   object.decomposition = defaults;
   if (const json* name = reader.require("name")) {
@@ -117,6 +125,9 @@ ImportObject read_object(const json& value, const std::string& pointer, ErrorLis
   if (mesh && label) errors.add(reader.pointer_to("label"), "\"label\" is for labelmap objects");
   if (labelmap && label) read_label(*label, reader.pointer_to("label"), errors, &object);
 
+  if (const json* v = reader.get("shape"))
+    if (auto s = read_choice(*v, reader.pointer_to("shape"), errors, {"solid", "tube"}, "shape"))
+      object.shape = *s == "tube" ? OrganShape::tube : OrganShape::solid;
   if (const json* v = reader.get("stiffness"))
     object.stiffness = read_number(*v, reader.pointer_to("stiffness"), errors, greater_than(0.0));
   if (const json* v = reader.get("max_penetration")) {

@@ -1,6 +1,7 @@
 #include "import/organ_presets.h"
 
 #include <map>
+#include <set>
 
 namespace mirsplan::api {
 
@@ -32,6 +33,16 @@ std::optional<OrganPreset> organ_preset(const std::string& organ) {
   const auto it = presets.find(organ);
   if (it == presets.end()) return std::nullopt;
   return it->second;
+}
+
+bool tubular_organ(const std::string& organ) {
+  static const std::set<std::string> tubes = {
+      "small_bowel",        "small_intestine",    "colon",
+      "large_intestine",    "duodenum",           "esophagus",
+      "ureter_left",        "ureter_right",       "aorta",
+      "inferior_vena_cava", "superior_vena_cava", "iliac_artery_left",
+      "iliac_artery_right", "iliac_vena_left",    "iliac_vena_right"};
+  return tubes.count(organ) > 0;
 }
 
 }  // namespace mirsplan::api

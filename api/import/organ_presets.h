@@ -17,4 +17,9 @@ struct OrganPreset {
 // "small_bowel" and "small_intestine"); nullopt for an organ not in the table.
 std::optional<OrganPreset> organ_preset(const std::string& organ);
 
+// Organs decomposed as tubes unless the manifest says otherwise: the bowel,
+// the oesophagus, the ureters and the great vessels (TotalSegmentator's names
+// and the HuBMAP scene's).
+bool tubular_organ(const std::string& organ);
+
 }  // namespace mirsplan::api

@@ -200,16 +200,41 @@ std::vector<std::size_t> largest_first(const std::vector<Surface>& surfaces) {
   return order;
 }
 
+// How an object is decomposed: as the manifest says, else as a tube when
+// its name is a tube's or its surface is slender, else as a solid.
+struct ShapeChoice {
+  OrganShape shape = OrganShape::solid;
+  const char* from = "detected";  // "manifest", "preset" or "detected"
+  double slenderness = 0;
+};
+
+ShapeChoice choose_shape(const ImportObject& o, const TriangleMesh& mesh) {
+  ShapeChoice c;
+  c.slenderness = slenderness(mesh);
+  if (o.shape) {
+    c.shape = *o.shape, c.from = "manifest";
+  } else if (tubular_organ(o.label_name.value_or(o.name))) {
+    c.shape = OrganShape::tube, c.from = "preset";
+  } else {
+    c.shape = c.slenderness >= kTubeSlenderness ? OrganShape::tube : OrganShape::solid;
+  }
+  return c;
+}
+
 // One object's entry in the report: how its surface was read and, when it
 // decomposed (`d` is null when it did not), what the decomposition reached
 // against the object's goals.
-json object_report(const ImportObject& o, const Surface& surface, const Decomposition* d,
-                   double seconds) {
+json object_report(const ImportObject& o, const Surface& surface, const ShapeChoice& shape,
+                   const Decomposition* d, double seconds) {
   json r = surface.report;
   r["name"] = o.name;
   r["file"] = o.file;
   r["triangles"] = surface.mesh.triangles.size();
+  r["shape"] = shape.shape == OrganShape::tube ? "tube" : "solid";
+  r["shape_from"] = shape.from;
+  r["slenderness"] = shape.slenderness;
   if (d) {
+    r["method"] = d->shape == OrganShape::tube ? "centreline" : "cells";
     r["volume_mm3"] = d->volume;
     r["parts"] = d->parts.size();
     r["points"] = d->hull_vertices;
@@ -217,9 +242,14 @@ json object_report(const ImportObject& o, const Surface& surface, const Decompos
     r["coverage"] = d->coverage;
     r["resolution_mm"] = d->resolution;
     r["open_lines"] = d->open_lines;
-    r["max_parts"] = o.decomposition.max_parts;
+    r["max_parts"] = part_budget(o.decomposition, shape.shape);
     r["max_excess"] = o.decomposition.max_excess;
     r["excess_goal_met"] = d->excess <= o.decomposition.max_excess;
+    if (d->shape == OrganShape::tube) {
+      r["centreline_mm"] = d->centreline_length;
+      r["segment_mm"] = d->segment_length;
+      r["voxel_mm"] = d->voxel_size;
+    }
   }
   r["seconds"] = seconds;
   return r;
@@ -251,15 +281,19 @@ Decompositions decompose_objects(const ImportManifest& manifest,
         const std::size_t k = order[static_cast<std::size_t>(task)];
         const ImportObject& o = manifest.objects[k];
         const auto t0 = std::chrono::steady_clock::now();
+        const ShapeChoice shape = choose_shape(o, surfaces[k].mesh);
         try {
-          out.parts[k] = decompose(surfaces[k].mesh, o.decomposition);
+          DecompositionOptions options = o.decomposition;
+          options.shape = shape.shape;
+          out.parts[k] = decompose(surfaces[k].mesh, options);
         } catch (const std::exception& e) {
           out.failures[k] = e.what();
         }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const bool decomposed = out.failures[k].empty();
-        json r = object_report(o, surfaces[k], decomposed ? &out.parts[k] : nullptr, seconds);
+        json r =
+            object_report(o, surfaces[k], shape, decomposed ? &out.parts[k] : nullptr, seconds);
         std::lock_guard<std::mutex> lock(progress_mutex);
         out.reports[k] = r;
         ++done;
@@ -309,7 +343,7 @@ void warn_about_decomposition(const ImportObject& o, const Decomposition& d,
   if (d.excess > o.decomposition.max_excess)
     warnings.push_back(o.name + ": excess " + std::to_string(d.excess) + " is above max_excess " +
                        std::to_string(o.decomposition.max_excess) + " with all max_parts (" +
-                       std::to_string(o.decomposition.max_parts) + ") used");
+                       std::to_string(part_budget(o.decomposition, d.shape)) + ") used");
 }
 
 // The scene, each object with its convex parts, and the report over them all

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Imports the HuBMAP Visible Human Male organ meshes (../shared beside the
-# checkout, or MIRSPLAN_SHARED_DIR) with clients/examples/hubmap-vh-male.manifest.json,
-# then plans the cholecystectomy request on the imported scene and, for
-# comparison, on the data set's hand-made scene.json.
+# checkout, or MIRSPLAN_SHARED_DIR) with clients/examples/hubmap-vh-male.manifest.json
+# (the intestines and ureters decomposed as tubes, along their centrelines),
+# then plans the data set's two requests on the imported scene and, for
+# comparison, on its hand-made scene.json.
 #
 # The HuBMAP body frame is +x left, +y superior, +z anterior ("LSA" in the
 # manifest); the import writes LPS, so the request (given in the body frame)
 # is turned into LPS too: (x, y, z) -> (x, -z, y).
 #
-# Output in OUT (default build/import-hubmap): scene.json, report.json,
-# cholecystectomy.lps.json, plan-imported.json, plan-shipped.json.
+# Output in OUT (default build/import-hubmap): scene.json, report.json, and
+# per request R (cholecystectomy, kidney-approach): R.lps.json,
+# plan-R-imported.json, plan-R-shipped.json.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
@@ -29,36 +31,42 @@ ln -s "$data/meshes" "$work/meshes"
 "$mirsplan" scene-import --manifest "$work/manifest.json" \
   --scene-out "$out/scene.json" --report "$out/report.json"
 
-python3 - "$data/requests/cholecystectomy.json" "$out/cholecystectomy.lps.json" <<'PY'
+# The requests are given in the body frame: turn them into LPS too.
+for request in cholecystectomy kidney-approach; do
+  python3 - "$data/requests/$request.json" "$out/$request.lps.json" <<'PY'
 import json, sys
 request = json.load(open(sys.argv[1]))
 lps = lambda p: [p[0], -p[2], p[1]]
 for key in ("entry_point", "start", "goal"):
-    request[key] = lps(request[key])
+    if key in request:
+        request[key] = lps(request[key])
 box = request["bounding_box"]
 corners = [lps(box["min"]), lps(box["max"])]
 request["bounding_box"] = {"min": [min(c[k] for c in corners) for k in range(3)],
                            "max": [max(c[k] for c in corners) for k in range(3)]}
 json.dump(request, open(sys.argv[2], "w"), indent=1)
 PY
-
-echo "== imported scene ==" >&2
-"$mirsplan" plan --scene "$out/scene.json" --request "$out/cholecystectomy.lps.json" \
-  --out "$out/plan-imported.json" --quiet
-echo "== shipped scene.json ==" >&2
-"$mirsplan" plan --scene "$data/scene.json" --request "$data/requests/cholecystectomy.json" \
-  --out "$out/plan-shipped.json" --quiet
+  echo "== $request on the imported scene ==" >&2
+  "$mirsplan" plan --scene "$out/scene.json" --request "$out/$request.lps.json" \
+    --out "$out/plan-$request-imported.json" --quiet
+  echo "== $request on the shipped scene.json ==" >&2
+  "$mirsplan" plan --scene "$data/scene.json" --request "$data/requests/$request.json" \
+    --out "$out/plan-$request-shipped.json" --quiet
+done
 python3 - "$out" <<'PY'
 import json, sys
 out = sys.argv[1]
 report = json.load(open(out + "/report.json"))
-print("%-18s %6s %8s %9s %7s %6s" % ("organ", "parts", "excess", "coverage", "points", "s"))
+print("%-18s %-10s %6s %8s %9s %7s %9s %6s" % ("organ", "method", "parts", "excess", "coverage",
+                                               "points", "line mm", "s"))
 for o in report["objects"]:
-    print("%-18s %6d %7.1f%% %9.4f %7d %6.2f" % (o["name"], o["parts"], 100 * o["excess"],
-                                               o["coverage"], o["points"], o["seconds"]))
+    line = "%9.0f" % o["centreline_mm"] if "centreline_mm" in o else "%9s" % "-"
+    print("%-18s %-10s %6d %7.1f%% %9.4f %7d %s %6.2f" % (o["name"], o["method"], o["parts"],
+          100 * o["excess"], o["coverage"], o["points"], line, o["seconds"]))
 print("import: %d parts, %d points, %.1f s" % (report["parts"], report["points"], report["seconds"]))
-for name in ("imported", "shipped"):
-    plan = json.load(open("%s/plan-%s.json" % (out, name)))
-    print("cholecystectomy on the %s scene: cost %.4f (initial %.4f), feasible %s"
-          % (name, plan["cost"], plan["initial_cost"], plan["feasible"]))
+for request in ("cholecystectomy", "kidney-approach"):
+    for name in ("imported", "shipped"):
+        plan = json.load(open("%s/plan-%s-%s.json" % (out, request, name)))
+        print("%s on the %s scene: cost %.4f (initial %.4f), feasible %s"
+              % (request, name, plan["cost"], plan["initial_cost"], plan["feasible"]))
 PY

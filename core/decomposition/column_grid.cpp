@@ -154,6 +154,26 @@ bool ColumnGrid::contains(const Vec3& p) const {
   return winding > 0;
 }
 
+void ColumnGrid::fill_gaps(const std::vector<char>& inner) {
+  std::vector<Interval> joined;
+  std::vector<std::size_t> offsets(offsets_.size(), 0);
+  for (std::size_t column = 0; column + 1 < offsets_.size(); ++column) {
+    offsets[column] = joined.size();
+    for (std::size_t k = offsets_[column]; k < offsets_[column + 1]; ++k) {
+      const Interval& v = intervals_[k];
+      if (k > offsets_[column] && inner[joined.back().hi_triangle] && inner[v.lo_triangle]) {
+        joined.back().hi = v.hi;
+        joined.back().hi_triangle = v.hi_triangle;
+      } else {
+        joined.push_back(v);
+      }
+    }
+  }
+  offsets.back() = joined.size();
+  intervals_ = std::move(joined);
+  offsets_ = std::move(offsets);
+}
+
 double ColumnGrid::volume() const {
   double length = 0;
   for (const Interval& v : intervals_) length += v.hi - v.lo;

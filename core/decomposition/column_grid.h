@@ -39,6 +39,11 @@ class ColumnGrid {
 
   bool contains(const Vec3& p) const;
 
+  // Joins consecutive intervals on each line where the gap between them
+  // opens and closes on triangles that `inner` marks (one entry a triangle):
+  // the lumen inside a hollow tube's inner wall becomes part of the organ.
+  void fill_gaps(const std::vector<char>& inner);
+
   std::size_t lines() const { return lines_; }            // columns with any interval
   std::size_t open_lines() const { return open_lines_; }  // unbalanced crossings
   double volume() const;                                  // sum of lengths x spacing²

@@ -7,12 +7,15 @@
 #include "decomposition/cell_parts.h"
 #include "decomposition/cell_points.h"
 #include "decomposition/column_grid.h"
+#include "decomposition/decompose_tube.h"
+#include "decomposition/hull_columns.h"
 #include "decomposition/part_hull.h"
 
 namespace mirsplan {
 namespace {
 
 using decomposition::ColumnGrid;
+using decomposition::hull_interval;
 using decomposition::Interval;
 using decomposition::PartHull;
 
@@ -157,26 +160,12 @@ std::size_t part_count(const std::vector<Cell>& cells) {
   return n;
 }
 
-// The hull's z-interval on the vertical line through (x, y); empty if lo > hi.
-Interval hull_interval(const PartHull& hull, double x, double y) {
-  Interval v{-INFINITY, INFINITY};
-  for (const Eigen::Vector4d& p : hull.planes) {
-    const double rest = p[3] - p[0] * x - p[1] * y;
-    if (p[2] > 0)
-      v.hi = std::min(v.hi, rest / p[2]);
-    else if (p[2] < 0)
-      v.lo = std::max(v.lo, rest / p[2]);
-    else if (rest < 0)
-      return {1, 0};
-  }
-  return v;
-}
-
 // Excess and coverage on the columns: exact along each line, sampled in x, y.
 // A cell's hulls lie in the cell and cells do not overlap, so the union of
 // all hulls on a line is the union, cell by cell, of that cell's hulls.
 void measure(const ColumnGrid& grid, const std::vector<Cell>& cells, Decomposition& out) {
-  double organ = 0, covered = 0, outside = 0;
+  double organ = 0;
+  decomposition::LineMeasure m;
   for (int j = 0; j < grid.ny(); ++j)
     for (int i = 0; i < grid.nx(); ++i)
       for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v) organ += v->hi - v->lo;
@@ -191,29 +180,12 @@ void measure(const ColumnGrid& grid, const std::vector<Cell>& cells, Decompositi
         }
         std::sort(on_line.begin(), on_line.end(),
                   [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
-        double lo = 0, hi = -INFINITY;
-        auto flush = [&] {
-          if (!(hi > lo)) return;
-          double inside = 0;
-          for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v)
-            inside += std::max(0.0, std::min(v->hi, hi) - std::max(v->lo, lo));
-          covered += inside;
-          outside += (hi - lo) - inside;
-        };
-        for (const Interval& h : on_line) {
-          if (h.lo > hi) {
-            flush();
-            lo = h.lo, hi = h.hi;
-          } else {
-            hi = std::max(hi, h.hi);
-          }
-        }
-        flush();
+        decomposition::add_union(grid, i, j, on_line, m);
       }
   const double area = grid.spacing() * grid.spacing();
   out.measured_volume = organ * area;
-  out.excess = organ > 0 ? outside / organ : 0;
-  out.coverage = organ > 0 ? covered / organ : 0;
+  out.excess = organ > 0 ? m.outside / organ : 0;
+  out.coverage = organ > 0 ? m.covered / organ : 0;
 }
 
 double surface_area(const TriangleMesh& mesh) {
@@ -323,32 +295,17 @@ void collect_parts(std::vector<Cell>& cells, Decomposition& out) {
     }
 }
 
-}  // namespace
-
-Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
-  if (options.max_parts < 1) throw DecompositionError("max_parts must be at least 1");
-  if (options.surface_points < 8) throw DecompositionError("surface_points must be at least 8");
-  Decomposition out;
-  const TriangleMesh mesh = checked_outward(input, out.volume);
-  const Box box = bounds(mesh);
-  out.resolution = options.resolution > 0 ? options.resolution
-                                          : std::min(box.extent().maxCoeff() / 300.0,
-                                                     0.25 * out.volume / surface_area(mesh));
-  const ColumnGrid grid(mesh, out.resolution);
-  out.lines = grid.lines();
-  out.open_lines = grid.open_lines();
-  if (grid.lines() == 0 || grid.open_lines() > 0.05 * grid.lines())
-    throw DecompositionError("the surface is not closed: " + std::to_string(grid.open_lines()) +
-                             " of " + std::to_string(grid.lines()) +
-                             " vertical lines cross it an odd number of times");
-
+// The solid decomposition: axis-aligned cells, cut where the most empty space is wrapped.
+void decompose_cells(const TriangleMesh& mesh, const Box& box, const ColumnGrid& grid,
+                     const DecompositionOptions& options, Decomposition& out) {
   Work work = work_for(mesh, grid);
-  const auto budget = static_cast<std::size_t>(options.max_parts);
+  const int max_parts = part_budget(options, OrganShape::solid);
+  const auto budget = static_cast<std::size_t>(max_parts);
   std::vector<Cell> cells;
   cells.push_back(root_cell(work, box, budget));
   // Cut the worst cell until the excess is within target or the parts run out.
   const double target = options.max_excess * grid.volume();
-  for (int round = 0; round < 4 * options.max_parts; ++round) {
+  for (int round = 0; round < 4 * max_parts; ++round) {
     double total = 0;
     for (const Cell& c : cells) total += std::max(0.0, c.excess());
     if (total <= target || part_count(cells) >= budget) break;
@@ -356,9 +313,45 @@ Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& o
     if (worst == cells.size() || cells[worst].excess() <= 0) break;
     cut_worst(work, cells, worst, budget, options.surface_points);
   }
-
   measure(grid, cells, out);
   collect_parts(cells, out);
+}
+
+}  // namespace
+
+int part_budget(const DecompositionOptions& options, OrganShape shape) {
+  if (options.max_parts > 0) return options.max_parts;
+  return shape == OrganShape::tube ? 1024 : 32;
+}
+
+double slenderness(const TriangleMesh& mesh) {
+  const double volume = std::abs(signed_volume(mesh)), area = surface_area(mesh);
+  return volume > 0 ? area * area * area / (36.0 * M_PI * volume * volume) : INFINITY;
+}
+
+Decomposition decompose(const TriangleMesh& input, const DecompositionOptions& options) {
+  if (options.max_parts < 0) throw DecompositionError("max_parts must be at least 1");
+  if (options.surface_points < 8) throw DecompositionError("surface_points must be at least 8");
+  if (!(options.segment_length >= 0))
+    throw DecompositionError("segment_length must be positive (or 0 for the tube's thickness)");
+  Decomposition out;
+  const TriangleMesh mesh = checked_outward(input, out.volume);
+  const Box box = bounds(mesh);
+  const double area = surface_area(mesh);
+  out.resolution = options.resolution > 0
+                       ? options.resolution
+                       : std::min(box.extent().maxCoeff() / 300.0, 0.25 * out.volume / area);
+  const ColumnGrid grid(mesh, out.resolution);
+  out.lines = grid.lines();
+  out.open_lines = grid.open_lines();
+  if (grid.lines() == 0 || grid.open_lines() > 0.05 * grid.lines())
+    throw DecompositionError("the surface is not closed: " + std::to_string(grid.open_lines()) +
+                             " of " + std::to_string(grid.lines()) +
+                             " vertical lines cross it an odd number of times");
+  if (options.shape == OrganShape::tube)
+    decomposition::decompose_tube(mesh, area, grid, options, out);
+  else
+    decompose_cells(mesh, box, grid, options, out);
   return out;
 }
 

@@ -75,6 +75,40 @@ TriangleMesh sphere_mesh(double radius, int levels) {
   return m;
 }
 
+TriangleMesh tube_mesh(const std::function<Vec3(double)>& centre, double radius, int rings,
+                       int sides, const Vec3& up, bool loop) {
+  TriangleMesh m;
+  const int count = loop ? rings : rings + 1;  // a loop's last ring is its first
+  for (int r = 0; r < count; ++r) {
+    const double s = static_cast<double>(r) / rings, ds = 1e-4;
+    const Vec3 tangent =
+        (centre(std::min(1.0, s + ds)) - centre(std::max(0.0, s - ds))).normalized();
+    const Vec3 u = (up - up.dot(tangent) * tangent).normalized();
+    const Vec3 v = tangent.cross(u);
+    for (int k = 0; k < sides; ++k) {
+      const double a = 2 * M_PI * k / sides;
+      m.vertices.push_back(centre(s) + radius * (std::cos(a) * u + std::sin(a) * v));
+    }
+  }
+  auto at = [&](int r, int k) { return (r % count) * sides + (k % sides); };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < sides; ++k) {
+      m.triangles.push_back({at(r, k), at(r + 1, k), at(r + 1, k + 1)});
+      m.triangles.push_back({at(r, k), at(r + 1, k + 1), at(r, k + 1)});
+    }
+  if (!loop) {
+    const int first = static_cast<int>(m.vertices.size());
+    m.vertices.push_back(centre(0));
+    m.vertices.push_back(centre(1));
+    for (int k = 0; k < sides; ++k) {
+      m.triangles.push_back({first, at(0, k), at(0, k + 1)});
+      m.triangles.push_back({first + 1, at(rings, k + 1), at(rings, k)});
+    }
+  }
+  if (signed_volume(m) < 0) flip_orientation(m);
+  return m;
+}
+
 std::string binary_stl(const TriangleMesh& mesh, const std::string& header) {
   std::string out = header;
   out.resize(80, '\0');

@@ -2,6 +2,7 @@
 // the decomposition, the readers and the import.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <mirsplan/mesh.h>
@@ -13,6 +14,13 @@ namespace mirsplan::testing_support {
 TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi);
 // An icosahedron subdivided `levels` times, its vertices on the sphere.
 TriangleMesh sphere_mesh(double radius, int levels);
+
+// A tube of `radius` around the curve centre(s), s in [0, 1]: `rings` rings
+// of `sides` vertices, each ring across the curve's tangent (its frame from
+// `up` projected off the tangent). Closed by flat caps at both ends, or, when
+// `loop`, by joining the last ring to the first (centre(1) == centre(0)).
+TriangleMesh tube_mesh(const std::function<Vec3(double)>& centre, double radius, int rings,
+                       int sides, const Vec3& up, bool loop = false);
 
 // Binary STL (`header` in the 80-byte header; coordinates as floats) and
 // ASCII STL of the mesh's triangles; normals left zero, as readers recompute them.

@@ -27,6 +27,9 @@ struct ImportObject {
   std::string file_field;                 // "mesh" or "labelmap"
   std::optional<int> label;               // labelmap objects
   std::optional<std::string> label_name;  // when given by its TotalSegmentator name
+  // Absent: a tube if the organ's name is a tube's (import/organ_presets.cpp)
+  // or its surface is slender (kTubeSlenderness), else solid.
+  std::optional<OrganShape> shape;
   std::optional<double> stiffness;        // absent: from the preset table
   std::optional<double> max_penetration;  // absent: from the preset table, if it has one
   bool max_penetration_given = false;
