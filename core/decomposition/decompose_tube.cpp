@@ -19,6 +19,9 @@ constexpr double kVoxelsAcross = 8.0;
 constexpr double kMaxVoxels = 6.0e6;
 // A triangle less of whose area than this share is held by parts is patched.
 constexpr double kHeldGap = 1e-3;
+// A stretch of line no hull holds shorter than this many line spacings is
+// left to the sampling's noise.
+constexpr double kLineGap = 0.5;
 // A split may lose at most this share of what the parts around it cover.
 constexpr double kInsideLoss = 1e-3;
 // A surface this much of which faces inward into its tube is hollow.
@@ -32,6 +35,26 @@ struct NodePart {
   double outside = 0;  // and outside it
   bool whole = false;  // no split of the node improves it
 };
+
+// The node of the labelled voxel nearest p, within two voxels; -1 if none.
+int node_near(const TubeNodes& nodes, const Vec3& p) {
+  const VoxelSolid& solid = nodes.solid();
+  int i, j, k;
+  solid.coordinates(solid.voxel_at(p), i, j, k);
+  int best = -1;
+  double best_d = INFINITY;
+  for (int dk = -2; dk <= 2; ++dk)
+    for (int dj = -2; dj <= 2; ++dj)
+      for (int di = -2; di <= 2; ++di) {
+        const int a = i + di, b = j + dj, c = k + dk;
+        if (a < 0 || b < 0 || c < 0 || a >= solid.n(0) || b >= solid.n(1) || c >= solid.n(2))
+          continue;
+        const std::size_t v = solid.index(a, b, c);
+        const double d = (solid.centre(v) - p).squaredNorm();
+        if (nodes.label(v) >= 0 && d < best_d) best_d = d, best = nodes.label(v);
+      }
+  return best;
+}
 
 class TubeBuilder {
  public:
@@ -87,6 +110,25 @@ class TubeBuilder {
       for (int c : tri) parts_[k].extra.push_back(mesh.vertices[c]);
       patched.push_back(k);
     }
+    std::sort(patched.begin(), patched.end());
+    patched.erase(std::unique(patched.begin(), patched.end()), patched.end());
+    for (int k : patched) rebuild(k);
+  }
+
+  // Organ that no hull holds on the measuring lines (where a cell's planes
+  // cut a bend the hulls of the lengths on either side miss a wedge): the
+  // ends of each such stretch join the part of the node whose voxels hold
+  // it, so the hulls cover what the lines see.
+  void patch_lines() {
+    std::vector<int> patched;
+    uncovered(grid_, hulls_in_order(), [&](const Vec3& bottom, const Vec3& top) {
+      if ((top - bottom).norm() < kLineGap * grid_.spacing()) return;
+      const int k = node_near(nodes_, 0.5 * (bottom + top));
+      if (k < 0) return;
+      parts_[k].extra.push_back(bottom);
+      parts_[k].extra.push_back(top);
+      patched.push_back(k);
+    });
     std::sort(patched.begin(), patched.end());
     patched.erase(std::unique(patched.begin(), patched.end()), patched.end());
     for (int k : patched) rebuild(k);
@@ -297,6 +339,7 @@ void decompose_tube(const TriangleMesh& mesh, double area, const ColumnGrid& wal
 
   builder.build_all();  // every cell from the final centroids
   builder.patch_gaps();
+  builder.patch_lines();
   const std::vector<const PartHull*> hulls = builder.hulls_in_order();
   if (hulls.empty())
     throw DecompositionError("the surface encloses no volume (it is flat or not closed)");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <utility>
 
 namespace mirsplan::decomposition {
@@ -74,8 +75,10 @@ HullVolumes hull_volumes(const ColumnGrid& grid, const PartHull& hull) {
   return {m.covered * area, m.outside * area};
 }
 
-UnionMeasure measure_union(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls) {
-  // Every hull's interval on every line under it, grouped by line.
+// Calls visit(i, j, on_line) for every line some hull crosses, with the
+// hulls' intervals on it sorted by lo.
+template <typename Visit>
+void for_each_line(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls, Visit visit) {
   std::vector<std::pair<std::size_t, Interval>> pieces;
   for (const PartHull* hull : hulls) {
     const Columns c = columns_under(grid, *hull);
@@ -88,21 +91,50 @@ UnionMeasure measure_union(const ColumnGrid& grid, const std::vector<const PartH
   std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first < b.first : a.second.lo < b.second.lo;
   });
-  LineMeasure m;
   std::vector<Interval> on_line;
   for (std::size_t k = 0; k < pieces.size();) {
     const std::size_t column = pieces[k].first;
     on_line.clear();
     for (; k < pieces.size() && pieces[k].first == column; ++k) on_line.push_back(pieces[k].second);
-    add_union(grid, static_cast<int>(column % grid.nx()), static_cast<int>(column / grid.nx()),
-              on_line, m);
+    visit(static_cast<int>(column % grid.nx()), static_cast<int>(column / grid.nx()), on_line);
   }
+}
+
+UnionMeasure measure_union(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls) {
+  LineMeasure m;
+  for_each_line(grid, hulls, [&](int i, int j, const std::vector<Interval>& on_line) {
+    add_union(grid, i, j, on_line, m);
+  });
   UnionMeasure out;
   out.organ_volume = grid.volume();
   const double organ = out.organ_volume / (grid.spacing() * grid.spacing());
   out.excess = organ > 0 ? m.outside / organ : 0;
   out.coverage = organ > 0 ? m.covered / organ : 0;
   return out;
+}
+
+void uncovered(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls,
+               const std::function<void(const Vec3&, const Vec3&)>& visit) {
+  std::vector<char> crossed(static_cast<std::size_t>(grid.nx()) * grid.ny(), 0);
+  for_each_line(grid, hulls, [&](int i, int j, const std::vector<Interval>& on_line) {
+    crossed[static_cast<std::size_t>(j) * grid.nx() + i] = 1;
+    const double x = grid.x_centre(i), y = grid.y_centre(j);
+    for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v) {
+      double from = v->lo;  // what of [lo, hi] no hull holds, bottom up
+      for (const Interval& h : on_line) {
+        if (h.lo > from && h.lo < v->hi) visit(Vec3(x, y, from), Vec3(x, y, h.lo));
+        if (h.hi > from) from = h.hi;
+        if (from >= v->hi) break;
+      }
+      if (from < v->hi) visit(Vec3(x, y, from), Vec3(x, y, v->hi));
+    }
+  });
+  for (int j = 0; j < grid.ny(); ++j)
+    for (int i = 0; i < grid.nx(); ++i)
+      if (!crossed[static_cast<std::size_t>(j) * grid.nx() + i])
+        for (const Interval* v = grid.begin(i, j); v != grid.end(i, j); ++v)
+          visit(Vec3(grid.x_centre(i), grid.y_centre(j), v->lo),
+                Vec3(grid.x_centre(i), grid.y_centre(j), v->hi));
 }
 
 }  // namespace mirsplan::decomposition

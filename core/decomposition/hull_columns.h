@@ -3,6 +3,7 @@
 // coverage (docs/model.md, item 1).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "decomposition/column_grid.h"
@@ -37,5 +38,10 @@ struct UnionMeasure {
 
 // The union of hulls that may overlap one another.
 UnionMeasure measure_union(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls);
+
+// Calls visit(bottom, top) for each stretch of a line inside the organ that
+// no hull holds.
+void uncovered(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls,
+               const std::function<void(const Vec3&, const Vec3&)>& visit);
 
 }  // namespace mirsplan::decomposition

@@ -101,6 +101,7 @@ TubeNodes::TubeNodes(const VoxelSolid& solid, double segment)
     const std::size_t end = geodesic(piece, geodesic(piece, piece.front()));
     ends_.push_back(end);
     geodesic(piece, end);
+
     double longest = 0;
     for (std::size_t v : piece) longest = std::max(longest, static_cast<double>(distance_[v]));
     const long bands = std::max(1L, std::lround(longest / segment));

@@ -85,13 +85,14 @@ VoxelSolid::VoxelSolid(const TriangleMesh& mesh, double h, const std::vector<cha
           if (lo[0] < 0 || lo[1] < 0 || lo[2] < 0 || hi[0] >= n_[0] || hi[1] >= n_[1] ||
               hi[2] >= n_[2])
             continue;
-          // Every face link of the box from lo to hi.
+          // Every voxel of the box from lo to hi inside, and every face link
+          // between them (so that a step and its reverse agree).
           bool ok = true;
           for (int z = lo[2]; z <= hi[2] && ok; ++z)
             for (int y = lo[1]; y <= hi[1] && ok; ++y)
               for (int x = lo[0]; x <= hi[0] && ok; ++x)
-                ok = (x == hi[0] || linked(x, y, z, 0)) && (y == hi[1] || linked(x, y, z, 1)) &&
-                     (z == hi[2] || linked(x, y, z, 2));
+                ok = (inside_[index(x, y, z)] & kInside) && (x == hi[0] || linked(x, y, z, 0)) &&
+                     (y == hi[1] || linked(x, y, z, 1)) && (z == hi[2] || linked(x, y, z, 2));
           if (ok) mask |= 1u << s;
         }
         steps_[index(i, j, k)] = mask;

@@ -77,7 +77,12 @@ TEST(ImportManifest, EveryMistakeIsReportedAtItsPointer) {
         {{"name", "kidney"}, {"mesh", "k.stl"}, {"label", 3}},
         {{"name", "spleen"}, {"labelmap", "seg.nii.gz"}, {"label", "spleeen"}},
         {{"name", "mystery"}, {"mesh", "m.stl"}},
-        {{"name", "twice"}, {"mesh", "seg.nii.gz"}, {"stiffness", 1}}}}};
+        {{"name", "twice"}, {"mesh", "seg.nii.gz"}, {"stiffness", 1}},
+        {{"name", "liver2"},
+         {"mesh", "l2.stl"},
+         {"stiffness", 1},
+         {"shape", "pipe"},
+         {"decomposition", {{"segment_length", 0}}}}}}};
   const auto errors = validation_errors([&] { (void)parse_import_manifest(doc); });
   EXPECT_TRUE(has_error(errors, "/coordinate_system", "not a patient frame"));
   EXPECT_TRUE(has_error(errors, "/units", "unknown unit"));
@@ -93,6 +98,8 @@ TEST(ImportManifest, EveryMistakeIsReportedAtItsPointer) {
   EXPECT_TRUE(has_error(errors, "/objects/4/label", "not a TotalSegmentator label name"));
   EXPECT_TRUE(has_error(errors, "/objects/5/stiffness", "no preset covers \"mystery\""));
   EXPECT_TRUE(has_error(errors, "/objects/6/mesh", "named as a labelmap by another object"));
+  EXPECT_TRUE(has_error(errors, "/objects/7/shape", "unknown shape"));
+  EXPECT_TRUE(has_error(errors, "/objects/7/decomposition/segment_length", ""));
 }
 
 TEST(ImportManifest, PerObjectDecompositionOverridesTheDefault) {
@@ -130,6 +137,47 @@ TEST(SceneImport, ABoxInRasCentimetresLandsInLpsMillimetres) {
   EXPECT_EQ(r["parts"], 1);
   // What the scene document parser and builder take, as POST /v1/scenes does.
   EXPECT_NO_THROW(build_scene(parse_scene(scene_to_json(imported.scene))));
+}
+
+// A tube of radius 4 and length 200 along x (caps flat): slender enough to
+// be found a tube by its shape.
+TriangleMesh rod() {
+  return testing_support::tube_mesh([](double s) { return Eigen::Vector3d(200 * s, 0, 0); }, 4, 40,
+                                    16, Eigen::Vector3d::UnitZ());
+}
+
+TEST(SceneImport, TubesAreFoundByNameByShapeOrByTheManifest) {
+  const std::string stl = binary_stl(rod());
+  // "liver" is a solid organ's name, but the rod is slender: detected.
+  const SceneImport detected = run(one_mesh("rod.stl"), {{"rod.stl", stl}});
+  const json& d = detected.report["objects"][0];
+  EXPECT_EQ(d["shape"], "tube");
+  EXPECT_EQ(d["shape_from"], "detected");
+  EXPECT_EQ(d["method"], "centreline");
+  EXPECT_EQ(d["max_parts"], 1024);
+  EXPECT_NEAR(d["centreline_mm"].get<double>(), 200.0, 10.0);
+  EXPECT_NEAR(d["segment_mm"].get<double>(), 4.0, 0.5);  // half the diameter
+  EXPECT_GT(d["slenderness"].get<double>(), kTubeSlenderness);
+  EXPECT_GE(detected.scene.objects[0].parts.size(), 40u);
+  EXPECT_GE(d["coverage"].get<double>(), 0.999);
+  // The manifest can say otherwise: one convex hull of a straight rod.
+  json solid = one_mesh("rod.stl");
+  solid["objects"][0]["shape"] = "solid";
+  const SceneImport cells = run(solid, {{"rod.stl", stl}});
+  EXPECT_EQ(cells.report["objects"][0]["method"], "cells");
+  EXPECT_EQ(cells.report["objects"][0]["shape_from"], "manifest");
+  EXPECT_EQ(cells.report["objects"][0]["max_parts"], 32);
+  EXPECT_EQ(cells.scene.objects[0].parts.size(), 1u);
+  // A tube's name picks the tube method whatever the shape, with its own
+  // segment length.
+  json named = one_mesh("box.stl");
+  named["objects"][0]["name"] = "ureter_left";
+  named["objects"][0]["decomposition"] = {{"segment_length", 2.5}};
+  const SceneImport ureter =
+      run(named, {{"box.stl", binary_stl(box_mesh({0, 0, 0}, {10, 10, 10}))}});
+  EXPECT_EQ(ureter.report["objects"][0]["shape_from"], "preset");
+  EXPECT_EQ(ureter.report["objects"][0]["method"], "centreline");
+  EXPECT_EQ(ureter.report["objects"][0]["segment_mm"], 2.5);
 }
 
 TEST(SceneImport, ManifestValuesWinOverPresets) {

@@ -230,6 +230,53 @@ TEST(TubeDecomposition, LabelmapOfATubeGivesTheChainOfItsMesh) {
   }
 }
 
+// A straight pipe along x: an outer wall of radius `outer`, an inner wall
+// of radius `inner` facing the lumen, joined by annular ends.
+TriangleMesh pipe(double length, double outer, double inner, int rings, int sides) {
+  TriangleMesh m;
+  for (double radius : {outer, inner})
+    for (int r = 0; r <= rings; ++r)
+      for (int k = 0; k < sides; ++k) {
+        const double a = 2 * M_PI * k / sides;
+        m.vertices.emplace_back(length * r / rings, radius * std::cos(a), radius * std::sin(a));
+      }
+  auto at = [&](int wall, int r, int k) { return (wall * (rings + 1) + r) * sides + k % sides; };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < sides; ++k) {
+      m.triangles.push_back({at(0, r, k), at(0, r + 1, k + 1), at(0, r + 1, k)});
+      m.triangles.push_back({at(0, r, k), at(0, r, k + 1), at(0, r + 1, k + 1)});
+      m.triangles.push_back({at(1, r, k), at(1, r + 1, k), at(1, r + 1, k + 1)});
+      m.triangles.push_back({at(1, r, k), at(1, r + 1, k + 1), at(1, r, k + 1)});
+    }
+  for (int k = 0; k < sides; ++k) {
+    m.triangles.push_back({at(0, 0, k), at(1, 0, k), at(1, 0, k + 1)});
+    m.triangles.push_back({at(0, 0, k), at(1, 0, k + 1), at(0, 0, k + 1)});
+    m.triangles.push_back({at(0, rings, k), at(1, rings, k + 1), at(1, rings, k)});
+    m.triangles.push_back({at(0, rings, k), at(0, rings, k + 1), at(1, rings, k + 1)});
+  }
+  if (signed_volume(m) < 0) flip_orientation(m);
+  return m;
+}
+
+TEST(TubeDecomposition, AHollowTubesLumenIsPartOfTheOrgan) {
+  const double length = 120, outer = 10, inner = 7;
+  const TriangleMesh m = pipe(length, outer, inner, 60, 48);
+  const double wall = signed_volume(m);
+  EXPECT_NEAR(wall, M_PI * (outer * outer - inner * inner) * length, 0.01 * wall);
+  const Decomposition d = decompose(m, tube(0));
+  // The lumen is measured and counted as organ: the chain of convex lengths
+  // fits the filled tube.
+  // The 48-gon's area, not the circle's.
+  const double lumen = 24 * std::sin(2 * M_PI / 48) * inner * inner * length;
+  EXPECT_NEAR(d.lumen_volume, lumen, 0.05 * lumen);
+  EXPECT_NEAR(d.measured_volume, wall + lumen, 0.03 * (wall + lumen));
+  EXPECT_LT(d.excess, 0.02);
+  EXPECT_GT(d.coverage, 0.999);
+  EXPECT_NEAR(d.centreline_length, length, 0.05 * length);
+  // A solid tube has none.
+  EXPECT_EQ(decompose(cylinder(10, 100), tube(20)).lumen_volume, 0.0);
+}
+
 TEST(TubeDecomposition, SlendernessTellsTubesFromSolids) {
   EXPECT_NEAR(slenderness(testing_support::sphere_mesh(20, 4)), 1.0, 0.02);
   // 2 l / (9 r) for a long cylinder (its caps add a little).
