@@ -49,6 +49,8 @@ for name, o in objects.items():
     else:
         if o["method"] != "centreline" or o["shape_from"] != "preset":
             failures.append("%s: method %s, shape from %s" % (name, o["method"], o["shape_from"]))
+        if o["coverage_between_lines"] < 0.999:
+            failures.append("%s: coverage between the lines %.5f" % (name, o["coverage_between_lines"]))
         if o["excess"] > tubes[name]:
             failures.append("%s: excess %.3f > %.2f" % (name, o["excess"], tubes[name]))
         if o["parts"] > 1024:

@@ -249,6 +249,8 @@ json object_report(const ImportObject& o, const Surface& surface, const ShapeCho
       r["centreline_mm"] = d->centreline_length;
       r["segment_mm"] = d->segment_length;
       r["voxel_mm"] = d->voxel_size;
+      r["lumen_mm3"] = d->lumen_volume;
+      r["coverage_between_lines"] = d->coverage_between_lines;
     }
   }
   r["seconds"] = seconds;

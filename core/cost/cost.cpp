@@ -56,21 +56,45 @@ CostFunction::Contact& listed(CostFunction::Contacts& c, int object) {
   return contact;
 }
 
+// A part near the probe and a bound on how deep the probe can be in it:
+// pushing the part's bounding sphere off the probe's axis by that much
+// separates them, so its penetration depth is no more.
+struct Candidate {
+  PartRef ref;
+  double bound;
+};
+
 }  // namespace
 
 void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Contacts& c) const {
   const auto& objects = scene_.objects();
-  scene_.broad_phase().visit_overlapping(pose.bounds(), [&](const PartRef& ref) {
-    Contact& contact = listed(c, ref.object);
-    const Part& part = objects[ref.object].parts[ref.part];
+  thread_local std::vector<Candidate> near;
+  near.clear();
+  scene_.broad_phase().visit_near_segment(
+      pose.bounds(), pose.entry(), pose.tip(), pose.radius(), [&](const PartRef& ref) {
+        const Part& part = objects[ref.object].parts[ref.part];
+        const Vec3 offset = part.center - pose.entry();
+        const double t = std::clamp(offset.dot(pose.axis()), 0.0, pose.length());
+        const double axis_distance = (offset - t * pose.axis()).norm();
+        near.push_back({ref, part.radius + pose.radius() - axis_distance});
+      });
+  // The likeliest deepest first: the rest of an object's parts can then
+  // often be skipped on their bound alone.
+  std::stable_sort(near.begin(), near.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  for (const Candidate& k : near) {
+    Contact& contact = listed(c, k.ref.object);
+    if (k.bound <= contact.depth) continue;  // cannot be deeper
+    const Part& part = objects[k.ref.object].parts[k.ref.part];
     // A part that cannot beat the deepest so far may stop once that is proved.
     const PenetrationResult r = engine_.penetration_depth_above(pose, part, contact.depth);
     if (r.depth > contact.depth)
       contact.depth = r.depth, contact.normal = r.normal, contact.part = &part;
-  });
+  }
   if (safety_margin > 0.0) {
-    scene_.broad_phase().visit_overlapping(
-        pose.bounds().grown(safety_margin), [&](const PartRef& ref) {
+    scene_.broad_phase().visit_near_segment(
+        pose.bounds().grown(safety_margin), pose.entry(), pose.tip(), pose.radius() + safety_margin,
+        [&](const PartRef& ref) {
           Contact& contact = listed(c, ref.object);
           if (contact.part) return;  // penetrated: the margin term is the whole margin
           const Part& part = objects[ref.object].parts[ref.part];

@@ -19,6 +19,9 @@ constexpr double kVoxelsAcross = 8.0;
 constexpr double kMaxVoxels = 6.0e6;
 // A triangle less of whose area than this share is held by parts is patched.
 constexpr double kHeldGap = 1e-3;
+// The spacing, relative to the measuring lines', of the lines that check
+// coverage independently: not a simple fraction, so they fall between.
+constexpr double kCheckSpacing = 0.77;
 // A stretch of line no hull holds shorter than this many line spacings is
 // left to the sampling's noise.
 constexpr double kLineGap = 0.5;
@@ -29,11 +32,11 @@ constexpr double kLumenShare = 0.02;
 
 struct NodePart {
   std::optional<PartHull> hull;
-  PartSurface held;          // the surface it holds
-  std::vector<Vec3> extra;   // surface no cell's part reached (patch_gaps)
-  double inside = 0;   // mm³ of the hull inside the organ
-  double outside = 0;  // and outside it
-  bool whole = false;  // no split of the node improves it
+  PartSurface held;         // the surface it holds
+  std::vector<Vec3> extra;  // surface no cell's part reached (patch_gaps)
+  double inside = 0;        // mm³ of the hull inside the organ
+  double outside = 0;       // and outside it
+  bool whole = false;       // no split of the node improves it
 };
 
 // The node of the labelled voxel nearest p, within two voxels; -1 if none.
@@ -181,8 +184,8 @@ class TubeBuilder {
   // The plane halfway between the centroids of nodes k and j, across the
   // line between them: where several lengths of tube meet, such planes
   // (those of the centroids' Voronoi diagram) leave no gap, as planes
-  // through each pair's interface would. From the lower-numbered node, so that both sides share it exactly;
-  // inside is k's side.
+  // through each pair's interface would. From the lower-numbered node, so that both sides share it
+  // exactly; inside is k's side.
   HalfSpace plane(int k, int j) const {
     const int a = std::min(k, j), b = std::max(k, j);
     const Vec3& ca = nodes_.nodes()[a].centroid;
@@ -237,8 +240,8 @@ class TubeBuilder {
     }
     // A split that uncovers organ (a node whose cell holds none of its
     // surface) does not count as one that wraps less.
-    const bool valid = every_part && new_inside >= (1 - kInsideLoss) * old_inside &&
-                       part_count() <= budget;
+    const bool valid =
+        every_part && new_inside >= (1 - kInsideLoss) * old_inside && part_count() <= budget;
     const double gain = valid ? old_outside - new_outside : 0;
     if (!keep) {
       nodes_.undo_split(before, made);
@@ -347,6 +350,11 @@ void decompose_tube(const TriangleMesh& mesh, double area, const ColumnGrid& wal
   out.measured_volume = m.organ_volume;
   out.excess = m.excess;
   out.coverage = m.coverage;
+  // The line patch makes the hulls hold what the measuring lines see; lines
+  // at another spacing, falling between them, check that independently.
+  ColumnGrid between(mesh, kCheckSpacing * grid.spacing());
+  if (!inner.empty()) between.fill_gaps(inner);
+  out.coverage_between_lines = measure_union(between, hulls).coverage;
   out.lumen_volume = grid.volume() - wall_grid.volume();
   for (const PartHull* hull : hulls) {
     out.hull_vertices += hull->vertices.size();

@@ -19,9 +19,11 @@ Columns columns_under(const ColumnGrid& grid, const PartHull& hull) {
   for (const Vec3& v : hull.vertices) box.extend(v);
   const double h = grid.spacing();
   return {std::max(0, static_cast<int>(std::ceil((box.min.x() - grid.x_edge(0)) / h - 0.5))),
-          std::min(grid.nx() - 1, static_cast<int>(std::floor((box.max.x() - grid.x_edge(0)) / h - 0.5))),
+          std::min(grid.nx() - 1,
+                   static_cast<int>(std::floor((box.max.x() - grid.x_edge(0)) / h - 0.5))),
           std::max(0, static_cast<int>(std::ceil((box.min.y() - grid.y_edge(0)) / h - 0.5))),
-          std::min(grid.ny() - 1, static_cast<int>(std::floor((box.max.y() - grid.y_edge(0)) / h - 0.5)))};
+          std::min(grid.ny() - 1,
+                   static_cast<int>(std::floor((box.max.y() - grid.y_edge(0)) / h - 0.5)))};
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ int most_common(std::vector<int> values) {
   for (std::size_t a = 0; a < values.size();) {
     std::size_t b = a;
     while (b < values.size() && values[b] == values[a]) ++b;
-    if (static_cast<int>(b - a) > best_count) best = values[a], best_count = static_cast<int>(b - a);
+    if (static_cast<int>(b - a) > best_count)
+      best = values[a], best_count = static_cast<int>(b - a);
     a = b;
   }
   return best;
@@ -139,7 +140,8 @@ void TubeNodes::merge_small_nodes() {
   std::vector<int> renumber(nodes_.size(), -1);
   std::vector<TubeNode> kept;
   for (std::size_t k = 0; k < nodes_.size(); ++k)
-    if (!nodes_[k].voxels.empty()) renumber[k] = static_cast<int>(kept.size()), kept.push_back(std::move(nodes_[k]));
+    if (!nodes_[k].voxels.empty())
+      renumber[k] = static_cast<int>(kept.size()), kept.push_back(std::move(nodes_[k]));
   for (int& l : label_)
     if (l >= 0) l = renumber[l];
   nodes_ = std::move(kept);
@@ -342,7 +344,8 @@ double TubeNodes::centreline_length() const {
       tree[parent[best]].push_back(static_cast<int>(best));
     }
     for (int j : next[best])
-      if (!done[j] && gap(best, j) < reach[j]) reach[j] = gap(best, j), parent[j] = static_cast<int>(best);
+      if (!done[j] && gap(best, j) < reach[j])
+        reach[j] = gap(best, j), parent[j] = static_cast<int>(best);
     // An end of the line: half its length beyond its centroid.
     if (next[best].size() <= 1)
       length += (next[best].empty() ? 1.0 : 0.5) * (nodes_[best].d_hi - nodes_[best].d_lo);

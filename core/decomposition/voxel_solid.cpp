@@ -33,8 +33,7 @@ const VoxelSolid::Step VoxelSolid::kSteps[26] = {
     step(-1, 0, 1),   step(0, 0, 1),   step(1, 0, 1),   step(-1, 1, 1),  step(0, 1, 1),
     step(1, 1, 1)};
 
-VoxelSolid::VoxelSolid(const TriangleMesh& mesh, double h, const std::vector<char>* inner)
-    : h_(h) {
+VoxelSolid::VoxelSolid(const TriangleMesh& mesh, double h, const std::vector<char>* inner) : h_(h) {
   const Box box = bounds(mesh);
   // As ColumnGrid lays out its lines: the first a quarter voxel inside the box.
   for (int a = 0; a < 3; ++a) {
@@ -120,8 +119,8 @@ std::size_t VoxelSolid::voxel_at(const Vec3& p) const {
 
 std::size_t VoxelSolid::neighbour(std::size_t v, int s) const {
   const Step& d = kSteps[s];
-  const std::ptrdiff_t offset =
-      d.di + static_cast<std::ptrdiff_t>(n_[0]) * (d.dj + static_cast<std::ptrdiff_t>(n_[1]) * d.dk);
+  const std::ptrdiff_t offset = d.di + static_cast<std::ptrdiff_t>(n_[0]) *
+                                           (d.dj + static_cast<std::ptrdiff_t>(n_[1]) * d.dk);
   return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset);
 }
 

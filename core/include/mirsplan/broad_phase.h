@@ -4,7 +4,9 @@
 // costs little more than the few near the probe.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <mirsplan/geometry.h>
@@ -25,7 +27,16 @@ class BroadPhase {
   // counts, as in Box::overlaps), in the order of the tree's leaves.
   template <class Visit>
   void visit_overlapping(const Box& query, Visit&& visit) const;
-  // The same, into `out` (cleared first), sorted by (object, part).
+  // The same, but only parts whose boxes come within `radius` of the segment
+  // a..b (`query` holds the segment grown by radius): a long probe's box
+  // holds far more parts, when it lies across the abdomen, than come near
+  // its axis. Conservative: the test is against each box grown by `radius`.
+  template <class Visit>
+  void visit_near_segment(const Box& query, const Vec3& a, const Vec3& b, double radius,
+                          Visit&& visit) const;
+  // Whether segment a..b meets `box` grown by `radius` on every side.
+  static bool segment_meets(const Box& box, const Vec3& a, const Vec3& b, double radius);
+  // The same as visit_overlapping, into `out` (cleared first), sorted by (object, part).
   void overlapping(const Box& query, std::vector<PartRef>* out) const;
   std::size_t size() const { return refs_.size(); }
   std::size_t memory_bytes() const;  // heap bytes of the hierarchy
@@ -47,6 +58,42 @@ class BroadPhase {
   std::vector<PartRef> refs_;  // leaf order
   std::vector<Box> boxes_;     // leaf order
 };
+
+inline bool BroadPhase::segment_meets(const Box& box, const Vec3& a, const Vec3& b, double radius) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = box.min[k] - radius, hi = box.max[k] + radius, d = b[k] - a[k];
+    if (d == 0.0) {
+      if (a[k] < lo || a[k] > hi) return false;
+      continue;
+    }
+    double enter = (lo - a[k]) / d, leave = (hi - a[k]) / d;
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter), t1 = std::min(t1, leave);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+template <class Visit>
+void BroadPhase::visit_near_segment(const Box& query, const Vec3& a, const Vec3& b, double radius,
+                                    Visit&& visit) const {
+  if (nodes_.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!overlaps(node.box, query) || !segment_meets(node.box, a, b, radius)) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i)
+        if (overlaps(boxes_[i], query) && segment_meets(boxes_[i], a, b, radius)) visit(refs_[i]);
+      continue;
+    }
+    stack[top++] = node.right;
+    stack[top++] = node.first;
+  }
+}
 
 template <class Visit>
 void BroadPhase::visit_overlapping(const Box& query, Visit&& visit) const {

@@ -84,6 +84,9 @@ struct Decomposition {
   // mm³ of lumen inside a hollow tube's inner wall, counted as organ in
   // measured_volume, excess and coverage (0 for a tube without one).
   double lumen_volume = 0.0;
+  // Coverage on lines at 0.77 x resolution, between the measuring lines:
+  // those the tube's parts were patched on (docs/import.md).
+  double coverage_between_lines = 0.0;
 };
 
 // The mesh cannot be decomposed: no volume (flat, or not a closed surface),

@@ -119,6 +119,7 @@ TEST(TubeDecomposition, HelixIsAChainAlongIt) {
   const Decomposition d = decompose(helix, tube(0));
   EXPECT_LE(d.excess, 0.10);
   EXPECT_GT(d.coverage, 0.999);
+  EXPECT_GT(d.coverage_between_lines, 0.999);
   const double length = turns * std::hypot(2 * M_PI * radius, pitch);
   EXPECT_NEAR(d.centreline_length, length, 0.05 * length);
   // From one end to the other: height moves one way, a short step at a time.
