@@ -1713,7 +1713,7 @@ components:
             - {name: liver, mesh: meshes/liver.stl, stiffness: 2.0, max_penetration: 6.0}
             - {name: colon, labelmap: seg.nii.gz, label: 20}
             - {name: kidney_left, labelmap: seg.nii.gz, label: kidney_left}
-          decomposition: {max_parts: 32, max_excess: 0.10, surface_points: 3000}
+          decomposition: {max_excess: 0.10, surface_points: 3000}
     ImportPath:
       type: string
       description: |
@@ -1761,6 +1761,15 @@ components:
           type: number
           minimum: 0
           description: Damage threshold in mm; from the preset table when left out and it has one.
+        shape:
+          type: string
+          enum: [solid, tube]
+          description: |
+            How the organ is decomposed: `solid` (axis-aligned cells) or
+            `tube` (a chain of convex lengths cut across its centreline).
+            Left out: a tube when the organ's name is a tube's (the bowel,
+            oesophagus, ureters, great vessels) or its surface is slender
+            (A³ / (36 π V²) >= 10), else solid.
         decomposition:
           $ref: '#/components/schemas/ImportDecomposition'
       oneOf:
@@ -1781,8 +1790,7 @@ components:
           type: integer
           minimum: 1
           maximum: 1024
-          default: 32
-          description: At most this many convex parts.
+          description: At most this many convex parts; left out, 32 for a solid organ and 1024 for a tube.
         max_excess:
           type: number
           minimum: 0
@@ -1805,18 +1813,56 @@ components:
             measured on. Left out, it is chosen from the organ's size and
             thickness (a quarter of volume / area, at most 1/300 of its
             largest extent).
+        segment_length:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 1000
+          description: |
+            Tubes: the mm of centreline a part spans where cutting starts
+            (parts are cut shorter where a bend needs it). Left out, half
+            the tube's diameter.
     ImportObjectReport:
       type: object
       description: How one object was read, converted and decomposed.
       additionalProperties: false
       required: [name, file, format, coordinate_system, coordinate_system_from, triangles, volume_mm3,
                  parts, points, excess, coverage, resolution_mm, open_lines, max_parts, max_excess,
-                 excess_goal_met, seconds, stiffness, stiffness_from]
+                 excess_goal_met, seconds, stiffness, stiffness_from, shape, shape_from,
+                 slenderness, method]
       properties:
         name:
           $ref: '#/components/schemas/Name'
         file:
           $ref: '#/components/schemas/ImportPath'
+        shape:
+          type: string
+          enum: [solid, tube]
+        shape_from:
+          type: string
+          enum: [manifest, preset, detected]
+          description: '`preset`: the organ''s name is a tube''s; `detected`: by its slenderness.'
+        slenderness:
+          type: number
+          description: A³ / (36 π V²) of the surface (1 for a ball); 10 or more is a tube when not given.
+        method:
+          type: string
+          enum: [cells, centreline]
+        centreline_mm:
+          type: number
+          description: Tubes only; the length of the polyline through the parts' centroids.
+        segment_mm:
+          type: number
+          description: Tubes only; the segment length cutting started from.
+        voxel_mm:
+          type: number
+          description: Tubes only; the voxels the centreline was found on.
+        lumen_mm3:
+          type: number
+          minimum: 0
+          description: Tubes only; the lumen of a hollow tube, counted as organ in excess and coverage (0 if none).
+        coverage_between_lines:
+          type: number
+          description: Tubes only; coverage on lines at 0.77 x `resolution_mm`, falling between the measuring lines.
         format:
           type: string
           enum: [stl, obj, ply, nifti1, nifti2]
