@@ -335,7 +335,8 @@ ObjectSpec scene_object(const ImportObject& o, json& r) {
 }
 
 // A decomposition that is usable but not what was asked for is a warning: a
-// surface with holes, or an excess above the goal with every part used.
+// surface with holes, or an excess above the goal that no cut within the
+// part budget lowers.
 void warn_about_decomposition(const ImportObject& o, const Decomposition& d,
                               std::vector<std::string>& warnings) {
   if (d.open_lines > 0)
@@ -344,8 +345,10 @@ void warn_about_decomposition(const ImportObject& o, const Decomposition& d,
                        " measuring lines cross it an odd number of times");
   if (d.excess > o.decomposition.max_excess)
     warnings.push_back(o.name + ": excess " + std::to_string(d.excess) + " is above max_excess " +
-                       std::to_string(o.decomposition.max_excess) + " with all max_parts (" +
-                       std::to_string(part_budget(o.decomposition, d.shape)) + ") used");
+                       std::to_string(o.decomposition.max_excess) + " with " +
+                       std::to_string(d.parts.size()) + " of max_parts " +
+                       std::to_string(part_budget(o.decomposition, d.shape)) +
+                       " used (no cut within them lowers it further)");
 }
 
 // The scene, each object with its convex parts, and the report over them all
