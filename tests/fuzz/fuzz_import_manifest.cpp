@@ -33,7 +33,10 @@ bool cheap_to_import(const ImportManifest& m) {
   if (m.objects.size() > kMaxImportObjects) return false;
   for (const ImportObject& o : m.objects) {
     const DecompositionOptions& d = o.decomposition;
-    if (d.max_parts > kMaxImportParts || d.surface_points > kMaxImportSurfacePoints) return false;
+    // max_parts 0 is the default, 32 for a solid organ (1024 for a tube).
+    if (part_budget(d, OrganShape::solid) > kMaxImportParts ||
+        d.surface_points > kMaxImportSurfacePoints)
+      return false;
     if (d.resolution != 0 && d.resolution < kMinImportResolution) return false;
   }
   return true;
