@@ -73,10 +73,7 @@ void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Co
   scene_.broad_phase().visit_near_segment(
       pose.bounds(), pose.entry(), pose.tip(), pose.radius(), [&](const PartRef& ref) {
         const Part& part = objects[ref.object].parts[ref.part];
-        const Vec3 offset = part.center - pose.entry();
-        const double t = std::clamp(offset.dot(pose.axis()), 0.0, pose.length());
-        const double axis_distance = (offset - t * pose.axis()).norm();
-        near.push_back({ref, part.radius + pose.radius() - axis_distance});
+        near.push_back({ref, part.radius + pose.radius() - pose.axis_distance(part.center)});
       });
   // The likeliest deepest first: the rest of an object's parts can then
   // often be skipped on their bound alone.

@@ -41,22 +41,9 @@ struct NodePart {
 
 // The node of the labelled voxel nearest p, within two voxels; -1 if none.
 int node_near(const TubeNodes& nodes, const Vec3& p) {
-  const VoxelSolid& solid = nodes.solid();
-  int i, j, k;
-  solid.coordinates(solid.voxel_at(p), i, j, k);
-  int best = -1;
-  double best_d = INFINITY;
-  for (int dk = -2; dk <= 2; ++dk)
-    for (int dj = -2; dj <= 2; ++dj)
-      for (int di = -2; di <= 2; ++di) {
-        const int a = i + di, b = j + dj, c = k + dk;
-        if (a < 0 || b < 0 || c < 0 || a >= solid.n(0) || b >= solid.n(1) || c >= solid.n(2))
-          continue;
-        const std::size_t v = solid.index(a, b, c);
-        const double d = (solid.centre(v) - p).squaredNorm();
-        if (nodes.label(v) >= 0 && d < best_d) best_d = d, best = nodes.label(v);
-      }
-  return best;
+  const std::size_t v =
+      nodes.solid().nearest(p, 2, [&](std::size_t u) { return nodes.label(u) >= 0; });
+  return v == nodes.solid().size() ? -1 : nodes.label(v);
 }
 
 class TubeBuilder {

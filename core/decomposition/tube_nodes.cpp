@@ -40,15 +40,11 @@ std::vector<std::size_t> TubeNodes::component(std::size_t seed, Accept accept) {
   std::vector<std::size_t> out{seed};
   mark_[seed] = epoch_;
   for (std::size_t next = 0; next < out.size(); ++next) {
-    const std::size_t v = out[next];
-    const std::uint32_t steps = solid_.steps(v);
-    for (int s = 0; s < 26; ++s) {
-      if (!(steps & (1u << s))) continue;
-      const std::size_t u = solid_.neighbour(v, s);
-      if (mark_[u] == epoch_ || !accept(u)) continue;
+    solid_.for_each_link(out[next], [&](int, std::size_t u) {
+      if (mark_[u] == epoch_ || !accept(u)) return;
       mark_[u] = epoch_;
       out.push_back(u);
-    }
+    });
   }
   return out;
 }
@@ -65,13 +61,10 @@ std::size_t TubeNodes::geodesic(const std::vector<std::size_t>& piece, std::size
     queue.pop();
     if (d > distance_[v]) continue;
     if (d > distance_[farthest] || (d == distance_[farthest] && v < farthest)) farthest = v;
-    const std::uint32_t steps = solid_.steps(v);
-    for (int s = 0; s < 26; ++s) {
-      if (!(steps & (1u << s))) continue;
-      const std::size_t u = solid_.neighbour(v, s);
+    solid_.for_each_link(v, [&](int s, std::size_t u) {
       const float du = d + static_cast<float>(VoxelSolid::kSteps[s].length * solid_.h());
       if (du < distance_[u]) distance_[u] = du, queue.push({du, u});
-    }
+    });
   }
   return farthest;
 }
@@ -147,14 +140,17 @@ void TubeNodes::merge_small_nodes() {
   nodes_ = std::move(kept);
 }
 
-std::vector<int> TubeNodes::neighbours(int k) const {
+std::vector<int> TubeNodes::links_out(int k) const {
   std::vector<int> out;
   for (std::size_t v : nodes_[k].voxels)
-    for (int s = 0; s < 26; ++s)
-      if (solid_.steps(v) & (1u << s)) {
-        const int j = label_[solid_.neighbour(v, s)];
-        if (j != k && j >= 0) out.push_back(j);
-      }
+    solid_.for_each_link(v, [&](int, std::size_t u) {
+      if (label_[u] != k && label_[u] >= 0) out.push_back(label_[u]);
+    });
+  return out;
+}
+
+std::vector<int> TubeNodes::neighbours(int k) const {
+  std::vector<int> out = links_out(k);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -243,13 +239,11 @@ void TubeNodes::join_fragments(std::vector<std::vector<std::size_t>>& halves) {
     if (halves[m].empty() || halves[m].size() >= kFewestVoxels) continue;
     std::vector<int> linked;
     for (std::size_t v : halves[m])
-      for (int s = 0; s < 26; ++s)
-        if (solid_.steps(v) & (1u << s)) {
-          const int tag = label_[solid_.neighbour(v, s)];
-          const int other = -2 - tag;
-          if (tag <= -2 && other != static_cast<int>(m) && !halves[other].empty())
-            linked.push_back(other);
-        }
+      solid_.for_each_link(v, [&](int, std::size_t u) {
+        const int other = -2 - label_[u];
+        if (label_[u] <= -2 && other != static_cast<int>(m) && !halves[other].empty())
+          linked.push_back(other);
+      });
     if (linked.empty()) continue;
     const int into = most_common(linked);
     for (std::size_t u : halves[m]) label_[u] = -2 - into;
@@ -270,13 +264,7 @@ void TubeNodes::merge(int k, int into) {
 }
 
 int TubeNodes::most_linked(int k) const {
-  std::vector<int> linked;
-  for (std::size_t v : nodes_[k].voxels)
-    for (int s = 0; s < 26; ++s)
-      if (solid_.steps(v) & (1u << s)) {
-        const int j = label_[solid_.neighbour(v, s)];
-        if (j != k && j >= 0) linked.push_back(j);
-      }
+  const std::vector<int> linked = links_out(k);
   return linked.empty() ? -1 : most_common(linked);
 }
 

@@ -65,6 +65,8 @@ class TubeNodes {
   // Geodesic distances (mm) over `piece` from `source`; returns the farthest voxel.
   std::size_t geodesic(const std::vector<std::size_t>& piece, std::size_t source);
   void finish(TubeNode& node) const;  // centroid and distance span
+  // One entry per link from node k's voxels to another node's: that node.
+  std::vector<int> links_out(int k) const;
   // A band's piece of a few voxels (a corner the band's edge cuts off)
   // joins the neighbour it is most linked to.
   void merge_small_nodes();

@@ -10,27 +10,16 @@
 namespace mirsplan::decomposition {
 namespace {
 
-// The inside voxel nearest p among those within `reach` voxels of the one
-// holding it and behind the surface at p (normal: its outward normal there),
-// so that a tube touching another gets its own voxels; solid.size() when
-// there is none.
-std::size_t nearest_inside(const VoxelSolid& solid, const Vec3& p, const Vec3& normal, int reach) {
-  int i, j, k;
-  solid.coordinates(solid.voxel_at(p), i, j, k);
-  std::size_t best = solid.size();
-  double best_d = INFINITY;
-  for (int dk = -reach; dk <= reach; ++dk)
-    for (int dj = -reach; dj <= reach; ++dj)
-      for (int di = -reach; di <= reach; ++di) {
-        const int a = i + di, b = j + dj, c = k + dk;
-        if (a < 0 || b < 0 || c < 0 || a >= solid.n(0) || b >= solid.n(1) || c >= solid.n(2))
-          continue;
-        const std::size_t v = solid.index(a, b, c);
-        if (!solid.inside(v) || (solid.centre(v) - p).dot(normal) > 0) continue;
-        const double d = (solid.centre(v) - p).squaredNorm();
-        if (d < best_d) best_d = d, best = v;
-      }
-  return best;
+// The inside voxel nearest p, behind the surface at p (normal: its outward
+// normal there) so that a tube touching another gets its own voxels: among
+// those within one voxel of the one holding p, else within two;
+// solid.size() when there is none.
+std::size_t nearest_inside(const VoxelSolid& solid, const Vec3& p, const Vec3& normal) {
+  auto behind = [&](std::size_t v) {
+    return solid.inside(v) && (solid.centre(v) - p).dot(normal) <= 0;
+  };
+  const std::size_t v = solid.nearest(p, 1, behind);
+  return v != solid.size() ? v : solid.nearest(p, 2, behind);
 }
 
 // Offsets and values of a CSR table from (key, value) pairs, sorted and unique.
@@ -99,19 +88,13 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const VoxelSolid& solid) : 
       for (int j = 0; i + j <= steps; ++j) {
         const Vec3 p = a + (static_cast<double>(i) / steps) * (b - a) +
                        (static_cast<double>(j) / steps) * (c - a);
-        std::size_t v = nearest_inside(solid, p, normal, 1);
-        if (v == solid.size()) v = nearest_inside(solid, p, normal, 2);
+        const std::size_t v = nearest_inside(solid, p, normal);
         if (v != solid.size()) at.emplace_back(v, static_cast<int>(t));
       }
     Box box = Box::empty();
     box.extend(a), box.extend(b), box.extend(c);
     bounds_.push_back(box);
-    {
-      const Vec3 middle = (a + b + c) / 3.0;
-      std::size_t v = nearest_inside(solid, middle, normal, 1);
-      if (v == solid.size()) v = nearest_inside(solid, middle, normal, 2);
-      home_.push_back(v);
-    }
+    home_.push_back(nearest_inside(solid, (a + b + c) / 3.0, normal));
     for (int e = 0; e < 3; ++e) {
       const auto u = static_cast<std::size_t>(std::min(tri[e], tri[(e + 1) % 3]));
       const auto w = static_cast<std::size_t>(std::max(tri[e], tri[(e + 1) % 3]));

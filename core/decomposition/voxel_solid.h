@@ -7,6 +7,8 @@
 // merging stay apart however close they lie.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,6 +45,31 @@ class VoxelSolid {
   };
   static const Step kSteps[26];
   std::size_t neighbour(std::size_t v, int s) const;  // v must have step s
+  // The voxel nearest p that `accept` takes, among those within `reach`
+  // voxels (on each axis) of the one holding p; size() when there is none.
+  template <typename Accept>
+  std::size_t nearest(const Vec3& p, int reach, Accept accept) const {
+    int i, j, k;
+    coordinates(voxel_at(p), i, j, k);
+    std::size_t best = size();
+    double best_d = INFINITY;
+    for (int c = std::max(0, k - reach); c <= std::min(n_[2] - 1, k + reach); ++c)
+      for (int b = std::max(0, j - reach); b <= std::min(n_[1] - 1, j + reach); ++b)
+        for (int a = std::max(0, i - reach); a <= std::min(n_[0] - 1, i + reach); ++a) {
+          const std::size_t v = index(a, b, c);
+          if (!accept(v)) continue;
+          const double d = (centre(v) - p).squaredNorm();
+          if (d < best_d) best_d = d, best = v;
+        }
+    return best;
+  }
+  // Calls visit(s, u) for every voxel u that voxel v is linked to by step s.
+  template <typename Visit>
+  void for_each_link(std::size_t v, Visit visit) const {
+    const std::uint32_t mask = steps_[v];
+    for (int s = 0; s < 26; ++s)
+      if (mask & (1u << s)) visit(s, neighbour(v, s));
+  }
 
  private:
   static constexpr std::uint8_t kInside = 8;  // bits 0-2: linked to the +x, +y, +z neighbour

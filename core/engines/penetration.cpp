@@ -1,4 +1,3 @@
-#include <algorithm>
 
 #include <mirsplan/penetration.h>
 
@@ -21,11 +20,7 @@ const std::vector<std::string>& engine_names() {
 
 bool may_overlap(const ProbePose& probe, const Part& part, double margin) {
   if (!probe.bounds().grown(margin).overlaps(part.bounds)) return false;
-  // Distance from the part's centre to the probe's axis segment.
-  const Vec3 offset = part.center - probe.entry();
-  const double t = std::clamp(offset.dot(probe.axis()), 0.0, probe.length());
-  const double distance = (offset - t * probe.axis()).norm();
-  return distance <= part.radius + probe.radius() + margin;
+  return probe.axis_distance(part.center) <= part.radius + probe.radius() + margin;
 }
 
 }  // namespace mirsplan

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <mirsplan/probe.h>
@@ -66,6 +67,12 @@ ProbePose::ProbePose(const ProbeSpec& spec, const Vec3& entry, const Vec3& tip)
 }
 
 Vec3 ProbePose::segment_support(const Vec3& d) const { return d.dot(axis_) >= 0.0 ? tip_ : entry_; }
+
+double ProbePose::axis_distance(const Vec3& p) const {
+  const Vec3 from_entry = p - entry_;
+  const double t = std::clamp(from_entry.dot(axis_), 0.0, length_);
+  return (from_entry - t * axis_).norm();
+}
 
 Vec3 ProbePose::support(const Vec3& d) const {
   switch (shape_) {

@@ -54,12 +54,6 @@ float away_from_zero(double f, double epsilon) {
   return float(f);
 }
 
-double segment_distance(const ProbePose& pose, const Vec3& p) {
-  const Vec3 from_entry = p - pose.entry();
-  const double t = std::clamp(from_entry.dot(pose.axis()), 0.0, pose.length());
-  return (from_entry - t * pose.axis()).norm();
-}
-
 class DistanceGrid {
  public:
   DistanceGrid(const Vec3& origin, double cell) : origin_(origin), cell_(cell) {}
@@ -102,7 +96,7 @@ class DistanceGrid {
       for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1])
         for (b[2] = lo[2]; b[2] <= hi[2]; ++b[2]) {
           const Index first{b[0] * kBlock, b[1] * kBlock, b[2] * kBlock};
-          if (segment_distance(pose, point(first) + to_centre) > reach + half_diagonal) continue;
+          if (pose.axis_distance(point(first) + to_centre) > reach + half_diagonal) continue;
           const auto [it, added] = blocks_.try_emplace(pack(b));
           if (added) {
             if (blocks_.size() > kMaxBlocks)
@@ -128,7 +122,7 @@ class DistanceGrid {
           const float current = values[at];
           if (current <= deep) continue;
           const Vec3 p = point({first[0] + x, first[1] + y, first[2] + z});
-          if (segment_distance(pose, p) - pose.radius() >= current) continue;
+          if (pose.axis_distance(p) - pose.radius() >= current) continue;
           const double f = distance(p);
           if (f < current) values[at] = away_from_zero(f, 1e-3 * cell_);
         }

@@ -49,6 +49,10 @@ class BroadPhase {
     int right;  // inner: right child
   };
   int build(std::vector<int>& order, int begin, int end, const std::vector<Box>& boxes);
+  // Calls visit(ref) for every part whose box `accept` takes, descending only
+  // into the subtrees whose boxes it takes (it must take a box's parent).
+  template <class Accept, class Visit>
+  void visit_accepted(Accept&& accept, Visit&& visit) const;
   static bool overlaps(const Box& a, const Box& b) {
     return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
            b.min.y() <= a.max.y() && a.min.z() <= b.max.z() && b.min.z() <= a.max.z();
@@ -75,19 +79,18 @@ inline bool BroadPhase::segment_meets(const Box& box, const Vec3& a, const Vec3&
   return true;
 }
 
-template <class Visit>
-void BroadPhase::visit_near_segment(const Box& query, const Vec3& a, const Vec3& b, double radius,
-                                    Visit&& visit) const {
+template <class Accept, class Visit>
+void BroadPhase::visit_accepted(Accept&& accept, Visit&& visit) const {
   if (nodes_.empty()) return;
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (!overlaps(node.box, query) || !segment_meets(node.box, a, b, radius)) continue;
+    if (!accept(node.box)) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i)
-        if (overlaps(boxes_[i], query) && segment_meets(boxes_[i], a, b, radius)) visit(refs_[i]);
+        if (accept(boxes_[i])) visit(refs_[i]);
       continue;
     }
     stack[top++] = node.right;
@@ -96,22 +99,16 @@ void BroadPhase::visit_near_segment(const Box& query, const Vec3& a, const Vec3&
 }
 
 template <class Visit>
+void BroadPhase::visit_near_segment(const Box& query, const Vec3& a, const Vec3& b, double radius,
+                                    Visit&& visit) const {
+  visit_accepted(
+      [&](const Box& box) { return overlaps(box, query) && segment_meets(box, a, b, radius); },
+      visit);
+}
+
+template <class Visit>
 void BroadPhase::visit_overlapping(const Box& query, Visit&& visit) const {
-  if (nodes_.empty()) return;
-  int stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!overlaps(node.box, query)) continue;
-    if (node.count > 0) {
-      for (int i = node.first; i < node.first + node.count; ++i)
-        if (overlaps(boxes_[i], query)) visit(refs_[i]);
-      continue;
-    }
-    stack[top++] = node.right;
-    stack[top++] = node.first;
-  }
+  visit_accepted([&](const Box& box) { return overlaps(box, query); }, visit);
 }
 
 }  // namespace mirsplan

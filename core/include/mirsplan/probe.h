@@ -44,6 +44,8 @@ class ProbePose {
   Vec3 segment_support(const Vec3& d) const;
   Box bounds() const { return bounds_; }
   Vec3 center() const { return 0.5 * (entry_ + tip_); }
+  // The distance from p to the axis segment entry..tip.
+  double axis_distance(const Vec3& p) const;
 
  private:
   ProbeShape shape_;
