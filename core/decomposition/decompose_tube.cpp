@@ -100,9 +100,7 @@ class TubeBuilder {
       for (int c : tri) parts_[k].extra.push_back(mesh.vertices[c]);
       patched.push_back(k);
     }
-    std::sort(patched.begin(), patched.end());
-    patched.erase(std::unique(patched.begin(), patched.end()), patched.end());
-    for (int k : patched) rebuild(k);
+    rebuild_each(patched);
   }
 
   // Organ that no hull holds on the measuring lines (where a cell's planes
@@ -119,9 +117,7 @@ class TubeBuilder {
       parts_[k].extra.push_back(top);
       patched.push_back(k);
     });
-    std::sort(patched.begin(), patched.end());
-    patched.erase(std::unique(patched.begin(), patched.end()), patched.end());
-    for (int k : patched) rebuild(k);
+    rebuild_each(patched);
   }
 
   std::size_t part_count() const {
@@ -181,6 +177,13 @@ class TubeBuilder {
     HalfSpace s{n, n.dot(0.5 * (ca + cb))};
     if (k == b) s.normal = -s.normal, s.offset = -s.offset;
     return s;
+  }
+
+  // Each node of `ks` once.
+  void rebuild_each(std::vector<int> ks) {
+    std::sort(ks.begin(), ks.end());
+    ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+    for (int k : ks) rebuild(k);
   }
 
   void rebuild(int k) {
@@ -327,7 +330,9 @@ void decompose_tube(const TriangleMesh& mesh, double area, const ColumnGrid& wal
     if (!builder.split_worst(budget)) break;
   }
 
-  builder.build_all();  // every cell from the final centroids
+  // The merges of adopt_orphans leave the cells around the node each joins
+  // as they were: every cell again, from the final centroids.
+  builder.build_all();
   builder.patch_gaps();
   builder.patch_lines();
   const std::vector<const PartHull*> hulls = builder.hulls_in_order();
