@@ -101,12 +101,9 @@ void ColumnGrid::add_triangle(int t, std::vector<Crossing>& crossings,
   const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
   const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
   // The lines through its projection's bounds: those whose centres lie within.
-  const int i0 = std::max(0, static_cast<int>(std::ceil((lo_x - x0_) / h_ - 0.5)));
-  const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((hi_x - x0_) / h_ - 0.5)));
-  const int j0 = std::max(0, static_cast<int>(std::ceil((lo_y - y0_) / h_ - 0.5)));
-  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((hi_y - y0_) / h_ - 0.5)));
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
+  const Columns lines = columns_within(lo_x, hi_x, lo_y, hi_y);
+  for (int j = lines.j0; j <= lines.j1; ++j)
+    for (int i = lines.i0; i <= lines.i1; ++i) {
       double z;
       if (crossing(t, x_centre(i), y_centre(j), z))
         crossings.push_back({index(i, j), z, weight_[t], t});
@@ -138,6 +135,14 @@ void ColumnGrid::add_intervals(const Crossing* first, const Crossing* last) {
       if ((m + 1)->z > m->z)
         intervals_.push_back({m->z, (m + 1)->z, m->triangle, (m + 1)->triangle});
   }
+}
+
+ColumnGrid::Columns ColumnGrid::columns_within(double lo_x, double hi_x, double lo_y,
+                                               double hi_y) const {
+  return {std::max(0, static_cast<int>(std::ceil((lo_x - x0_) / h_ - 0.5))),
+          std::min(nx_ - 1, static_cast<int>(std::floor((hi_x - x0_) / h_ - 0.5))),
+          std::max(0, static_cast<int>(std::ceil((lo_y - y0_) / h_ - 0.5))),
+          std::min(ny_ - 1, static_cast<int>(std::floor((hi_y - y0_) / h_ - 0.5)))};
 }
 
 bool ColumnGrid::contains(const Vec3& p) const {

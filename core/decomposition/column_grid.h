@@ -39,6 +39,13 @@ class ColumnGrid {
 
   bool contains(const Vec3& p) const;
 
+  // The columns whose lines pass within [lo_x, hi_x] x [lo_y, hi_y]: i in
+  // [i0, i1], j in [j0, j1] (empty when i0 > i1 or j0 > j1).
+  struct Columns {
+    int i0, i1, j0, j1;
+  };
+  Columns columns_within(double lo_x, double hi_x, double lo_y, double hi_y) const;
+
   // Joins consecutive intervals on each line where the gap between them
   // opens and closes on triangles that `inner` marks (one entry a triangle):
   // the lumen inside a hollow tube's inner wall becomes part of the organ.

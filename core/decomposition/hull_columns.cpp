@@ -9,21 +9,11 @@
 namespace mirsplan::decomposition {
 namespace {
 
-// The columns whose lines pass through the hull's x, y bounds, inclusive.
-struct Columns {
-  int i0, i1, j0, j1;
-};
-
-Columns columns_under(const ColumnGrid& grid, const PartHull& hull) {
+// The columns whose lines pass through the hull's x, y bounds.
+ColumnGrid::Columns columns_under(const ColumnGrid& grid, const PartHull& hull) {
   Box box = Box::empty();
   for (const Vec3& v : hull.vertices) box.extend(v);
-  const double h = grid.spacing();
-  return {std::max(0, static_cast<int>(std::ceil((box.min.x() - grid.x_edge(0)) / h - 0.5))),
-          std::min(grid.nx() - 1,
-                   static_cast<int>(std::floor((box.max.x() - grid.x_edge(0)) / h - 0.5))),
-          std::max(0, static_cast<int>(std::ceil((box.min.y() - grid.y_edge(0)) / h - 0.5))),
-          std::min(grid.ny() - 1,
-                   static_cast<int>(std::floor((box.max.y() - grid.y_edge(0)) / h - 0.5)))};
+  return grid.columns_within(box.min.x(), box.max.x(), box.min.y(), box.max.y());
 }
 
 }  // namespace
@@ -65,7 +55,7 @@ void add_union(const ColumnGrid& grid, int i, int j, const std::vector<Interval>
 }
 
 HullVolumes hull_volumes(const ColumnGrid& grid, const PartHull& hull) {
-  const Columns c = columns_under(grid, hull);
+  const ColumnGrid::Columns c = columns_under(grid, hull);
   LineMeasure m;
   std::vector<Interval> on_line(1);
   for (int j = c.j0; j <= c.j1; ++j)
@@ -83,7 +73,7 @@ template <typename Visit>
 void for_each_line(const ColumnGrid& grid, const std::vector<const PartHull*>& hulls, Visit visit) {
   std::vector<std::pair<std::size_t, Interval>> pieces;
   for (const PartHull* hull : hulls) {
-    const Columns c = columns_under(grid, *hull);
+    const ColumnGrid::Columns c = columns_under(grid, *hull);
     for (int j = c.j0; j <= c.j1; ++j)
       for (int i = c.i0; i <= c.i1; ++i) {
         const Interval v = hull_interval(*hull, grid.x_centre(i), grid.y_centre(j));
