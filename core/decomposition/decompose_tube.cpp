@@ -196,7 +196,7 @@ class TubeBuilder {
     for (int j : nodes_.neighbours(k))
       if ((nodes_.nodes()[j].centroid - nodes_.nodes()[k].centroid).norm() > 0)
         cell.push_back(plane(k, j));
-    p.hull = tube_part(surface_, nodes_, k, cell, reach_, p.extra, &p.held, seen_, ++epoch_);
+    p.hull = tube_part(surface_, nodes_, k, cell, reach_, p.extra, p.held, seen_, ++epoch_);
     if (!p.hull) return;
     const HullVolumes v = hull_volumes(grid_, *p.hull);
     p.inside = v.inside, p.outside = v.outside;

@@ -62,12 +62,12 @@ void clip(const TriangleMesh& mesh, int t, const std::vector<HalfSpace>& cell,
   }
 }
 
-// Twice the area of a planar polygon.
-double twice_area(const std::vector<Vec3>& polygon) {
+// The area of a planar polygon.
+double polygon_area(const std::vector<Vec3>& polygon) {
   Vec3 sum = Vec3::Zero();
   for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
     sum += (polygon[k] - polygon[0]).cross(polygon[k + 1] - polygon[0]);
-  return sum.norm();
+  return 0.5 * sum.norm();
 }
 
 }  // namespace
@@ -119,7 +119,7 @@ SurfaceIndex::SurfaceIndex(const TriangleMesh& mesh, const VoxelSolid& solid) : 
 
 std::optional<PartHull> tube_part(const SurfaceIndex& surface, const TubeNodes& nodes, int k,
                                   const std::vector<HalfSpace>& cell, double reach,
-                                  const std::vector<Vec3>& extra, PartSurface* held,
+                                  const std::vector<Vec3>& extra, PartSurface& held,
                                   std::vector<unsigned>& seen, unsigned epoch) {
   std::vector<Vec3> points = extra, polygon, scratch;
   std::vector<int> queue;
@@ -149,7 +149,7 @@ std::optional<PartHull> tube_part(const SurfaceIndex& surface, const TubeNodes& 
     if (polygon.empty()) return;
     points.insert(points.end(), polygon.begin(), polygon.end());
     queue.push_back(t);
-    if (held) held->emplace_back(t, 0.5 * twice_area(polygon));
+    held.emplace_back(t, polygon_area(polygon));
   };
   for (std::size_t v : nodes.nodes()[k].voxels)
     for (const int* t = surface.at_begin(v); t != surface.at_end(v); ++t)

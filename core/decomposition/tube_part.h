@@ -58,12 +58,12 @@ using PartSurface = std::vector<std::pair<int, double>>;
 
 // Node k's part, from triangles within `reach` mm of its voxels' box, and
 // `extra` points; nullopt when no surface of its own lies in its cell or the
-// points span no volume. `held` (when given) gets what it holds. `seen` has
+// points span no volume. `held` gets what it holds. `seen` has
 // one entry a triangle and is kept between calls (each call uses a fresh
 // `epoch`).
 std::optional<PartHull> tube_part(const SurfaceIndex& surface, const TubeNodes& nodes, int k,
                                   const std::vector<HalfSpace>& cell, double reach,
-                                  const std::vector<Vec3>& extra, PartSurface* held,
+                                  const std::vector<Vec3>& extra, PartSurface& held,
                                   std::vector<unsigned>& seen, unsigned epoch);
 
 }  // namespace mirsplan::decomposition
