@@ -57,7 +57,9 @@ std::size_t TubeNodes::geodesic(const std::vector<std::size_t>& piece, std::size
   queue.push({0.0f, source});
   std::size_t farthest = source;
   while (!queue.empty()) {
-    const auto [d, v] = queue.top();
+    // Not a structured binding: a lambda below captures them (C++17).
+    const float d = queue.top().first;
+    const std::size_t v = queue.top().second;
     queue.pop();
     if (d > distance_[v]) continue;
     if (d > distance_[farthest] || (d == distance_[farthest] && v < farthest)) farthest = v;
