@@ -4,6 +4,7 @@
 #   narrow_phase/      GJK, EPA and their polytopes, clearance, the exact reference depth
 #   engines/           penetration-depth engines behind one interface (own exact, libccd)
 #   cost/              Bézier trajectory, cost of a pose and of a path, the objective
+#   fidelity/          the model's depths beside the probe's distance to the true surfaces
 #   optimizers/        multistart (default), Nelder-Mead, CMA-ES, NLopt, projected gradient
 #   planner/           plan() and evaluate(): request -> optimiser -> result
 #   decomposition/     organ meshes -> convex parts, with excess and coverage measured
@@ -29,6 +30,7 @@ add_library(mirsplan_core
   geometry/swept_volume.cpp
   geometry/scene.cpp
   geometry/surface_sampling.cpp
+  geometry/surface_distance.cpp
   decomposition/column_grid.cpp
   decomposition/part_hull.cpp
   decomposition/cell_points.cpp
@@ -50,6 +52,8 @@ add_library(mirsplan_core
   cost/bezier.cpp
   cost/cost.cpp
   cost/objective.cpp
+  fidelity/body_distance.cpp
+  fidelity/fidelity.cpp
   optimizers/optimizer.cpp
   optimizers/multistart.cpp
   optimizers/nelder_mead.cpp

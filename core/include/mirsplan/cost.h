@@ -44,6 +44,7 @@ class CostFunction {
   double trajectory_cost(const std::vector<Vec3>& tips) const;
   const Scene& scene() const { return scene_; }
   const Vec3& entry_point() const { return entry_point_; }
+  const ProbeSpec& probe() const { return probe_; }
 
  public:
   // What one pose touches, per object: the deepest part penetrated and, for

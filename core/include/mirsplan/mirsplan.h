@@ -7,6 +7,7 @@
 #include <mirsplan/bezier.h>
 #include <mirsplan/cancellation.h>
 #include <mirsplan/cost.h>
+#include <mirsplan/fidelity.h>
 #include <mirsplan/geometry.h>
 #include <mirsplan/objective.h>
 #include <mirsplan/optimizer.h>
@@ -16,6 +17,7 @@
 #include <mirsplan/probe.h>
 #include <mirsplan/run_control.h>
 #include <mirsplan/scene.h>
+#include <mirsplan/surface_distance.h>
 #include <mirsplan/surface_sampling.h>
 #include <mirsplan/task_runner.h>
 #include <mirsplan/version.h>
