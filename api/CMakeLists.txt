@@ -16,6 +16,7 @@ add_library(mirsplan_api
   json/message_text.cpp
   # documents/: the wire documents: scenes, plan and port search requests, results, resources
   documents/evaluate_document.cpp
+  documents/fidelity_document.cpp
   documents/plan_document.cpp
   documents/plan_settings.cpp
   documents/port_search_document.cpp
@@ -27,6 +28,7 @@ add_library(mirsplan_api
   documents/scene_geometry.cpp
   documents/scene_text_reader.cpp
   documents/scene_text_writer.cpp
+  documents/source_surfaces.cpp
   # import/: the anatomy import: manifests, patient frames, label names, organ presets
   import/import_manifest.cpp
   import/organ_presets.cpp

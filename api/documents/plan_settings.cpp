@@ -15,27 +15,6 @@ namespace mirsplan::api {
 
 namespace {
 
-// Returns whether *box holds a valid box (both corners, min <= max).
-bool read_box(const json& value, ErrorList& errors, Box* box) {
-  ObjectReader reader(value, "/bounding_box", errors, {"min", "max"});
-  std::optional<Vec3> min, max;
-  if (const json* v = reader.require("min")) min = read_vec3(*v, reader.pointer_to("min"), errors);
-  if (const json* v = reader.require("max")) max = read_vec3(*v, reader.pointer_to("max"), errors);
-  if (!min || !max) return false;
-  bool ordered = true;
-  for (int k = 0; k < 3; ++k) {
-    if ((*min)[k] > (*max)[k]) {
-      errors.add(reader.pointer_to("min"), std::string("min.") + axis_name(k) + " (" +
-                                               format_number((*min)[k]) + ") is greater than max." +
-                                               axis_name(k) + " (" + format_number((*max)[k]) +
-                                               ")");
-      ordered = false;
-    }
-  }
-  if (ordered) *box = Box{*min, *max};
-  return ordered;
-}
-
 // `initial` is a name or {"control_points": [...]}; the points are returned in
 // *warm_points, to be checked once degree, start, goal and box are known.
 void read_initial(const json& value, const std::string& pointer, ErrorList& errors,
@@ -97,6 +76,27 @@ void read_optimizer(const json& value, ErrorList& errors, OptimizerOptions* opti
 }
 
 }  // namespace
+
+// Returns whether *box holds a valid box (both corners, min <= max).
+bool read_box(const json& value, ErrorList& errors, Box* box) {
+  ObjectReader reader(value, "/bounding_box", errors, {"min", "max"});
+  std::optional<Vec3> min, max;
+  if (const json* v = reader.require("min")) min = read_vec3(*v, reader.pointer_to("min"), errors);
+  if (const json* v = reader.require("max")) max = read_vec3(*v, reader.pointer_to("max"), errors);
+  if (!min || !max) return false;
+  bool ordered = true;
+  for (int k = 0; k < 3; ++k) {
+    if ((*min)[k] > (*max)[k]) {
+      errors.add(reader.pointer_to("min"), std::string("min.") + axis_name(k) + " (" +
+                                               format_number((*min)[k]) + ") is greater than max." +
+                                               axis_name(k) + " (" + format_number((*max)[k]) +
+                                               ")");
+      ordered = false;
+    }
+  }
+  if (ordered) *box = Box{*min, *max};
+  return ordered;
+}
 
 const char* initial_name(InitialTrajectory initial) {
   return initial == InitialTrajectory::straight ? "straight" : "random";

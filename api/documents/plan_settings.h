@@ -34,6 +34,9 @@ TrajectoryAndBox read_trajectory_and_box(const ObjectReader& reader, const Scene
 const json* read_terms_probe_optimizer_engine(const ObjectReader& reader, ErrorList& errors,
                                               PlanRequest& request);
 
+// /bounding_box (min, max); whether *box holds a valid box (both corners, min <= max).
+bool read_box(const json& value, ErrorList& errors, Box* box);
+
 // An error at `pointer` when p lies outside the box (start and goal are the
 // ends of the path, which the box bounds: model item 7).
 void check_inside(const std::optional<Vec3>& p, const std::string& pointer, const Box& box,

@@ -383,7 +383,31 @@ SceneImport assemble_import(const ImportManifest& manifest, Decompositions& deco
   return result;
 }
 
+std::vector<SourceSurface> sources_of(const ImportManifest& manifest,
+                                      const std::vector<Surface>& surfaces) {
+  std::vector<SourceSurface> sources;
+  for (std::size_t i = 0; i < manifest.objects.size(); ++i) {
+    sources.push_back({manifest.objects[i].name, surfaces[i].mesh});
+    if (signed_volume(sources.back().mesh) < 0) flip_orientation(sources.back().mesh);
+  }
+  return sources;
+}
+
 }  // namespace
+
+std::vector<SourceSurface> import_sources(const ImportManifest& manifest,
+                                          const ImportFiles& files) {
+  ErrorList errors;
+  const std::vector<ManifestFile> named = manifest_files(manifest);
+  check_given_files(named, files, errors);
+  errors.throw_if_any();
+  std::vector<std::string> warnings;
+  const std::map<std::string, LoadedFile> loaded = load_files(named, files, errors, warnings);
+  errors.throw_if_any();
+  const std::vector<Surface> surfaces = read_surfaces(manifest, loaded, errors, warnings);
+  errors.throw_if_any();
+  return sources_of(manifest, surfaces);
+}
 
 // Each stage works on what the one before checked, so the import stops at the
 // first stage with errors, reporting all of that stage's at once.
@@ -407,6 +431,7 @@ SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& file
   errors.throw_if_any();
 
   SceneImport result = assemble_import(manifest, decompositions, warnings);
+  result.sources = sources_of(manifest, surfaces);
   result.report["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -8,11 +8,16 @@ namespace mirsplan {
 
 const char* agreement_name(Agreement agreement) {
   switch (agreement) {
-    case Agreement::contact: return "contact";
-    case Agreement::clear: return "clear";
-    case Agreement::graze: return "graze";
-    case Agreement::phantom: return "phantom";
-    case Agreement::missed: return "missed";
+    case Agreement::contact:
+      return "contact";
+    case Agreement::clear:
+      return "clear";
+    case Agreement::graze:
+      return "graze";
+    case Agreement::phantom:
+      return "phantom";
+    case Agreement::missed:
+      return "missed";
   }
   return "contact";
 }

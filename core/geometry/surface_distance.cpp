@@ -1,11 +1,11 @@
 // The signed distance to a closed triangle surface (surface_distance.h).
-#include <mirsplan/surface_distance.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+
+#include <mirsplan/surface_distance.h>
 
 namespace mirsplan {
 namespace {
@@ -30,7 +30,8 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : vertices_(mesh.vert
   vertex_normal_.assign(vertices_.size(), Vec3::Zero());
   std::unordered_map<std::uint64_t, Vec3> edge_sum;
   const auto edge_key = [](int a, int b) {
-    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+           static_cast<std::uint32_t>(std::max(a, b));
   };
   for (std::array<int, 3> t : mesh.triangles) {
     if (inward) std::swap(t[1], t[2]);
@@ -40,9 +41,9 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : vertices_(mesh.vert
     const Vec3 n = (b - a).cross(c - a);
     f.normal = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
     for (int k = 0; k < 3; ++k) {
-      vertex_normal_[t[k]] += corner_angle(vertices_[t[k]], vertices_[t[(k + 1) % 3]],
-                                           vertices_[t[(k + 2) % 3]]) *
-                              f.normal;
+      vertex_normal_[t[k]] +=
+          corner_angle(vertices_[t[k]], vertices_[t[(k + 1) % 3]], vertices_[t[(k + 2) % 3]]) *
+          f.normal;
       edge_sum.try_emplace(edge_key(t[k], t[(k + 1) % 3]), Vec3::Zero()).first->second += f.normal;
     }
     faces_.push_back(f);
@@ -162,7 +163,8 @@ double SurfaceDistance::operator()(const Vec3& p) const {
       continue;
     }
     const int left = static_cast<int>(&node - nodes_.data()) + 1;
-    const double dl = box_distance2(nodes_[left].box, p), dr = box_distance2(nodes_[node.right].box, p);
+    const double dl = box_distance2(nodes_[left].box, p),
+                 dr = box_distance2(nodes_[node.right].box, p);
     // The nearer child is searched first: pushed last.
     if (dl < dr) {
       stack[top++] = node.right;

@@ -40,9 +40,9 @@ enum class Agreement {
 const char* agreement_name(Agreement agreement);
 
 struct FidelityPair {
-  int object = 0;             // index in the scene
-  double model_depth = 0.0;   // PD_o, mm, unweighted
-  double true_distance = 0.0; // mm, negative inside (probe_body_distance)
+  int object = 0;              // index in the scene
+  double model_depth = 0.0;    // PD_o, mm, unweighted
+  double true_distance = 0.0;  // mm, negative inside (probe_body_distance)
   Agreement agreement = Agreement::contact;
 };
 
@@ -55,7 +55,7 @@ struct FidelityPose {
 };
 
 struct FidelityCounts {
-  long pairs = 0;          // pose-organ pairs where the model or the truth says contact
+  long pairs = 0;  // pose-organ pairs where the model or the truth says contact
   long phantom = 0;
   long missed = 0;
   double max_model_depth = 0.0;

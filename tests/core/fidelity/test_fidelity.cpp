@@ -53,8 +53,7 @@ TEST_F(BodyDistance, DepthIsThatOfTheProbesDeepestPoint) {
   // The flat tip 3 mm in reaches 3 mm deep; the capsule's reaches the centre.
   EXPECT_NEAR(body_distance(ProbeShape::cylinder, Vec3(-20, 5, 5), Vec3(3, 5, 5), cube), -3.0,
               0.01);
-  EXPECT_NEAR(body_distance(ProbeShape::capsule, Vec3(-20, 5, 5), Vec3(3, 5, 5), cube), -5.0,
-              0.01);
+  EXPECT_NEAR(body_distance(ProbeShape::capsule, Vec3(-20, 5, 5), Vec3(3, 5, 5), cube), -5.0, 0.01);
   // Over an edge: the axis 1 mm above and beside the edge (y = 10, z = 10)
   // along x. The body's deepest point is the one nearest the edge, at
   // 11 - 2.5 / sqrt(2) in y and z, whose nearest faces are y = 10 and z = 10.
@@ -88,8 +87,9 @@ TEST_F(BodyDistance, AgreesWithSamplingTheBody) {
     for (double t = 0; t <= pose.length(); t += 0.1)
       for (double rho = 0; rho <= 2.5; rho += 0.5)
         for (int k = 0; k < 36; ++k)
-          sampled = std::min(sampled, cube(entry + t * a + rho * (std::cos(k * M_PI / 18) * u +
-                                                                  std::sin(k * M_PI / 18) * v)));
+          sampled = std::min(
+              sampled, cube(entry + t * a +
+                            rho * (std::cos(k * M_PI / 18) * u + std::sin(k * M_PI / 18) * v)));
     EXPECT_LE(d, sampled + 0.01);
     EXPECT_GE(d, sampled - 0.01 - 0.35);
   }
@@ -103,7 +103,6 @@ SceneSpec cube_scene() {
   spec.objects.push_back(ObjectSpec{"organ", 2.0, std::nullopt, {{corners}}});
   return spec;
 }
-
 
 FidelityReport measure(const SurfaceDistance& truth, const std::vector<Vec3>& tips) {
   static const Scene scene = Scene::build(cube_scene());
@@ -133,8 +132,8 @@ TEST(Fidelity, ModelLargerThanTheOrganGivesPhantomContacts) {
   const auto engine = make_engine(kDefaultEngine);
   static const Scene scene = Scene::build(cube_scene());
   const CostFunction cost(scene, probe_of(ProbeShape::cylinder), entry, *engine);
-  const FidelityReport r =
-      measure_fidelity(cost, {&truth}, {Vec3(5, 5, 11.5), Vec3(5, 5, 5), Vec3(5, 5, 40)}, {0.0, 0.5, 1.0});
+  const FidelityReport r = measure_fidelity(
+      cost, {&truth}, {Vec3(5, 5, 11.5), Vec3(5, 5, 5), Vec3(5, 5, 40)}, {0.0, 0.5, 1.0});
   ASSERT_EQ(r.poses.size(), 3u);
   ASSERT_EQ(r.poses[0].pairs.size(), 1u);
   EXPECT_NEAR(r.poses[0].pairs[0].true_distance, 1.0, 0.05);

@@ -16,6 +16,7 @@
 
 #include <mirsplan/api/errors.h>
 #include <mirsplan/decomposition.h>
+#include <mirsplan/mesh.h>
 #include <mirsplan/scene.h>
 #include <mirsplan/task_runner.h>
 
@@ -57,9 +58,17 @@ std::vector<ManifestFile> manifest_files(const ImportManifest& manifest);
 // Contents by the path the manifest names.
 using ImportFiles = std::map<std::string, std::string>;
 
+// An organ's surface as the import read it (outward, LPS mm): the truth the
+// fidelity report measures the model against (fidelity.h).
+struct SourceSurface {
+  std::string name;  // the object's
+  TriangleMesh mesh;
+};
+
 struct SceneImport {
   SceneSpec scene;
-  nlohmann::json report;  // per object: parts, points, excess, coverage, time, sources
+  nlohmann::json report;               // per object: parts, points, excess, coverage, time, sources
+  std::vector<SourceSurface> sources;  // one per object, in the scene's order
 };
 
 // Called after each object with its entry of the report (objects finish in
@@ -74,5 +83,9 @@ using ImportProgress =
 // is returned then. `runner` decomposes objects in parallel.
 SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& files,
                          const TaskRunner* runner = nullptr, const ImportProgress& progress = {});
+
+// Only the surfaces, read and checked as import_scene reads them (no
+// decomposition): what `mirsplan fidelity` holds a scene against.
+std::vector<SourceSurface> import_sources(const ImportManifest& manifest, const ImportFiles& files);
 
 }  // namespace mirsplan::api
