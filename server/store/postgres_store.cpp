@@ -46,6 +46,9 @@ constexpr const char* kMigrations[] = {
     // 4: port searches share the queue (store.h JobFilter).
     "ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
     "CREATE INDEX plans_by_kind ON plans (kind, seq);",
+    // 5: an imported scene's source surfaces (StoredScene::sources); NULL for
+    // none. IF NOT EXISTS: a column added by hand before this step is kept.
+    "ALTER TABLE scenes ADD COLUMN IF NOT EXISTS sources TEXT;",
 };
 
 StoredJob plan_row(const PgResult& r, int row) {
@@ -75,9 +78,9 @@ class PostgresStore final : public Store {
 
   void put_scene(StoredScene& s) override {
     const PgResult r = exec("put_scene",
-                            "INSERT INTO scenes (id, summary, document) VALUES ($1, $2, $3)"
-                            " RETURNING seq",
-                            {s.id, s.summary, s.document});
+                            "INSERT INTO scenes (id, summary, document, sources)"
+                            " VALUES ($1, $2, $3, NULLIF($4, '')) RETURNING seq",
+                            {s.id, s.summary, s.document, s.sources});
     s.seq = r.integer(0, 0);
   }
 
@@ -86,6 +89,12 @@ class PostgresStore final : public Store {
         exec("get_scene", "SELECT id, seq, summary, document FROM scenes WHERE id = $1", {id});
     if (r.rows() == 0) return std::nullopt;
     return StoredScene{r.text(0, 0), r.integer(0, 1), r.text(0, 2), r.text(0, 3)};
+  }
+
+  std::optional<std::string> get_scene_sources(const std::string& id) override {
+    const PgResult r = exec("get_scene_sources", "SELECT sources FROM scenes WHERE id = $1", {id});
+    if (r.rows() == 0) return std::nullopt;
+    return r.text(0, 0);  // NULL reads as ""
   }
 
   bool scene_exists(const std::string& id) override {

@@ -96,6 +96,8 @@ constexpr const char* kMigrations[] = {
     // 5: port searches share the queue (store.h JobFilter).
     ("ALTER TABLE plans ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan';"
      "CREATE INDEX plans_by_kind ON plans (kind, seq);"),
+    // 6: an imported scene's source surfaces (StoredScene::sources); NULL for none.
+    "ALTER TABLE scenes ADD COLUMN sources TEXT;",
 };
 
 class SqliteStore final : public Store {
@@ -122,10 +124,12 @@ class SqliteStore final : public Store {
   void put_scene(StoredScene& s) override {
     std::lock_guard lock(mutex_);
     LatencyTimer timer(latency_, "put_scene");
-    Statement(db_, "INSERT INTO scenes (id, summary, document) VALUES (?, ?, ?)")
+    Statement(db_,
+              "INSERT INTO scenes (id, summary, document, sources) VALUES (?, ?, ?, NULLIF(?, ''))")
         .bind(1, s.id)
         .bind(2, s.summary)
         .bind(3, s.document)
+        .bind(4, s.sources)
         .step();
     s.seq = sqlite3_last_insert_rowid(db_);
   }
@@ -137,6 +141,15 @@ class SqliteStore final : public Store {
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
     return StoredScene{q.text(0), q.integer(1), q.text(2), q.text(3)};
+  }
+
+  std::optional<std::string> get_scene_sources(const std::string& id) override {
+    std::lock_guard lock(mutex_);
+    LatencyTimer timer(latency_, "get_scene_sources");
+    Statement q(db_, "SELECT sources FROM scenes WHERE id = ?");
+    q.bind(1, id);
+    if (!q.step()) return std::nullopt;
+    return q.text(0);  // NULL reads as ""
   }
 
   bool scene_exists(const std::string& id) override {

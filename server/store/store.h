@@ -41,6 +41,10 @@ struct StoredScene {
   std::int64_t seq = 0;  // insertion order, for pagination (set by the store)
   std::string summary;   // the SceneSummary JSON text
   std::string document;  // the scene document JSON text
+  // An imported scene's source surfaces (api::source_surfaces_text); empty
+  // for none. Written by put_scene only: get_scene and list_scenes leave it
+  // empty, as a scene's megabytes of meshes are read for fidelity alone.
+  std::string sources{};
 };
 
 struct StoredJob {
@@ -84,6 +88,9 @@ class Store {
   virtual void put_scene(StoredScene& scene) = 0;  // sets scene.seq
   virtual std::optional<StoredScene> get_scene(const std::string& id) = 0;
   virtual bool scene_exists(const std::string& id) = 0;  // without reading the document
+  // The scene's sources text: nullopt when there is no such scene, "" when
+  // it has none (uploaded as hulls, or stored before sources were kept).
+  virtual std::optional<std::string> get_scene_sources(const std::string& id) = 0;
   // Newest first, those with seq < before (0: from the newest), at most `limit`.
   virtual std::vector<StoredScene> list_scenes(std::int64_t before, int limit) = 0;
   virtual bool delete_scene(const std::string& id) = 0;

@@ -105,6 +105,23 @@ TEST_P(StoreContract, KeepsRecordsByteForByteAndPagesNewestFirst) {
   EXPECT_TRUE(store_->get_job("pl_2"));  // a plan outlives its scene
 }
 
+// An imported scene's sources are read only on their own: a scene's reads
+// and lists stay as fast as before; "" is a scene without sources.
+TEST_P(StoreContract, KeepsAnImportedScenesSourcesApartFromItsReads) {
+  StoredScene imported{"sc_i", 0, "{}", "{}", "mirsplan-source-surfaces 1\nAQID"};
+  StoredScene hulls{"sc_h", 0, "{}", "{}"};
+  store_->put_scene(imported);
+  store_->put_scene(hulls);
+  EXPECT_EQ(store_->get_scene_sources("sc_i"), "mirsplan-source-surfaces 1\nAQID");
+  EXPECT_EQ(store_->get_scene_sources("sc_h"), "");
+  EXPECT_EQ(store_->get_scene_sources("sc_gone"), std::nullopt);
+  EXPECT_EQ(store_->get_scene("sc_i")->sources, "");
+  for (const StoredScene& scene : store_->list_scenes(0, 10)) EXPECT_EQ(scene.sources, "");
+  // They go with the scene's row.
+  EXPECT_TRUE(store_->delete_scene("sc_i"));
+  EXPECT_EQ(store_->get_scene_sources("sc_i"), std::nullopt);
+}
+
 TEST_P(StoreContract, ClaimsOldestFirstOncePerPlanAndFencesEveryWrite) {
   for (const char* id : {"pl_1", "pl_2"}) insert(*store_, queued(id));
   const auto first = store_->claim("replica-a", 30, start);
