@@ -482,6 +482,125 @@ paths:
           $ref: '#/components/responses/ShuttingDown'
         default:
           $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes/{id}/fidelity:
+    parameters:
+      - $ref: '#/components/parameters/SceneId'
+    post:
+      tags: [scenes]
+      operationId: measureFidelity
+      summary: How far the convex model is from the organs' true surfaces along a path
+      description: |
+        The fidelity report (docs/model.md, item 12): at every pose of the
+        path, each organ's model depth (the convex parts' penetration, as a
+        plan sees it) beside the probe body's signed distance to the organ's
+        true surface, the one the scene was imported from (the mesh, or the
+        labelmap's voxels), and the poses where they disagree by at least
+        `threshold_mm`. The same report as `mirsplan fidelity`.
+
+        The body is either `{"plan_id": "pl_…"}`, a plan of this scene that
+        succeeded (its trace's poses, with its request's probe, entry point
+        and engine), or a path document: the fields of an evaluate request
+        and an optional `bounding_box` that every control point (or every
+        tip) must lie in, as a plan's do (default: the scene's bounds grown
+        by the plans' margin).
+
+        Only a scene imported with `POST /v1/scenes:import` has true
+        surfaces; one uploaded as hulls with `POST /v1/scenes` is a 409. A
+        `plan_id` that is unknown, of another scene, or given beside path
+        fields is a 422 at `/plan_id`; a plan that has not succeeded is a
+        409 naming its status. The report is computed in the request's
+        thread (plan workers are not used).
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/FidelityRequest'
+      responses:
+        '200':
+          description: The fidelity report.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FidelityReport'
+        '400':
+          $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: >-
+            The scene has no true surfaces (uploaded as hulls, not imported;
+            `conflict`), or the plan has not succeeded (the detail names its
+            status: queued, running, failed or cancelled).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/ValidationFailed'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
+  /v1/scenes/{id}/sources:
+    parameters:
+      - $ref: '#/components/parameters/SceneId'
+    get:
+      tags: [scenes]
+      operationId: getSceneSources
+      summary: The true surfaces an imported scene was made of, for a viewer
+      description: |
+        Each object's surface as the import read it (outward, LPS mm, as the
+        scene): the mesh file's triangles, or the surface of the labelmap's
+        voxels. Flat arrays as the geometry's, to draw beside the hulls. A
+        scene uploaded as hulls with `POST /v1/scenes` has none: 409.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: The source surfaces.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SourceSurfaces'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: >-
+            The scene was uploaded as hulls, not imported, and has no source
+            surfaces (`conflict`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/RequestId'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          $ref: '#/components/responses/ShuttingDown'
+        default:
+          $ref: '#/components/responses/UnexpectedProblem'
   /v1/plans:
     post:
       tags: [plans]
@@ -2408,6 +2527,214 @@ components:
           minItems: 1
           items:
             $ref: '#/components/schemas/TraceSample'
+    # ------------------------------------------------------------ fidelity
+    FidelityRequest:
+      description: |
+        `{"plan_id": …}` alone, or a path document (`FidelityPath`).
+      oneOf:
+        - $ref: '#/components/schemas/FidelityByPlan'
+        - $ref: '#/components/schemas/FidelityPath'
+    FidelityByPlan:
+      type: object
+      description: A plan of this scene that succeeded; its trace is the path.
+      additionalProperties: false
+      required: [plan_id]
+      properties:
+        plan_id:
+          $ref: '#/components/schemas/PlanIdValue'
+    FidelityPath:
+      type: object
+      description: |
+        An evaluate request's path (`EvaluateRequest`: all d+1
+        `control_points`, sampled at `steps` poses, or explicit `tips`) and
+        an optional `bounding_box`: every control point, or every tip, must
+        lie in it (else a 422 at `/control_points/<i>` or `/tips/<i>`).
+        Without it the box is the scene's bounds grown by the plans' default
+        margin. `trace` is accepted and ignored: the report always has its
+        trace.
+      additionalProperties: false
+      required: [entry_point]
+      properties:
+        entry_point:
+          $ref: '#/components/schemas/Vec3'
+        probe:
+          $ref: '#/components/schemas/Probe'
+        engine:
+          $ref: '#/components/schemas/Engine'
+        control_points:
+          type: array
+          minItems: 2
+          maxItems: 16
+          items:
+            $ref: '#/components/schemas/Vec3'
+        steps:
+          $ref: '#/components/schemas/Steps'
+        tips:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items:
+            $ref: '#/components/schemas/Vec3'
+        trace:
+          type: boolean
+        bounding_box:
+          $ref: '#/components/schemas/Box'
+      oneOf:
+        - required: [control_points]
+        - required: [tips]
+      dependentRequired:
+        steps: [control_points]
+      allOf:
+        - $ref: '#/components/schemas/ReferenceEngineNeedsPrism'
+    FidelityCountFields:
+      type: object
+      required: [pairs, phantom, missed, rate, max_model_depth, max_true_depth]
+      properties:
+        pairs:
+          type: integer
+          minimum: 0
+          description: Pose-organ pairs where the model or the true surface says contact.
+        phantom:
+          type: integer
+          minimum: 0
+          description: Pairs with model depth > 0 where the probe is at least `threshold_mm` clear of the true organ.
+        missed:
+          type: integer
+          minimum: 0
+          description: Pairs where the probe is at least `threshold_mm` inside the true organ and the model depth is 0.
+        rate:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: (phantom + missed) / pairs; 0 without pairs.
+        max_model_depth:
+          type: number
+          minimum: 0
+          description: mm, unweighted.
+        max_true_depth:
+          type: number
+          minimum: 0
+          description: mm, the deepest the probe body goes into the true organ.
+    FidelityCounts:
+      allOf:
+        - $ref: '#/components/schemas/FidelityCountFields'
+      unevaluatedProperties: false
+    FidelityReport:
+      type: object
+      description: |
+        Only the organs with a source surface are measured; `without_source`
+        names the others. Each trace sample lists the organs that the model
+        or the true surface puts within `cutoff_mm` of the probe; the rest
+        are clear by both.
+      additionalProperties: false
+      required: [scene_id, threshold_mm, tolerance_mm, cutoff_mm, poses, totals, by_object,
+                 without_source, trace]
+      properties:
+        scene_id:
+          $ref: '#/components/schemas/SceneIdValue'
+        plan_id:
+          description: The plan measured, when the request named one.
+          $ref: '#/components/schemas/PlanIdValue'
+        threshold_mm:
+          type: number
+          description: A disagreement is one by at least this much.
+        tolerance_mm:
+          type: number
+          description: Every true distance is within this of exact.
+        cutoff_mm:
+          type: number
+          description: A probe farther than this from an organ is only "clear".
+        poses:
+          type: integer
+          minimum: 1
+        totals:
+          $ref: '#/components/schemas/FidelityCounts'
+        by_object:
+          type: array
+          description: Every scene object, in the scene's order.
+          items:
+            allOf:
+              - $ref: '#/components/schemas/FidelityCountFields'
+            required: [name, source]
+            properties:
+              name:
+                $ref: '#/components/schemas/Name'
+              source:
+                type: boolean
+                description: Whether the object has a true surface (and was measured).
+            unevaluatedProperties: false
+        without_source:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        trace:
+          type: array
+          description: One sample a pose, in order.
+          minItems: 1
+          items:
+            type: object
+            additionalProperties: false
+            required: [tip, organs]
+            properties:
+              u:
+                description: Absent for explicit tips.
+                type: number
+                minimum: 0
+                maximum: 1
+              tip:
+                $ref: '#/components/schemas/Vec3'
+              organs:
+                type: array
+                description: Ascending by the scene's object order.
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [name, model_depth, true_distance, agreement]
+                  properties:
+                    name:
+                      $ref: '#/components/schemas/Name'
+                    model_depth:
+                      type: number
+                      minimum: 0
+                      description: mm, unweighted (PD_o).
+                    true_distance:
+                      type: number
+                      description: mm from the probe body to the true surface; negative inside.
+                    agreement:
+                      type: string
+                      enum: [contact, clear, graze, phantom, missed]
+                      description: |
+                        `contact`: both say contact; `clear`: neither does;
+                        `graze`: one does, the other is off by less than
+                        `threshold_mm`; `phantom`: the model says contact,
+                        the probe is clear of the true organ; `missed`: the
+                        probe is inside the true organ, the model depth is 0.
+    SourceSurfaces:
+      type: object
+      additionalProperties: false
+      required: [objects]
+      properties:
+        objects:
+          type: array
+          description: One per imported object, in the scene's order.
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, vertices, triangles]
+            properties:
+              name:
+                $ref: '#/components/schemas/Name'
+              vertices:
+                type: array
+                description: '[x0, y0, z0, x1, ...] in mm (LPS), flat; a multiple of 3.'
+                items:
+                  type: number
+              triangles:
+                type: array
+                description: Vertex indices, flat, 3 a triangle, counter-clockwise seen from outside.
+                items:
+                  type: integer
+                  minimum: 0
     # ------------------------------------------------------------ result
     Result:
       type: object

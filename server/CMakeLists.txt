@@ -33,6 +33,7 @@ add_library(mirsplan_server STATIC
   http/web_assets.cpp
   # routes/: what each route does, in terms of the api's documents
   routes/routes_export.cpp
+  routes/routes_fidelity.cpp
   routes/routes_operations.cpp
   routes/routes_jobs.cpp
   routes/routes_scene_import.cpp

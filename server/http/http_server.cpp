@@ -163,7 +163,8 @@ void HttpServer::answer_options(const httplib::Request& req, httplib::Response& 
 
 void HttpServer::install_routes() {
   std::vector<Route> routes = scene_routes(s_);
-  for (auto* more : {&scene_import_routes, &plan_routes, &export_routes, &operation_routes})
+  for (auto* more :
+       {&scene_import_routes, &fidelity_routes, &plan_routes, &export_routes, &operation_routes})
     for (Route& r : (*more)(s_)) routes.push_back(std::move(r));
   for (const Route& route : routes) {
     std::string allow;

@@ -112,6 +112,8 @@ std::vector<Route> scene_import_routes(Services& s);
 std::vector<Route> plan_routes(Services& s);  // /v1/plans and /v1/port-searches
 // GET /v1/plans/{id}/export: a finished plan as a file (routes_export.cpp).
 std::vector<Route> export_routes(Services& s);
+// POST /v1/scenes/{id}/fidelity and GET /v1/scenes/{id}/sources (routes_fidelity.cpp).
+std::vector<Route> fidelity_routes(Services& s);
 std::vector<Route> operation_routes(Services& s);
 // GET of anything else: a file of the web UI, or a 404 problem.
 void serve_web_asset(const WebAssets& web, const httplib::Request& req, httplib::Response& res);

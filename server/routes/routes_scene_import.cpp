@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 
+#include <mirsplan/api/fidelity.h>
 #include <mirsplan/api/resources.h>
 #include <mirsplan/api/scene_import.h>
 
@@ -119,6 +120,8 @@ void import_scene(Services& s, const httplib::Request& req, httplib::Response& r
     record.id = random_id("sc_");
     record.summary = api::scene_summary_to_json(record.id, now_rfc3339(), *scene).dump();
     record.document = api::scene_to_json(imported.scene).dump();
+    // Kept for the fidelity report and the viewer (routes_fidelity.cpp).
+    record.sources = api::source_surfaces_text(imported.sources);
     s.store.put_scene(record);
     s.scenes.add(record.id, std::move(scene));
     // The stored summary is what GET returns; the report is this answer's only.

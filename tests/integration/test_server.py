@@ -375,6 +375,8 @@ class ServiceTest(ServerTestCase):
             "/v1/scenes/{id}": {"get", "delete"},
             "/v1/scenes/{id}/geometry": {"get"},
             "/v1/scenes/{id}/evaluate": {"post"},
+            "/v1/scenes/{id}/fidelity": {"post"},
+            "/v1/scenes/{id}/sources": {"get"},
             "/v1/plans": {"get", "post"},
             "/v1/plans/{id}": {"get", "delete"},
             "/v1/plans/{id}/events": {"get"},
@@ -394,7 +396,8 @@ class ServiceTest(ServerTestCase):
         self.assertEqual(CONTRACT.doc["openapi"], "3.1.0")
         for name in ("SceneDocument", "SceneSummary", "PlanRequest", "PlanCreateRequest", "Plan", "PlanList",
                      "SceneList", "EvaluateRequest", "EvaluateAnswer", "Result", "Problem", "Progress",
-                     "ImportManifest", "SceneImportAnswer", "SceneGeometry"):
+                     "ImportManifest", "SceneImportAnswer", "SceneGeometry", "FidelityRequest", "FidelityReport",
+                     "SourceSurfaces"):
             self.assertIn(name, CONTRACT.doc["components"]["schemas"])
 
     def test_request_id_is_echoed_or_generated(self):
