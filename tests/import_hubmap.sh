@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # clients/examples/import-hubmap.sh end to end on the real meshes in ../shared:
-# every organ covered, the excess goals met (issue 28's for the tubes), the
-# solid organs' parts byte for byte those of the cell decomposition before
-# tubes were decomposed along their centrelines, and both of the data set's
-# requests planned feasibly on the imported scene.
+# every organ covered, the excess goals met (issue 28's for the tubes), both
+# of the data set's requests planned feasibly on the imported scene and
+# checked against the true surfaces; and, imported again with the default
+# options (the example cuts them finer), the solid organs' parts byte for
+# byte those of the cell decomposition before tubes were decomposed along
+# their centrelines.
 # Usage: tests/import_hubmap.sh MIRSPLAN_CLI
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -11,11 +13,23 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 MIRSPLAN_CLI="$1" OUT="$out" bash "$here/../clients/examples/import-hubmap.sh" > "$out/table.txt"
 cat "$out/table.txt"
+# The solid organs alone, with the import's default options.
+mkdir "$out/defaults"
+ln -s "$out/meshes" "$out/defaults/meshes"
+python3 - "$out" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1] + "/manifest.json"))
+m["objects"] = [{"name": o["name"], "mesh": o["mesh"]} for o in m["objects"]
+                if not (o["name"].endswith("intestine") or o["name"].startswith("ureter"))]
+json.dump(m, open(sys.argv[1] + "/defaults/manifest.json", "w"))
+PY
+"$1" scene-import --manifest "$out/defaults/manifest.json" --scene-out "$out/defaults/scene.json" --quiet
 python3 - "$out" <<'PY'
 import hashlib, json, sys
 out = sys.argv[1]
 report = json.load(open(out + "/report.json"))
 scene = json.load(open(out + "/scene.json"))
+defaults = {o["name"]: o["parts"] for o in json.load(open(out + "/defaults/scene.json"))["objects"]}
 # SHA-256 of each solid organ's parts (json.dumps, sorted keys) as the cell
 # decomposition gave them at commit bf60a3c, before tubes had a method of
 # their own: a solid organ must be decomposed as before.
@@ -40,7 +54,7 @@ for name, o in objects.items():
     if o["coverage"] < 0.999:
         failures.append("%s: coverage %.5f" % (name, o["coverage"]))
     if name in solid:
-        digest = hashlib.sha256(json.dumps(parts[name], sort_keys=True).encode()).hexdigest()
+        digest = hashlib.sha256(json.dumps(defaults[name], sort_keys=True).encode()).hexdigest()
         if digest != solid[name]:
             failures.append("%s: its parts changed (sha256 %s)" % (name, digest))
         if o["method"] != "cells" or o["parts"] > 32 or o["excess"] > 0.10:
@@ -59,6 +73,12 @@ for request in ("cholecystectomy", "kidney-approach"):
     plan = json.load(open("%s/plan-%s-imported.json" % (out, request)))
     if not plan["feasible"]:
         failures.append("the %s plan on the imported scene is not feasible" % request)
+    fidelity = json.load(open("%s/fidelity-%s.json" % (out, request)))
+    if fidelity["poses"] != len(plan["trace"]) or fidelity["without_source"]:
+        failures.append("%s: fidelity over %d poses, without source %s"
+                        % (request, fidelity["poses"], fidelity["without_source"]))
+    if fidelity["totals"]["phantom"] + fidelity["totals"]["missed"] > 0.01 * fidelity["totals"]["pairs"]:
+        failures.append("%s: fidelity %s" % (request, fidelity["totals"]))
 if failures:
     sys.exit("\n".join(failures))
 PY

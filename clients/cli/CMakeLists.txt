@@ -9,6 +9,7 @@ add_library(mirsplan_cli_common STATIC
   arguments.cpp
   files.cpp
   inputs.cpp
+  plan_inputs.cpp
   run_command.cpp
   surface_file.cpp)
 # The CLI's own headers are included as "clients/cli/...".
@@ -21,6 +22,7 @@ add_subdirectory(bench)
 add_executable(mirsplan
   cmd_evaluate.cpp
   cmd_export.cpp
+  cmd_fidelity.cpp
   cmd_plan.cpp
   cmd_ports.cpp
   cmd_scene_gen.cpp

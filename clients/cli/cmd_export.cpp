@@ -8,49 +8,9 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
+#include "clients/cli/plan_inputs.h"
 
 namespace mirsplan::cli {
-namespace {
-
-// Reported, then exit 2 (as an invalid document is).
-[[noreturn]] void refuse(const std::string& message) {
-  std::fprintf(stderr, "mirsplan export: %s\n", message.c_str());
-  throw InputError{};
-}
-
-// The file's name without its folder and ".json": names the markups.
-std::string stem_of(const std::string& path) {
-  std::string stem = path.substr(path.find_last_of('/') + 1);
-  const std::size_t json = stem.rfind(".json");
-  return json != std::string::npos && json + 5 == stem.size() ? stem.substr(0, json) : stem;
-}
-
-struct PlanFiles {
-  std::string name;
-  api::json request, result;
-  std::string pointer;  // of the result in its file
-};
-
-// --result is `mirsplan plan`'s result, with --request the plan request it
-// ran; or a plan as GET /v1/plans/{id} gives it, which holds both.
-PlanFiles read_plan_files(const std::string& result_path, const std::string& request_path) {
-  const api::json doc = load_document(result_path, "result");
-  if (doc.is_object() && doc.contains("request") && doc.contains("result")) {
-    if (doc["result"].is_null())
-      refuse("the plan in '" + result_path + "' has no result (status " +
-             doc.value("status", api::json("unknown")).dump() + "): nothing to export");
-    const auto id = doc.find("id");
-    return {id != doc.end() && id->is_string() ? id->get<std::string>() : stem_of(result_path),
-            doc["request"], doc["result"], "/result"};
-  }
-  if (request_path.empty())
-    refuse("--request is required: '" + result_path +
-           "' is a result document, which does not say where the entry point was or which probe "
-           "ran (give the plan request it came from, or the plan as GET /v1/plans/{id} gives it)");
-  return {stem_of(result_path), load_document(request_path, "plan request"), doc, ""};
-}
-
-}  // namespace
 
 int run_export(Arguments& args) {
   std::string result_path, scene_path, request_path, out;
@@ -71,7 +31,7 @@ int run_export(Arguments& args) {
       },
       [&]() -> int {
         const Scene scene = load_scene(scene_path);
-        const PlanFiles files = read_plan_files(result_path, request_path);
+        const PlanFiles files = read_plan_files("export", result_path, request_path);
         const std::string request_name = request_path.empty() ? result_path : request_path;
         const PlanRequest request = validated("plan request '" + request_name + "'", [&] {
           return api::parse_plan_request(files.request, scene);

@@ -11,32 +11,10 @@
 #include "clients/cli/commands.h"
 #include "clients/cli/files.h"
 #include "clients/cli/inputs.h"
+#include "clients/cli/plan_inputs.h"
 
 namespace mirsplan::cli {
 namespace {
-
-std::string folder_of(const std::string& path) {
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
-// The files the manifest names, read from beside it; a missing one is an
-// error at the field that names it.
-api::ImportFiles read_named_files(const api::ImportManifest& manifest, const std::string& folder) {
-  api::ImportFiles files;
-  std::vector<api::FieldError> errors;
-  for (const api::ManifestFile& f : api::manifest_files(manifest)) {
-    std::ifstream in(folder + f.path, std::ios::binary);
-    std::ostringstream bytes;
-    if (in) bytes << in.rdbuf();
-    if (!in || in.bad())
-      errors.push_back({f.pointer, f.path + ": cannot read '" + folder + f.path + "'"});
-    else
-      files.emplace(f.path, bytes.str());
-  }
-  if (!errors.empty()) throw api::ValidationError(errors);
-  return files;
-}
 
 void print_progress(std::size_t done, std::size_t total, const api::json& r) {
   std::fprintf(stderr,
@@ -61,12 +39,9 @@ int run_scene_import(Arguments& args) {
         args.finish();
       },
       [&]() -> int {
-        const api::json doc = load_document(manifest_path, "import manifest");
         const std::string what = "import manifest '" + manifest_path + "'";
-        const api::ImportManifest manifest =
-            validated(what, [&] { return api::parse_import_manifest(doc); });
-        const api::ImportFiles files =
-            validated(what, [&] { return read_named_files(manifest, folder_of(manifest_path)); });
+        const api::ImportManifest manifest = load_manifest(manifest_path);
+        const api::ImportFiles files = read_manifest_files(manifest, manifest_path);
         const ThreadPool pool(hardware_threads());
         api::ImportProgress progress;
         if (!quiet) progress = print_progress;

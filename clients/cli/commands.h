@@ -45,6 +45,7 @@ int run_command(const char* name, const std::function<void()>& parse,
 int run_plan(Arguments& args);
 int run_evaluate(Arguments& args);
 int run_export(Arguments& args);
+int run_fidelity(Arguments& args);
 int run_ports(Arguments& args);
 int run_scene_gen(Arguments& args);
 int run_scene_import(Arguments& args);

@@ -17,6 +17,9 @@ void usage() {
       "  evaluate   --scene S.json --request E.json [--out answer.json]\n"
       "  export     --result R.json --scene S.json [--request Q.json] --format slicer|stl|csv "
       "--out FILE\n"
+      "  fidelity   --manifest M.json --scene S.json (--result R.json [--request Q.json] | "
+      "--request PATH.json)\n"
+      "             [--out report.json] [--quiet]\n"
       "  ports      --scene S.json --request P.json [--surface skin.stl] [--out ports.json] "
       "[--quiet]\n"
       "  scene-gen  [--seed N] [--organs K] [--points P] [--clutter N] [--scene-out S.json] "
@@ -32,6 +35,8 @@ void usage() {
       "  bench      evaluate [--scene S.json --request R.json] [--poses N] [--repeats K] [--json]\n"
       "  bench      replan [--scene S.json --request R.json] [--seeds N] [--moves M] [--json]\n"
       "  bench      ingest [--scene S.json | --points P] [--repeats K] [--json]\n"
+      "  bench      fidelity --manifest M.json --scene S.json --requests A.json,B.json [--paths N] "
+      "[--seed K] [--json]\n"
       "  bench      ports [--anatomy DIR] [--near x,y,z] [--radius R] [--spacing S] "
       "[--png-dir D] [--json]\n"
       "\n"
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
   if (command == "plan") return mirsplan::cli::run_plan(args);
   if (command == "evaluate") return mirsplan::cli::run_evaluate(args);
   if (command == "export") return mirsplan::cli::run_export(args);
+  if (command == "fidelity") return mirsplan::cli::run_fidelity(args);
   if (command == "ports") return mirsplan::cli::run_ports(args);
   if (command == "scene-gen") return mirsplan::cli::run_scene_gen(args);
   if (command == "scene-import") return mirsplan::cli::run_scene_import(args);

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # Imports the HuBMAP Visible Human Male organ meshes (../shared beside the
 # checkout, or MIRSPLAN_SHARED_DIR) with clients/examples/hubmap-vh-male.manifest.json
-# (the intestines and ureters decomposed as tubes, along their centrelines),
-# then plans the data set's two requests on the imported scene and, for
-# comparison, on its hand-made scene.json.
+# (the intestines and ureters decomposed as tubes, along their centrelines;
+# the solid organs and the colon cut finer than the defaults, so that the
+# model keeps within 1 % of the true surfaces: docs/fidelity.md), then plans
+# the data set's two requests on the imported scene and, for comparison, on
+# its hand-made scene.json, and checks each imported plan against the true
+# organ surfaces (mirsplan fidelity).
 #
 # The HuBMAP body frame is +x left, +y superior, +z anterior ("LSA" in the
 # manifest); the import writes LPS, so the request (given in the body frame)
 # is turned into LPS too: (x, y, z) -> (x, -z, y).
 #
-# Output in OUT (default build/import-hubmap): scene.json, report.json, and
-# per request R (cholecystectomy, kidney-approach): R.lps.json,
-# plan-R-imported.json, plan-R-shipped.json.
+# Output in OUT (default build/import-hubmap): manifest.json (beside a link
+# to the meshes, for mirsplan fidelity and bench fidelity), scene.json,
+# report.json, and per request R (cholecystectomy, kidney-approach):
+# R.lps.json, plan-R-imported.json, plan-R-shipped.json, fidelity-R.json.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
@@ -24,11 +28,9 @@ mkdir -p "$out"
 
 # The manifest names meshes/<organ>.stl relative to its folder: lay it
 # beside the data set's meshes without copying them.
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cp "$here/hubmap-vh-male.manifest.json" "$work/manifest.json"
-ln -s "$data/meshes" "$work/meshes"
-"$mirsplan" scene-import --manifest "$work/manifest.json" \
+cp "$here/hubmap-vh-male.manifest.json" "$out/manifest.json"
+ln -sfn "$data/meshes" "$out/meshes"
+"$mirsplan" scene-import --manifest "$out/manifest.json" \
   --scene-out "$out/scene.json" --report "$out/report.json"
 
 # The requests are given in the body frame: turn them into LPS too.
@@ -52,6 +54,10 @@ PY
   echo "== $request on the shipped scene.json ==" >&2
   "$mirsplan" plan --scene "$data/scene.json" --request "$data/requests/$request.json" \
     --out "$out/plan-$request-shipped.json" --quiet
+  echo "== $request on the imported scene against the true surfaces ==" >&2
+  "$mirsplan" fidelity --manifest "$out/manifest.json" --scene "$out/scene.json" \
+    --result "$out/plan-$request-imported.json" --request "$out/$request.lps.json" \
+    --out "$out/fidelity-$request.json"
 done
 python3 - "$out" <<'PY'
 import json, sys
@@ -69,4 +75,7 @@ for request in ("cholecystectomy", "kidney-approach"):
         plan = json.load(open("%s/plan-%s-%s.json" % (out, request, name)))
         print("%s on the %s scene: cost %.4f (initial %.4f), feasible %s"
               % (request, name, plan["cost"], plan["initial_cost"], plan["feasible"]))
+    totals = json.load(open("%s/fidelity-%s.json" % (out, request)))["totals"]
+    print("%s against the true surfaces: %d contact pairs, %d phantom, %d missed"
+          % (request, totals["pairs"], totals["phantom"], totals["missed"]))
 PY

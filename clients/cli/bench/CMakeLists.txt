@@ -15,6 +15,7 @@ add_library(mirsplan_bench STATIC
   cmd_bench.cpp
   cmd_bench_compare.cpp
   cmd_bench_evaluate.cpp
+  cmd_bench_fidelity.cpp
   cmd_bench_ingest.cpp
   cmd_bench_optimum.cpp
   cmd_bench_pd.cpp

@@ -19,6 +19,9 @@ int bench_replan(Arguments& args);
 // mirsplan bench ingest (cmd_bench_ingest.cpp): parse, hulls, broad phase and stored text of a
 // large scene, the old way and the new way.
 int bench_ingest(Arguments& args);
+// mirsplan bench fidelity (cmd_bench_fidelity.cpp): model against true surfaces, plans and random
+// paths.
+int bench_fidelity(Arguments& args);
 // mirsplan bench ports (cmd_bench_ports.cpp): the port search on a real abdomen.
 int bench_ports(Arguments& args);
 struct Workload;

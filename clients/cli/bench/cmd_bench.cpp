@@ -124,6 +124,7 @@ int run_bench(Arguments& args) {
   if (!words.empty() && words[0] == "optimum") return bench_optimum(args);
   if (!words.empty() && words[0] == "ingest") return bench_ingest(args);
   if (!words.empty() && words[0] == "ports") return bench_ports(args);
+  if (!words.empty() && words[0] == "fidelity") return bench_fidelity(args);
   std::fprintf(stderr,
                "usage: mirsplan bench table1 [--scene S.json --request R.json] "
                "[--seeds N] [--cells DxS,...] [--method M | --compare A,B,...] [--json]\n"
@@ -137,6 +138,8 @@ int run_bench(Arguments& args) {
                "[--moves M] [--json]\n"
                "       mirsplan bench ingest [--scene S.json | --points P] [--repeats K] "
                "[--json]\n"
+               "       mirsplan bench fidelity --manifest M.json --scene S.json --requests "
+               "A.json,B.json [--paths N] [--seed K] [--json]\n"
                "       mirsplan bench ports [--anatomy DIR] [--near x,y,z] [--radius R] "
                "[--spacing S] [--max-evaluations N] [--png-dir D] [--json]\n");
   return 2;

@@ -608,3 +608,91 @@ TEST_F(CliExport, BadInputExitsTwoNamingTheFlagAndWritesNothing) {
 
 }  // namespace
 }  // namespace mirsplan
+
+namespace mirsplan {
+namespace {
+
+// mirsplan fidelity (issue 28, item 4): the imported box and ball are
+// convex, so their hulls are exactly their surfaces and model and truth agree.
+class CliFidelity : public Cli {
+ protected:
+  void imported() {
+    fs::create_directories(path("meshes"));
+    write_import([&](const std::string& n, const std::string& t) { write(n, t); });
+    const CommandRun r = run("scene-import --manifest m.json --scene-out s.json --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Tips every mm from x = -5.5 to 41.5 along the line through both organs.
+    write("p.json", R"({"entry_point": [-8, 5, 5], "steps": 48,
+                        "control_points": [[-5.5, 5, 5], [41.5, 5, 5]]})");
+  }
+};
+
+TEST_F(CliFidelity, StraightPathThroughTwoConvexOrgansAgreesPoseByPose) {
+  imported();
+  const CommandRun r =
+      run("fidelity --manifest m.json --scene s.json --request p.json --out f.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json f = api::parse_json_text(test::read_file(path("f.json")));
+  EXPECT_EQ(f["poses"], 48);
+  EXPECT_EQ(f["threshold_mm"], 0.5);
+  EXPECT_TRUE(f["without_source"].empty());
+  ASSERT_EQ(f["by_object"].size(), 2u);
+  // The box is entered from x = 0: the 42 tips at x = 0.5 .. 41.5 touch it.
+  EXPECT_EQ(f["by_object"][0]["name"], "liver");
+  EXPECT_EQ(f["by_object"][0]["pairs"], 42);
+  EXPECT_NEAR(f["by_object"][0]["max_true_depth"].get<double>(), 5.0, 0.05);
+  EXPECT_GT(f["by_object"][1]["pairs"].get<int>(), 10);
+  EXPECT_EQ(f["totals"]["phantom"], 0);
+  EXPECT_EQ(f["totals"]["missed"], 0);
+  // The tip at x = 3.5 is 3.5 mm into the box: its deepest point.
+  const api::json& pose = f["trace"][9];
+  EXPECT_NEAR(pose["tip"][0].get<double>(), 3.5, 1e-12);
+  ASSERT_EQ(pose["organs"].size(), 1u);
+  EXPECT_EQ(pose["organs"][0]["agreement"], "contact");
+  EXPECT_NEAR(pose["organs"][0]["true_distance"].get<double>(), -3.5, 0.05);
+  EXPECT_NE(r.err.find("liver"), std::string::npos) << r.err;  // the summary's row
+}
+
+TEST_F(CliFidelity, TakesAPlanResultWithItsRequest) {
+  imported();
+  write("r.json", R"({"entry_point": [-8, 5, 5], "start": [-5, 5, 5], "goal": [42, 5, 5],
+                      "steps": 30, "optimizer": {"max_evaluations": 60}})");
+  ASSERT_EQ(run("plan --scene s.json --request r.json --out result.json --quiet").exit_code, 0);
+  const CommandRun r = run(
+      "fidelity --manifest m.json --scene s.json --result result.json --request r.json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const api::json f = api::parse_json_text(r.out);  // stdout without --out
+  const api::json result = api::parse_json_text(test::read_file(path("result.json")));
+  EXPECT_EQ(f["poses"], 30);
+  EXPECT_EQ(f["trace"][29]["tip"], result["trace"][29]["tip"]);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // Without its request a result says too little.
+  const CommandRun bare = run("fidelity --manifest m.json --scene s.json --result result.json");
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_NE(bare.err.find("--request is required"), std::string::npos) << bare.err;
+}
+
+TEST_F(CliFidelity, BadInputExitsTwoNamingTheFieldAndWritesNothing) {
+  imported();
+  write("out.json", R"({"entry_point": [-8, 5, 5], "control_points": [[-5, 5, 5], [900, 5, 5]]})");
+  const CommandRun outside =
+      run("fidelity --manifest m.json --scene s.json --request out.json --out f.json");
+  EXPECT_EQ(outside.exit_code, 2);
+  EXPECT_NE(outside.err.find("/control_points/1"), std::string::npos) << outside.err;
+  EXPECT_NE(outside.err.find("outside the default box"), std::string::npos) << outside.err;
+  EXPECT_FALSE(fs::exists(path("f.json")));
+  const CommandRun neither = run("fidelity --manifest m.json --scene s.json");
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("--result"), std::string::npos) << neither.err;
+  write("other.json",
+        R"({"name": "x", "objects": [{"name": "kidney_left", "mesh": "meshes/box.stl"}]})");
+  const CommandRun unmatched =
+      run("fidelity --manifest other.json --scene s.json --request p.json --out f.json");
+  EXPECT_EQ(unmatched.exit_code, 2);
+  EXPECT_NE(unmatched.err.find("names none of the scene's objects"), std::string::npos)
+      << unmatched.err;
+  EXPECT_FALSE(fs::exists(path("f.json")));
+}
+
+}  // namespace
+}  // namespace mirsplan
