@@ -6,9 +6,11 @@ import { gradientCss, niceMax } from "./lib/colors";
 import { download, fmt, h } from "./lib/dom";
 import { portSearchBody } from "./lib/ports";
 import { boxOf, buildRequest, defaultForm, pointOf, requestToForm, setPoint, type FormState, type PointName } from "./lib/request";
+import { flagCounts, type PoseFlag } from "./lib/fidelity";
 import { parseRoute, routeHash, type Route } from "./lib/router";
 import type { RankedPort, SceneGeometry, SceneSummary, Vec3 } from "./lib/types";
 import { ComparePanel, COMPARE_COLORS } from "./panels/compare";
+import { FidelityPanel } from "./panels/fidelity";
 import { HistoryPanel } from "./panels/history";
 import { PortsPanel } from "./panels/ports";
 import { Legend } from "./panels/legend";
@@ -17,7 +19,9 @@ import { RunPanel } from "./panels/run";
 import { ScenesPanel } from "./panels/scenes";
 import { SetupForm } from "./panels/setup";
 import type { OrganInfo } from "./panels/summary";
-import { Viewer, type MarkerName } from "./view/viewer";
+import { SurfacesToggle } from "./panels/surfaces";
+import { ViewKey } from "./panels/view-key";
+import { Viewer, type CurveSpec, type MarkerName } from "./view/viewer";
 
 interface LoadedScene {
   summary: SceneSummary | null;
@@ -36,6 +40,11 @@ export class App {
   private result: ResultPanel;
   private compare: ComparePanel;
   private legend: Legend;
+  private surfaces: SurfacesToggle;
+  private fidelity: FidelityPanel;
+  private viewKey: ViewKey;
+  private curve: CurveSpec | null = null; // the open plan's curve as drawn, before any flags
+  private flags: Record<PoseFlag, number> | null = null; // the surface check's on that curve
   private pdScale: HTMLElement;
   private viewStatus: HTMLElement;
   private viewEmpty: HTMLElement;
@@ -85,8 +94,13 @@ export class App {
     this.viewStatus = h("div", { class: "view-status", role: "status" });
     this.viewEmpty = h("div", { class: "view-empty" });
     this.viewerEl.append(this.viewStatus, this.viewEmpty);
-    // The legend and the PD scale sit below the canvas, so they never cover the scene.
-    const foot = h("div", { class: "view-foot" }, this.legend.el, this.pdScale);
+    this.viewKey = new ViewKey();
+    this.surfaces = new SurfacesToggle(
+      { error: (e) => this.error(e), info: (t) => this.info(t), shown: (on) => this.viewKey.setSurfaces(on) },
+      this.viewer,
+    );
+    // The legend, the PD scale and the key sit below the canvas, so they never cover the scene.
+    const foot = h("div", { class: "view-foot" }, this.legend.el, this.pdScale, this.viewKey.el);
     this.viewerEl.addEventListener("keydown", (e) => {
       if (e.key === "+" || e.key === "=") this.viewer.zoom(0.85);
       else if (e.key === "-" || e.key === "_") this.viewer.zoom(1 / 0.85);
@@ -106,10 +120,11 @@ export class App {
     const png = h("button", { type: "button", dataset: { testid: "save-png" } }, "Save PNG");
     png.addEventListener("click", () => {
       const caption = `mirsplan, LPS mm · ${this.sceneLabel()}${this.openPlanId ? ` · plan ${this.openPlanId}` : ""}`;
-      download(`mirsplan-${this.openPlanId ?? this.scene?.id ?? "view"}.png`, this.viewer.toPng(caption, this.pdScale.hidden ? null : this.pdTop));
+      const key = { surfaces: this.surfaces.on, flags: this.flags };
+      download(`mirsplan-${this.openPlanId ?? this.scene?.id ?? "view"}.png`, this.viewer.toPng(caption, this.pdScale.hidden ? null : this.pdTop, key));
     });
     viewSection.append(
-      h("div", { class: "view-tools", role: "toolbar", "aria-label": "View" }, reset, zin, zout, this.pointsBtn, png, h("span", { class: "hint" }, "Drag: orbit · right-drag: pan · wheel: zoom · drag a marker")),
+      h("div", { class: "view-tools", role: "toolbar", "aria-label": "View" }, reset, zin, zout, this.pointsBtn, this.surfaces.button, png, this.surfaces.note, h("span", { class: "hint" }, "Drag: orbit · right-drag: pan · wheel: zoom · drag a marker")),
       this.viewerEl,
       foot,
     );
@@ -160,9 +175,20 @@ export class App {
       {
         replan: (p) => void this.replan(p),
         probeAt: (u) => (this.viewerEl.dataset.probeU = u),
+        surfaceCheck: (p) => {
+          this.fidelity.show(p.plan);
+          return this.fidelity.el;
+        },
       },
       this.viewer,
     );
+    this.fidelity = new FidelityPanel({
+      sourcesState: (id) => this.surfaces.state(id),
+      noSources: (id) => this.surfaces.markNone(id),
+      checked: (planId, _report, flags) => this.showFlags(planId, flags),
+      error: (e) => this.error(e),
+      organColor: (n) => this.viewer.organColor(n),
+    });
     this.compare = new ComparePanel({ open: (id) => this.go({ kind: "plan", id }) }, (n) => this.viewer.organColor(n));
     side.append(this.scenes.el, this.setup.el, this.run.el, this.ports.el, this.history.el);
     this.sceneBlocks = [this.setup.el, this.run.el, this.ports.el, this.history.el];
@@ -220,6 +246,9 @@ export class App {
         this.scene = null;
         this.viewer.clearScene();
         this.legend.set([]);
+        this.surfaces.setScene(null);
+        this.viewKey.setSurfaces(false);
+        this.setCurve(null);
         this.showScene(false);
         this.setViewEmpty("No scene open. Choose one in the list, or upload a scene document or a mesh manifest.");
         this.showResults(null);
@@ -235,7 +264,7 @@ export class App {
         if (stale()) return;
         this.run.reset();
         this.showResults(null);
-        this.viewer.setCurves([]);
+        this.setCurve(null);
         this.viewer.setProbe(null);
         this.pdScale.hidden = true;
         delete this.viewerEl.dataset.probeU;
@@ -279,6 +308,7 @@ export class App {
         this.pdScale.hidden = true;
         this.compare.show([a, b], this.organs());
         this.showResults("compare");
+        this.setCurve(null);
         this.viewer.setCurves(
           [a, b].flatMap((p, i) => (p.plan.result ? [{ id: p.plan.id, result: p.plan.result, color: COMPARE_COLORS[i], pdMax: 1 }] : [])),
         );
@@ -305,6 +335,7 @@ export class App {
     this.viewEmpty.textContent = text ?? "";
     this.viewEmpty.hidden = text === null;
     for (const b of this.viewButtons) b.disabled = text !== null;
+    this.surfaces.setViewReady(text === null);
   }
 
   private showScene(on: boolean): void {
@@ -330,6 +361,8 @@ export class App {
     this.viewer.clearScene();
     this.ports.reset();
     this.legend.set([]);
+    this.surfaces.setScene(null);
+    this.viewKey.setSurfaces(false);
     this.pointsBtn.setAttribute("aria-pressed", "false");
     this.pointsBtn.textContent = "Show raw points";
     let summary: SceneSummary | null = null;
@@ -352,6 +385,7 @@ export class App {
     this.showScene(true);
     this.setViewEmpty(geometry ? null : "The plan's scene was deleted: its organs cannot be drawn.");
     this.scene = { id, data: { summary, geometry, withPoints: null } };
+    this.surfaces.setScene(geometry ? id : null);
     this.history.setScene(id);
     if (geometry) {
       this.viewer.setScene(geometry);
@@ -481,7 +515,7 @@ export class App {
     const running = p.plan.status === "queued" || p.plan.status === "running";
     if (running) {
       this.showResults(null);
-      this.viewer.setCurves([]);
+      this.setCurve(null);
       this.viewer.setProbe(null);
       this.pdScale.hidden = true;
       return;
@@ -492,7 +526,7 @@ export class App {
       const maxPd = Math.max(0, ...r.trace.map((s) => s.pd));
       const top = niceMax(maxPd);
       this.pdTop = top;
-      this.viewer.setCurves([{ id: p.plan.id, result: r, color: "pd", pdMax: top }]);
+      this.setCurve({ id: p.plan.id, result: r, color: "pd", pdMax: top });
       this.pdScale.replaceChildren(
         h("div", { class: "pd-label" }, "Curve colour: pose PD (stiffness × depth)"),
         h(
@@ -504,9 +538,25 @@ export class App {
       );
       this.pdScale.hidden = false;
     } else {
-      this.viewer.setCurves([]);
+      this.setCurve(null);
       this.viewer.setProbe(null);
       this.pdScale.hidden = true;
     }
+  }
+
+  /** The open plan's curve, drawn without flags (null: none). */
+  private setCurve(c: CurveSpec | null): void {
+    this.curve = c;
+    this.flags = null;
+    this.viewKey.setFlags(null);
+    this.viewer.setCurves(c ? [c] : []);
+  }
+
+  /** The surface check's flags on the open plan's curve. */
+  private showFlags(planId: string, flags: (PoseFlag | null)[] | null): void {
+    if (!this.curve || this.curve.id !== planId || this.openPlanId !== planId) return;
+    this.flags = flags ? flagCounts(flags) : null;
+    this.viewer.setCurves([{ ...this.curve, flags: flags ?? undefined }]);
+    this.viewKey.setFlags(this.flags);
   }
 }

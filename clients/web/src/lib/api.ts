@@ -4,7 +4,7 @@
 import { attachmentName, type ExportFormat } from "./exports";
 import { parseWithRaw, type RawJson } from "./json-raw";
 import { SseParser, type SseEvent } from "./sse";
-import type { Page, Plan, PlanStatus, PortSearch, Problem, SceneGeometry, SceneSummary } from "./types";
+import type { FidelityReport, Page, Plan, PlanStatus, PortSearch, Problem, SceneGeometry, SceneSources, SceneSummary } from "./types";
 
 const TOKEN_KEY = "mirsplan.token";
 
@@ -103,6 +103,11 @@ export const api = {
   deleteScene: (id: string) => json<void>("DELETE", `/v1/scenes/${enc(id)}`),
   geometry: (id: string, points: boolean) =>
     json<SceneGeometry>("GET", `/v1/scenes/${enc(id)}/geometry${points ? "?points=true" : ""}`),
+  /** The organs' true surfaces of a scene imported from meshes (409 for one uploaded as hulls). */
+  sources: (id: string) => json<SceneSources>("GET", `/v1/scenes/${enc(id)}/sources`),
+  /** The model against the true surfaces along a plan's poses (409 for a scene without sources). */
+  fidelity: (sceneId: string, body: { plan_id: string } | Record<string, unknown>) =>
+    json<FidelityReport>("POST", `/v1/scenes/${enc(sceneId)}/fidelity`, body),
   createPlan: (request: Record<string, unknown>) => json<Plan>("POST", "/v1/plans", request),
   listPlans: (sceneId: string, status?: PlanStatus | "", pageToken?: string) => {
     const q = new URLSearchParams({ scene_id: sceneId, limit: "50" });

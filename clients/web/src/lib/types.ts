@@ -197,3 +197,51 @@ export interface Page<T> {
   items: T[];
   next_page_token: string | null;
 }
+
+/** GET /v1/scenes/{id}/sources: each organ's true surface (the mesh it was imported from), flat arrays. */
+export interface SourceObject {
+  name: string;
+  vertices: number[];
+  triangles: number[];
+}
+
+export interface SceneSources {
+  objects: SourceObject[];
+}
+
+/** A pose's verdict on one organ in POST /v1/scenes/{id}/fidelity. */
+export type Agreement = "contact" | "clear" | "graze" | "phantom" | "missed";
+
+export interface FidelityCounts {
+  pairs: number;
+  phantom: number;
+  missed: number;
+  rate: number;
+  max_model_depth: number;
+  max_true_depth: number;
+}
+
+export interface FidelityObject extends FidelityCounts {
+  name: string;
+  /** false: the organ has no true surface, so it is not measured. */
+  source: boolean;
+}
+
+export interface FidelityPose {
+  u?: number;
+  tip: Vec3;
+  organs: { name: string; model_depth: number; true_distance: number; agreement: Agreement }[];
+}
+
+export interface FidelityReport {
+  scene_id: string;
+  plan_id?: string;
+  threshold_mm: number;
+  tolerance_mm: number;
+  cutoff_mm: number;
+  poses: number;
+  totals: FidelityCounts;
+  by_object: FidelityObject[];
+  without_source: string[];
+  trace: FidelityPose[];
+}

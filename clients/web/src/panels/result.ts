@@ -1,6 +1,6 @@
-// The result of one plan: costs, feasibility, the per-organ table, the probe
-// at a chosen u (slider, play), PD along u stacked by organ, download,
-// re-plan from it.
+// The result of one plan: costs, feasibility, the per-organ table, the check
+// against the true surfaces (the host's), the probe at a chosen u (slider,
+// play), PD along u stacked by organ, download, re-plan from it.
 
 import type { PlanWithRaw } from "../lib/api";
 import { download, fmt, h } from "../lib/dom";
@@ -15,6 +15,8 @@ export interface ResultHost {
   replan(p: PlanWithRaw): void;
   /** The probe was drawn at the pose with this u (as the slider writes it) and tip. */
   probeAt(u: string, tip: Vec3): void;
+  /** The surface check's section for this plan (shown below the organ table), or null. */
+  surfaceCheck(p: PlanWithRaw): HTMLElement | null;
 }
 
 export class ResultPanel {
@@ -70,6 +72,8 @@ export class ResultPanel {
     };
     this.body.append(costList(p, r));
     this.body.append(h("h3", {}, "Organs"), organTable(p, r, organs, (n) => this.viewer.organColor(n)));
+    const check = this.host.surfaceCheck(p);
+    if (check) this.body.append(check);
 
     // The probe at u.
     this.slider = h("input", { id: "u-slider", type: "range", min: "0", max: "1", step: "any", value: "0", dataset: { testid: "u-slider" } });

@@ -1,14 +1,20 @@
 // The PNG of the view: the rendered 3D canvas with the organ legend, the PD
-// colour scale (when a curve is coloured by it) and a caption drawn on top,
+// colour scale (when a curve is coloured by it), the key of the true surfaces
+// and of the surface check's flags (when shown) and a caption drawn on top,
 // so the picture explains itself outside the page.
 
 import { rgbCss, scaleColor, type Rgb } from "../lib/colors";
+import { FLAG_COLORS, type PoseFlag } from "../lib/fidelity";
 
 export interface SnapshotInfo {
   caption: string;
   organs: { name: string; color: Rgb; visible: boolean }[];
   /** The top of the PD scale, or null when no curve is coloured by PD. */
   pdMax: number | null;
+  /** The organs' true surfaces are drawn (as wireframes). */
+  surfaces?: boolean;
+  /** The surface check's flagged poses on the curve, or null. */
+  flags?: Record<PoseFlag, number> | null;
 }
 
 export function composePng(gl: HTMLCanvasElement, info: SnapshotInfo): string {
@@ -42,6 +48,37 @@ export function composePng(gl: HTMLCanvasElement, info: SnapshotInfo): string {
   }
 
   const cssH = c.height / s;
+  // The key's lines, above the PD scale's box at the bottom left.
+  const lines: { color: Rgb | null; text: string }[] = [];
+  if (info.surfaces) lines.push({ color: null, text: "wireframe: true surface · filled: convex hulls" });
+  if (info.flags) {
+    lines.push({ color: FLAG_COLORS.phantom, text: `phantom pose (hulls say contact, truly clear): ${info.flags.phantom}` });
+    lines.push({ color: FLAG_COLORS.missed, text: `missed pose (truly inside, hulls say clear): ${info.flags.missed}` });
+  }
+  if (lines.length) {
+    const w = 34 + Math.max(...lines.map((l) => g.measureText(l.text).width)) + 10;
+    const h = 10 + 18 * lines.length;
+    const y0 = cssH - (info.pdMax !== null ? 64 : 10) - h;
+    g.fillStyle = "rgba(15, 20, 25, 0.85)";
+    g.fillRect(10, y0, w, h);
+    lines.forEach((l, i) => {
+      const y = y0 + 5 + 18 * i + 9;
+      if (l.color) {
+        g.fillStyle = rgbCss(l.color);
+        g.fillRect(18, y - 4, 12, 8);
+      } else {
+        g.strokeStyle = "#e6edf3";
+        g.lineWidth = 1;
+        g.strokeRect(18.5, y - 5.5, 11, 11);
+        g.beginPath();
+        g.moveTo(18.5, y + 5.5);
+        g.lineTo(29.5, y - 5.5);
+        g.stroke();
+      }
+      g.fillStyle = "#e6edf3";
+      g.fillText(l.text, 36, y);
+    });
+  }
   if (info.pdMax !== null) {
     const x = 10, y = cssH - 56, w = 220;
     g.fillStyle = "rgba(15, 20, 25, 0.85)";

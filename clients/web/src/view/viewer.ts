@@ -1,6 +1,8 @@
-// The 3D view: the organs' hulls, raw points, the patient axes, the box,
-// the set-up's markers (pickable on a surface, draggable), the plans' tip
-// curves with their control points, and the probe. Renders on demand.
+// The 3D view: the organs' hulls, raw points, their true surfaces (wireframe),
+// the patient axes, the box, the set-up's markers (pickable on a surface,
+// draggable), the plans' tip curves with their control points (poses the
+// surface check flags thicker, in the flag's colour), and the probe. Renders
+// on demand.
 
 import {
   AmbientLight,
@@ -36,11 +38,13 @@ import {
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { organColor, pdColor, rgbHex, type Rgb } from "../lib/colors";
 import { boxCenter, boxSize, decodeParts, decodePoints, toBufferGeometry } from "../lib/geometry";
+import { FLAG_COLORS, type PoseFlag } from "../lib/fidelity";
+import { decodeSurface, surfaceTint } from "../lib/surfaces";
 import { tubeArrays } from "../lib/tube";
 import type { HeatMap } from "../lib/ports";
-import type { Box, PlanResult, SceneGeometry, Vec3 } from "../lib/types";
+import type { Box, PlanResult, SceneGeometry, SceneSources, Vec3 } from "../lib/types";
 import { makeAxes } from "./axes";
-import { composePng } from "./snapshot";
+import { composePng, type SnapshotInfo } from "./snapshot";
 
 export type MarkerName = "entry_point" | "start" | "goal";
 
@@ -52,6 +56,8 @@ export interface CurveSpec {
   /** "pd": coloured by the pose's PD on the scale 0..pdMax; else one colour. */
   color: "pd" | Rgb;
   pdMax: number;
+  /** Per pose of the trace: the surface check's flag (drawn thicker, in its colour), or null. */
+  flags?: (PoseFlag | null)[];
 }
 
 export interface ProbeSpec {
@@ -65,6 +71,7 @@ export interface ProbeSpec {
 interface OrganEntry {
   mesh: Mesh;
   points: Points | null;
+  surface: Mesh | null;
   color: Rgb;
   visible: boolean;
 }
@@ -83,6 +90,7 @@ export class Viewer {
   private markerGroup = new Group();
   private curveGroup = new Group();
   private portGroup = new Group(); // a port search's candidates on the wall
+  private surfaceGroup = new Group(); // the organs' true surfaces
   private probeMesh: Mesh | null = null;
   private markers = new Map<MarkerName, Mesh>();
   private bounds: Box | null = null;
@@ -115,7 +123,7 @@ export class Viewer {
     const key = new DirectionalLight(0xffffff, 1.6);
     key.position.set(0.3, -1, 0.6);
     this.camera.add(key);
-    this.scene.add(this.camera, this.organGroup, this.decor, this.markerGroup, this.curveGroup, this.portGroup);
+    this.scene.add(this.camera, this.organGroup, this.surfaceGroup, this.decor, this.markerGroup, this.curveGroup, this.portGroup);
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.listenToKeyEvents(container);
     this.controls.addEventListener("change", () => this.requestRender());
@@ -154,15 +162,16 @@ export class Viewer {
   }
 
   /** The view as a PNG data URL with its legend and scale (rendered first, so it is current). */
-  toPng(caption: string, pdMax: number | null): string {
+  toPng(caption: string, pdMax: number | null, key: Pick<SnapshotInfo, "surfaces" | "flags"> = { surfaces: false, flags: null }): string {
     this.renderer.render(this.scene, this.camera);
     const organs = [...this.organs].map(([name, o]) => ({ name, color: o.color, visible: o.visible }));
-    return composePng(this.canvas, { caption, organs, pdMax });
+    return composePng(this.canvas, { caption, organs, pdMax, ...key });
   }
 
   // ---------------------------------------------------------------- the scene
 
   setScene(geometry: SceneGeometry): void {
+    this.setSources(null);
     this.clearGroup(this.organGroup);
     this.organs.clear();
     this.drawnOnce = false;
@@ -184,7 +193,7 @@ export class Viewer {
       mesh.name = obj.name;
       mesh.renderOrder = 1;
       this.organGroup.add(mesh);
-      this.organs.set(obj.name, { mesh, points: null, color, visible: true });
+      this.organs.set(obj.name, { mesh, points: null, surface: null, color, visible: true });
     });
     this.clearGroup(this.decor);
     this.decor.add(makeAxes(geometry.bounds));
@@ -193,6 +202,7 @@ export class Viewer {
   }
 
   clearScene(): void {
+    this.setSources(null);
     this.clearGroup(this.organGroup);
     this.organs.clear();
     this.clearGroup(this.decor);
@@ -221,6 +231,7 @@ export class Viewer {
     o.visible = visible;
     o.mesh.visible = visible;
     if (o.points) o.points.visible = visible;
+    if (o.surface) o.surface.visible = visible;
     this.requestRender();
   }
 
@@ -247,6 +258,40 @@ export class Viewer {
         o.points = pts;
         this.organGroup.add(pts);
       }
+    }
+    this.requestRender();
+  }
+
+  /**
+   * Draws each organ's true surface as a wireframe in a paler tint of its
+   * colour over its hulls, or removes them with null. The container's
+   * data-sources and data-source-triangles count what is drawn.
+   */
+  setSources(sources: SceneSources | null): void {
+    this.clearGroup(this.surfaceGroup);
+    for (const o of this.organs.values()) o.surface = null;
+    delete this.container.dataset.sources;
+    delete this.container.dataset.sourceTriangles;
+    if (sources) {
+      let triangles = 0;
+      for (const obj of sources.objects) {
+        const s = decodeSurface(obj);
+        const o = this.organs.get(obj.name);
+        const g = new BufferGeometry();
+        g.setAttribute("position", new BufferAttribute(s.positions, 3));
+        g.setIndex(new BufferAttribute(s.indices, 1));
+        const color = surfaceTint(o?.color ?? [200, 200, 200]);
+        const mesh = new Mesh(g, new MeshBasicMaterial({ color: rgbHex(color), wireframe: true, transparent: true, opacity: 0.7, depthWrite: false }));
+        mesh.name = `${obj.name} (true surface)`;
+        mesh.renderOrder = 1.5;
+        mesh.raycast = () => {}; // picks land on the hulls, the model the planner uses
+        mesh.visible = o?.visible ?? true;
+        if (o) o.surface = mesh;
+        this.surfaceGroup.add(mesh);
+        triangles += s.triangles;
+      }
+      this.container.dataset.sources = String(sources.objects.length);
+      this.container.dataset.sourceTriangles = String(triangles);
     }
     this.requestRender();
   }
@@ -407,17 +452,30 @@ export class Viewer {
 
   setCurves(curves: CurveSpec[]): void {
     this.clearGroup(this.curveGroup);
+    delete this.container.dataset.flagged;
     const r = this.markerRadius;
+    let flagged = 0;
     for (const c of curves) {
       const tips = c.result.trace.map((s) => s.tip);
       const t = tubeArrays(tips, r * 0.45, 10);
+      const flags = c.flags && c.flags.length === tips.length ? c.flags : null;
+      // A flagged pose's ring twice as wide: the flag shows in its shape, not only its colour.
+      flags?.forEach((f, i) => {
+        if (!f) return;
+        flagged++;
+        for (let k = 0; k < t.sides; k++) {
+          const o = (i * t.sides + k) * 3;
+          for (let d = 0; d < 3; d++) t.positions[o + d] = tips[i][d] + (t.positions[o + d] - tips[i][d]) * 2;
+        }
+      });
       const g = new BufferGeometry();
       g.setAttribute("position", new BufferAttribute(t.positions, 3));
       g.setAttribute("normal", new BufferAttribute(t.normals, 3));
       g.setIndex(new BufferAttribute(t.indices, 1));
       const colors = new Float32Array(t.positions.length);
       c.result.trace.forEach((s, i) => {
-        const rgb = c.color === "pd" ? pdColor(s.pd, c.pdMax) : c.color;
+        const flag = flags?.[i];
+        const rgb = flag ? FLAG_COLORS[flag] : c.color === "pd" ? pdColor(s.pd, c.pdMax) : c.color;
         for (let k = 0; k < t.sides; k++) colors.set([rgb[0] / 255, rgb[1] / 255, rgb[2] / 255], (i * t.sides + k) * 3);
       });
       g.setAttribute("color", new BufferAttribute(colors, 3));
@@ -444,6 +502,7 @@ export class Viewer {
         this.curveGroup.add(m);
       }
     }
+    if (curves.some((c) => c.flags)) this.container.dataset.flagged = String(flagged);
     this.requestRender();
   }
 
