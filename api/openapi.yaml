@@ -490,7 +490,7 @@ paths:
       operationId: measureFidelity
       summary: How far the convex model is from the organs' true surfaces along a path
       description: |
-        The fidelity report (docs/model.md, item 12): at every pose of the
+        The fidelity report (docs/fidelity.md): at every pose of the
         path, each organ's model depth (the convex parts' penetration, as a
         plan sees it) beside the probe body's signed distance to the organ's
         true surface, the one the scene was imported from (the mesh, or the

@@ -26,8 +26,9 @@ api::FidelityPath read_path(const Options& o, const Scene& scene) {
   }
   const PlanFiles files = read_plan_files("fidelity", o.result, o.request);
   const std::string request_name = o.request.empty() ? o.result : o.request;
-  const PlanRequest request = validated("plan request '" + request_name + "'",
-                                        [&] { return api::parse_plan_request(files.request, scene); });
+  const PlanRequest request = validated("plan request '" + request_name + "'", [&] {
+    return api::parse_plan_request(files.request, scene);
+  });
   const api::PlanExport plan = validated("result '" + o.result + "'", [&] {
     return api::read_plan_export(files.name, request, files.result, scene, files.pointer);
   });
@@ -80,7 +81,8 @@ int run_fidelity(Arguments& args) {
         const api::FidelityPath path = read_path(o, scene);
         const api::SourceDistances distances(scene, sources);
         if (distances.empty()) {
-          std::fprintf(stderr, "mirsplan fidelity: the manifest '%s' names none of the scene's objects\n",
+          std::fprintf(stderr,
+                       "mirsplan fidelity: the manifest '%s' names none of the scene's objects\n",
                        o.manifest.c_str());
           throw InputError{};
         }

@@ -28,7 +28,8 @@ std::vector<std::string> split(const std::string& list) {
   return items;
 }
 
-api::FidelityPath path_through(const PlanRequest& request, const std::vector<Vec3>& control_points) {
+api::FidelityPath path_through(const PlanRequest& request,
+                               const std::vector<Vec3>& control_points) {
   api::FidelityPath path;
   path.entry_point = request.entry_point;
   path.probe = request.probe;
@@ -68,14 +69,17 @@ struct Tally {
 };
 
 api::json counts_json(const FidelityCounts& c) {
-  return {{"pairs", c.pairs},         {"phantom", c.phantom},
-          {"missed", c.missed},       {"rate", c.rate()},
-          {"max_model_depth", c.max_model_depth}, {"max_true_depth", c.max_true_depth}};
+  return {{"pairs", c.pairs},
+          {"phantom", c.phantom},
+          {"missed", c.missed},
+          {"rate", c.rate()},
+          {"max_model_depth", c.max_model_depth},
+          {"max_true_depth", c.max_true_depth}};
 }
 
 void print_tally(const char* title, const Tally& t, const Scene& scene) {
-  std::printf("%s: %ld poses\n%-18s %8s %8s %7s %8s\n", title, t.poses, "organ", "pairs",
-              "phantom", "missed", "rate");
+  std::printf("%s: %ld poses\n%-18s %8s %8s %7s %8s\n", title, t.poses, "organ", "pairs", "phantom",
+              "missed", "rate");
   for (std::size_t o = 0; o < t.by_object.size(); ++o)
     if (t.by_object[o].pairs > 0)
       std::printf("%-18s %8ld %8ld %7ld %7.2f%%\n", scene.objects()[o].name.c_str(),
@@ -122,17 +126,20 @@ int bench_fidelity(Arguments& args) {
         Tally planned(scene.objects().size()), random_paths(scene.objects().size());
         for (const std::string& request_path : request_paths) {
           const api::json doc = load_document(request_path, "plan request");
-          const PlanRequest request = validated("plan request '" + request_path + "'",
-                                                [&] { return api::parse_plan_request(doc, scene); });
+          const PlanRequest request = validated("plan request '" + request_path + "'", [&] {
+            return api::parse_plan_request(doc, scene);
+          });
           const PlanResult result = plan(scene, request);
           planned.add(api::measure_path_fidelity(scene, distances,
                                                  path_through(request, result.control_points)));
           std::vector<std::vector<Vec3>> controls;
           Random random(static_cast<std::uint64_t>(seed));
-          for (long p = 0; p < paths; ++p) controls.push_back(random_control_points(request, random));
+          for (long p = 0; p < paths; ++p)
+            controls.push_back(random_control_points(request, random));
           std::vector<FidelityReport> reports(controls.size());
           pool.run(static_cast<int>(controls.size()), [&](int i) {
-            reports[i] = api::measure_path_fidelity(scene, distances, path_through(request, controls[i]));
+            reports[i] =
+                api::measure_path_fidelity(scene, distances, path_through(request, controls[i]));
           });
           for (const FidelityReport& r : reports) random_paths.add(r);
           std::fprintf(stderr, "%s: planned (G %.3f) and %ld random paths measured\n",

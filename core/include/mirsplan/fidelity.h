@@ -1,5 +1,5 @@
 // How far the convex model is from the organs it stands for, along a path
-// (issue 28, item 4; docs/model.md, item 12): at every pose, each organ's
+// (issue 28, item 4; docs/fidelity.md): at every pose, each organ's
 // model depth PD_o (paper eq. 3) beside the signed distance of the probe
 // body to the organ's true surface (its source mesh or labelmap), and the
 // poses where they disagree.

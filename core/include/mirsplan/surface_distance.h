@@ -1,6 +1,6 @@
 // The exact signed distance to a closed triangle surface: an organ as its
 // source mesh (or its labelmap's voxel faces) gives it, the truth the
-// fidelity report holds the convex model against (docs/model.md, item 12).
+// fidelity report holds the convex model against (docs/fidelity.md).
 // An AABB tree over the triangles finds the nearest point; its sign is that
 // of the angle-weighted pseudo-normal of the nearest feature (face, edge or
 // vertex; Bærentzen and Aanæs, IEEE TVCG 11(3), 2005), exact for a closed,

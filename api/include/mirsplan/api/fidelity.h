@@ -1,4 +1,4 @@
-// The fidelity report on the wire (issue 28, item 4; docs/model.md, item 12):
+// The fidelity report on the wire (issue 28, item 4; docs/fidelity.md):
 // how far the convex model is from the source surfaces along a path. The
 // import keeps each organ's surface (SourceSurface, in the scene's LPS mm);
 // `mirsplan fidelity` reads them again from the manifest, the server keeps
