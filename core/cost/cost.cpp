@@ -56,13 +56,36 @@ CostFunction::Contact& listed(CostFunction::Contacts& c, int object) {
   return contact;
 }
 
-// A part near the probe and a bound on how deep the probe can be in it:
-// pushing the part's bounding sphere off the probe's axis by that much
-// separates them, so its penetration depth is no more.
+// A part near the probe, and bounds on how deep the probe can be in it: the
+// bounding sphere's orders the parts (the likeliest deepest first, and ties
+// between equally deep parts go as they always went), the tighter one skips them.
 struct Candidate {
   PartRef ref;
+  double sphere_bound;
   double bound;
 };
+
+// Any translation that separates the probe from the part bounds its
+// penetration depth (paper eq. 2). Three are cheap: pushing the part's
+// bounding sphere off the axis (`sphere`), and sliding the probe across its
+// axis, towards or away from the part's centre, until the part's support
+// plane in that direction clears it (the probe reaches at most `radius`
+// across its axis). A bound of 0 or less proves them apart without the exact
+// engine: the many small parts of a tube beside the probe cost two support
+// queries each.
+double depth_bound(const ProbePose& pose, const Part& part, double sphere) {
+  if (sphere <= 0.0) return sphere;
+  const Vec3 off = part.center - pose.entry();
+  Vec3 n = off - off.dot(pose.axis()) * pose.axis();
+  const double norm = n.norm();
+  if (norm < 1e-9 * (1.0 + part.radius)) return sphere;
+  n /= norm;
+  const double across = n.dot(pose.entry());
+  const double towards = across + pose.radius() - n.dot(part.hull.support(-n));
+  if (towards <= 0.0) return towards;  // apart: the usual case, one query
+  const double away = n.dot(part.hull.support(n)) - across + pose.radius();
+  return std::min({sphere, towards, away});
+}
 
 }  // namespace
 
@@ -73,12 +96,14 @@ void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Co
   scene_.broad_phase().visit_near_segment(
       pose.bounds(), pose.entry(), pose.tip(), pose.radius(), [&](const PartRef& ref) {
         const Part& part = objects[ref.object].parts[ref.part];
-        near.push_back({ref, part.radius + pose.radius() - pose.axis_distance(part.center)});
+        const double sphere = part.radius + pose.radius() - pose.axis_distance(part.center);
+        near.push_back({ref, sphere, depth_bound(pose, part, sphere)});
       });
   // The likeliest deepest first: the rest of an object's parts can then
   // often be skipped on their bound alone.
-  std::stable_sort(near.begin(), near.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
+    return a.sphere_bound > b.sphere_bound;
+  });
   for (const Candidate& k : near) {
     Contact& contact = listed(c, k.ref.object);
     if (k.bound <= contact.depth) continue;  // cannot be deeper

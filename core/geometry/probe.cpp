@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <mirsplan/probe.h>
@@ -23,6 +24,31 @@ bool parse_probe_shape(const std::string& name, ProbeShape* shape) {
   return false;
 }
 
+namespace {
+
+// cos and sin of 2πk/n for every prism the spec allows, computed once: a
+// pose is built for every evaluation, and its sines were a tenth of a plan's
+// time on a scene of many small parts. The same expression as before, so the
+// vertices are the same to the bit.
+struct Ring {
+  std::array<double, ProbeSpec::kMaxSides> cos{}, sin{};
+};
+const Ring& ring(int n) {
+  static const std::array<Ring, ProbeSpec::kMaxSides + 1> rings = [] {
+    std::array<Ring, ProbeSpec::kMaxSides + 1> all{};
+    for (int sides = 3; sides <= ProbeSpec::kMaxSides; ++sides)
+      for (int k = 0; k < sides; ++k) {
+        const double angle = 2.0 * M_PI * k / sides;
+        all[sides].cos[k] = std::cos(angle);
+        all[sides].sin[k] = std::sin(angle);
+      }
+    return all;
+  }();
+  return rings[n];
+}
+
+}  // namespace
+
 ProbePose::ProbePose(const ProbeSpec& spec, const Vec3& entry, const Vec3& tip)
     : shape_(spec.shape), radius_(spec.radius), entry_(entry), tip_(tip) {
   const Vec3 along = tip - entry;
@@ -42,10 +68,10 @@ ProbePose::ProbePose(const ProbeSpec& spec, const Vec3& entry, const Vec3& tip)
   switch (shape_) {
     case ProbeShape::prism: {
       const int n = spec.sides;
+      const Ring& unit = ring(n);
       vertex_count_ = 2 * n;
       for (int k = 0; k < n; ++k) {
-        const double angle = 2.0 * M_PI * k / n;
-        const Vec3 offset = radius_ * (std::cos(angle) * u_ + std::sin(angle) * v_);
+        const Vec3 offset = radius_ * (unit.cos[k] * u_ + unit.sin[k] * v_);
         vertices_[k] = entry_ + offset;
         vertices_[n + k] = tip_ + offset;
       }
