@@ -71,8 +71,8 @@ struct Candidate {
 // axis, towards or away from the part's centre, until the part's support
 // plane in that direction clears it (the probe reaches at most `radius`
 // across its axis). A bound of 0 or less proves them apart without the exact
-// engine: the many small parts of a tube beside the probe cost two support
-// queries each.
+// engine: most of a tube's many small parts beside the probe cost one
+// support query each.
 double depth_bound(const ProbePose& pose, const Part& part, double sphere) {
   if (sphere <= 0.0) return sphere;
   const Vec3 off = part.center - pose.entry();

@@ -1,4 +1,3 @@
-
 #include <mirsplan/penetration.h>
 
 #include "engines/engines.h"

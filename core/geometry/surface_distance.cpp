@@ -52,23 +52,24 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : vertices_(mesh.vert
     for (int k = 0; k < 3; ++k) f.edge_normal[k] = edge_sum[edge_key(f.v[k], f.v[(k + 1) % 3])];
   bounds_ = Box::empty();
   for (const Vec3& v : vertices_) bounds_.extend(v);
-  std::vector<Vec3> centroids;
-  centroids.reserve(faces_.size());
-  for (const Face& f : faces_)
-    centroids.push_back((vertices_[f.v[0]] + vertices_[f.v[1]] + vertices_[f.v[2]]) / 3);
   nodes_.reserve(2 * faces_.size() / kLeafFaces + 1);
-  if (!faces_.empty()) build(0, static_cast<int>(faces_.size()), centroids);
+  if (!faces_.empty()) build(0, static_cast<int>(faces_.size()));
 }
 
-// Median split along the centroids' longest extent; the left child follows
-// its parent, so a node needs only its right child's index.
-int SurfaceDistance::build(int first, int count, std::vector<Vec3>& centroids) {
+// Median split of faces_[first, first + count) along their centroids'
+// longest extent, in place; the left child follows its parent, so a node
+// needs only its right child's index.
+int SurfaceDistance::build(int first, int count) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
+  // Three times the centroid: only its order matters.
+  const auto centroid = [&](const Face& f) {
+    return Vec3(vertices_[f.v[0]] + vertices_[f.v[1]] + vertices_[f.v[2]]);
+  };
   Box box = Box::empty(), centres = Box::empty();
   for (int i = first; i < first + count; ++i) {
     for (int v : faces_[i].v) box.extend(vertices_[v]);
-    centres.extend(centroids[i]);
+    centres.extend(centroid(faces_[i]));
   }
   nodes_[index].box = box;
   if (count <= kLeafFaces) {
@@ -79,20 +80,12 @@ int SurfaceDistance::build(int first, int count, std::vector<Vec3>& centroids) {
   int axis = 0;
   centres.extent().maxCoeff(&axis);
   const int half = count / 2;
-  std::vector<int> order(count);
-  for (int i = 0; i < count; ++i) order[i] = first + i;
-  std::nth_element(order.begin(), order.begin() + half, order.end(),
-                   [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
-  std::vector<Face> faces(count);
-  std::vector<Vec3> cents(count);
-  for (int i = 0; i < count; ++i) {
-    faces[i] = faces_[order[i]];
-    cents[i] = centroids[order[i]];
-  }
-  std::copy(faces.begin(), faces.end(), faces_.begin() + first);
-  std::copy(cents.begin(), cents.end(), centroids.begin() + first);
-  build(first, half, centroids);
-  const int right = build(first + half, count - half, centroids);
+  const auto begin = faces_.begin() + first;
+  std::nth_element(begin, begin + half, begin + count, [&](const Face& a, const Face& b) {
+    return centroid(a)[axis] < centroid(b)[axis];
+  });
+  build(first, half);
+  const int right = build(first + half, count - half);
   nodes_[index].right = right;
   return index;
 }

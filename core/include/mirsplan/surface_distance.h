@@ -37,7 +37,7 @@ class SurfaceDistance {
     int first = 0, count = 0;  // a leaf's faces; count 0: an inner node
     int right = 0;             // an inner node's second child (its first is the next node)
   };
-  int build(int first, int count, std::vector<Vec3>& centroids);
+  int build(int first, int count);
   // The point of face f nearest p, and the pseudo-normal of its feature.
   Vec3 nearest(const Face& f, const Vec3& p, Vec3& pseudo_normal) const;
 
