@@ -21,7 +21,9 @@ void check_path_inside(const EvaluateRequest& request, const Box& box, bool defa
     check_inside(points[i], child_pointer(pointer, i), box, default_box, errors);
 }
 
-json counts_to_json(const FidelityCounts& c) {
+}  // namespace
+
+json fidelity_counts_to_json(const FidelityCounts& c) {
   return {{"pairs", c.pairs},
           {"phantom", c.phantom},
           {"missed", c.missed},
@@ -29,8 +31,6 @@ json counts_to_json(const FidelityCounts& c) {
           {"max_model_depth", c.max_model_depth},
           {"max_true_depth", c.max_true_depth}};
 }
-
-}  // namespace
 
 FidelityPath parse_fidelity_path(const json& doc, const Scene& scene,
                                  const std::vector<std::string>& extra_fields) {
@@ -43,17 +43,27 @@ FidelityPath parse_fidelity_path(const json& doc, const Scene& scene,
   if (default_box || read_box(doc["bounding_box"], errors, &box))
     check_path_inside(request, box, default_box, errors);
   errors.throw_if_any();
+  if (!request.use_tips)
+    return fidelity_path_along(request.entry_point, request.probe, request.engine,
+                               request.control_points, request.steps);
   FidelityPath path;
   path.entry_point = request.entry_point;
   path.probe = request.probe;
   path.engine = request.engine;
-  if (request.use_tips) {
-    path.tips = request.tips;
-    path.u.assign(path.tips.size(), std::nullopt);
-    return path;
-  }
-  for (double u : sample_parameters(request.steps)) {
-    path.tips.push_back(bezier_point(request.control_points, u));
+  path.tips = request.tips;
+  path.u.assign(path.tips.size(), std::nullopt);
+  return path;
+}
+
+FidelityPath fidelity_path_along(const Vec3& entry_point, const ProbeSpec& probe,
+                                 const std::string& engine, const std::vector<Vec3>& control_points,
+                                 int steps) {
+  FidelityPath path;
+  path.entry_point = entry_point;
+  path.probe = probe;
+  path.engine = engine;
+  for (double u : sample_parameters(steps)) {
+    path.tips.push_back(bezier_point(control_points, u));
     path.u.push_back(u);
   }
   return path;
@@ -100,7 +110,7 @@ json fidelity_report_to_json(const FidelityReport& report, const Scene& scene,
   json by_object = json::array();
   for (std::size_t o = 0; o < scene.objects().size(); ++o) {
     json entry = {{"name", scene.objects()[o].name}, {"source", sources.by_object()[o] != nullptr}};
-    entry.update(counts_to_json(report.by_object[o]));
+    entry.update(fidelity_counts_to_json(report.by_object[o]));
     by_object.push_back(std::move(entry));
   }
   json trace = json::array();
@@ -119,7 +129,7 @@ json fidelity_report_to_json(const FidelityReport& report, const Scene& scene,
           {"tolerance_mm", options.tolerance},
           {"cutoff_mm", options.cutoff},
           {"poses", report.poses.size()},
-          {"totals", counts_to_json(report.total)},
+          {"totals", fidelity_counts_to_json(report.total)},
           {"by_object", std::move(by_object)},
           {"without_source", sources.without_source(scene)},
           {"trace", std::move(trace)}};

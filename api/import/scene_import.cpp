@@ -383,6 +383,22 @@ SceneImport assemble_import(const ImportManifest& manifest, Decompositions& deco
   return result;
 }
 
+// The first stages of an import, each on what the one before checked, so it
+// stops at the first stage with errors, reporting all of that stage's at once:
+// the files given, read, and turned into surfaces.
+std::vector<Surface> checked_surfaces(const ImportManifest& manifest, const ImportFiles& files,
+                                      std::vector<std::string>& warnings) {
+  ErrorList errors;
+  const std::vector<ManifestFile> named = manifest_files(manifest);
+  check_given_files(named, files, errors);
+  errors.throw_if_any();
+  const std::map<std::string, LoadedFile> loaded = load_files(named, files, errors, warnings);
+  errors.throw_if_any();
+  std::vector<Surface> surfaces = read_surfaces(manifest, loaded, errors, warnings);
+  errors.throw_if_any();
+  return surfaces;
+}
+
 std::vector<SourceSurface> sources_of(const ImportManifest& manifest,
                                       const std::vector<Surface>& surfaces) {
   std::vector<SourceSurface> sources;
@@ -397,35 +413,19 @@ std::vector<SourceSurface> sources_of(const ImportManifest& manifest,
 
 std::vector<SourceSurface> import_sources(const ImportManifest& manifest,
                                           const ImportFiles& files) {
-  ErrorList errors;
-  const std::vector<ManifestFile> named = manifest_files(manifest);
-  check_given_files(named, files, errors);
-  errors.throw_if_any();
   std::vector<std::string> warnings;
-  const std::map<std::string, LoadedFile> loaded = load_files(named, files, errors, warnings);
-  errors.throw_if_any();
-  const std::vector<Surface> surfaces = read_surfaces(manifest, loaded, errors, warnings);
-  errors.throw_if_any();
-  return sources_of(manifest, surfaces);
+  return sources_of(manifest, checked_surfaces(manifest, files, warnings));
 }
 
-// Each stage works on what the one before checked, so the import stops at the
-// first stage with errors, reporting all of that stage's at once.
+// Surfaces, then their decompositions, then the scene: each stage on what the
+// one before checked.
 SceneImport import_scene(const ImportManifest& manifest, const ImportFiles& files,
                          const TaskRunner* runner, const ImportProgress& progress) {
   const auto started = std::chrono::steady_clock::now();
-  ErrorList errors;
-  const std::vector<ManifestFile> named = manifest_files(manifest);
-  check_given_files(named, files, errors);
-  errors.throw_if_any();
-
   std::vector<std::string> warnings;
-  const std::map<std::string, LoadedFile> loaded = load_files(named, files, errors, warnings);
-  errors.throw_if_any();
+  const std::vector<Surface> surfaces = checked_surfaces(manifest, files, warnings);
 
-  const std::vector<Surface> surfaces = read_surfaces(manifest, loaded, errors, warnings);
-  errors.throw_if_any();
-
+  ErrorList errors;
   Decompositions decompositions = decompose_objects(manifest, surfaces, runner, progress);
   check_decompositions(manifest, decompositions, errors);
   errors.throw_if_any();

@@ -50,6 +50,10 @@ FidelityPath parse_fidelity_path(const json& doc, const Scene& scene,
                                  const std::vector<std::string>& extra_fields = {});
 // A finished plan's poses: its trace (read_plan_export) with its request's engine.
 FidelityPath fidelity_path_of_plan(const PlanExport& plan, const std::string& engine);
+// The curve through `control_points` (all degree+1) sampled at `steps` poses.
+FidelityPath fidelity_path_along(const Vec3& entry_point, const ProbeSpec& probe,
+                                 const std::string& engine, const std::vector<Vec3>& control_points,
+                                 int steps);
 
 // The true surfaces by scene object: an object the sources do not name has none.
 class SourceDistances {
@@ -74,5 +78,7 @@ FidelityReport measure_path_fidelity(const Scene& scene, const SourceDistances& 
 //  "max_model_depth", "max_true_depth"}.
 json fidelity_report_to_json(const FidelityReport& report, const Scene& scene,
                              const SourceDistances& sources, const FidelityOptions& options);
+// The counts above: {"pairs", "phantom", "missed", "rate", "max_model_depth", "max_true_depth"}.
+json fidelity_counts_to_json(const FidelityCounts& counts);
 
 }  // namespace mirsplan::api
