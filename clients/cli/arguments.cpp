@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <sstream>
 
 #include "clients/cli/commands.h"
 
@@ -62,6 +63,14 @@ long Arguments::integer(const std::string& name, long fallback, long min, long m
 void Arguments::finish() const {
   for (const auto& [name, value] : options_)
     if (!used_.count(name)) throw UsageError("unknown option --" + name);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator)) parts.push_back(part);
+  return parts;
 }
 
 }  // namespace mirsplan::cli

@@ -73,11 +73,7 @@ int run_fidelity(Arguments& args) {
       },
       [&]() -> int {
         const Scene scene = load_scene(o.scene);
-        const api::ImportManifest manifest = load_manifest(o.manifest);
-        const api::ImportFiles files = read_manifest_files(manifest, o.manifest);
-        const std::vector<api::SourceSurface> sources =
-            validated("import manifest '" + o.manifest + "'",
-                      [&] { return api::import_sources(manifest, files); });
+        const std::vector<api::SourceSurface> sources = load_sources(o.manifest);
         const api::FidelityPath path = read_path(o, scene);
         const api::SourceDistances distances(scene, sources);
         if (distances.empty()) {

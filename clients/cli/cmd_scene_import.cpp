@@ -2,8 +2,6 @@
 // become a scene document (convex parts in LPS millimetres) and a report.
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <sstream>
 
 #include <mirsplan/api/scene_import.h>
 #include <mirsplan/thread_pool.h>

@@ -29,6 +29,9 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+// The pieces of a list such as "a,b,c" between separators, empty ones too.
+std::vector<std::string> split(const std::string& text, char separator);
+
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -55,6 +55,13 @@ api::ImportFiles read_manifest_files(const api::ImportManifest& manifest,
   });
 }
 
+std::vector<api::SourceSurface> load_sources(const std::string& manifest_path) {
+  const api::ImportManifest manifest = load_manifest(manifest_path);
+  const api::ImportFiles files = read_manifest_files(manifest, manifest_path);
+  return validated("import manifest '" + manifest_path + "'",
+                   [&] { return api::import_sources(manifest, files); });
+}
+
 PlanFiles read_plan_files(const std::string& command, const std::string& result_path,
                           const std::string& request_path) {
   const api::json doc = load_document(result_path, "result");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <mirsplan/api/documents.h>
 #include <mirsplan/api/scene_import.h>
@@ -16,6 +17,9 @@ api::ImportManifest load_manifest(const std::string& path);
 // `manifest_path`); a missing one is an error at the field that names it.
 api::ImportFiles read_manifest_files(const api::ImportManifest& manifest,
                                      const std::string& manifest_path);
+
+// The organs' true surfaces the manifest at `path` names (api::import_sources).
+std::vector<api::SourceSurface> load_sources(const std::string& manifest_path);
 
 struct PlanFiles {
   std::string name;  // the plan id, or the result file's stem

@@ -5,10 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include <mirsplan/api/fidelity.h>
-#include <mirsplan/bezier.h>
 #include <mirsplan/random.h>
 #include <mirsplan/thread_pool.h>
 
@@ -20,25 +18,10 @@
 namespace mirsplan::cli {
 namespace {
 
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> items;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
-
 api::FidelityPath path_through(const PlanRequest& request,
                                const std::vector<Vec3>& control_points) {
-  api::FidelityPath path;
-  path.entry_point = request.entry_point;
-  path.probe = request.probe;
-  path.engine = request.engine;
-  for (double u : sample_parameters(request.steps)) {
-    path.tips.push_back(bezier_point(control_points, u));
-    path.u.push_back(u);
-  }
-  return path;
+  return api::fidelity_path_along(request.entry_point, request.probe, request.engine,
+                                  control_points, request.steps);
 }
 
 std::vector<Vec3> random_control_points(const PlanRequest& request, Random& random) {
@@ -68,15 +51,6 @@ struct Tally {
   void add(const Tally& t) { add(t.by_object, t.total, t.poses); }
 };
 
-api::json counts_json(const FidelityCounts& c) {
-  return {{"pairs", c.pairs},
-          {"phantom", c.phantom},
-          {"missed", c.missed},
-          {"rate", c.rate()},
-          {"max_model_depth", c.max_model_depth},
-          {"max_true_depth", c.max_true_depth}};
-}
-
 void print_tally(const char* title, const Tally& t, const Scene& scene) {
   std::printf("%s: %ld poses\n%-18s %8s %8s %7s %8s\n", title, t.poses, "organ", "pairs", "phantom",
               "missed", "rate");
@@ -92,8 +66,10 @@ void print_tally(const char* title, const Tally& t, const Scene& scene) {
 api::json tally_json(const Tally& t, const Scene& scene) {
   api::json by_object = api::json::object();
   for (std::size_t o = 0; o < t.by_object.size(); ++o)
-    by_object[scene.objects()[o].name] = counts_json(t.by_object[o]);
-  return {{"poses", t.poses}, {"totals", counts_json(t.total)}, {"by_object", by_object}};
+    by_object[scene.objects()[o].name] = api::fidelity_counts_to_json(t.by_object[o]);
+  return {{"poses", t.poses},
+          {"totals", api::fidelity_counts_to_json(t.total)},
+          {"by_object", by_object}};
 }
 
 }  // namespace
@@ -108,7 +84,7 @@ int bench_fidelity(Arguments& args) {
       [&] {
         manifest_path = args.required("manifest");
         scene_path = args.required("scene");
-        request_paths = split(args.required("requests"));
+        request_paths = split(args.required("requests"), ',');
         paths = args.integer("paths", 500, 0, 100000);
         seed = args.integer("seed", 1, 0, 1L << 40);
         as_json = args.flag("json");
@@ -117,11 +93,7 @@ int bench_fidelity(Arguments& args) {
       [&]() -> int {
         const auto started = std::chrono::steady_clock::now();
         const Scene scene = load_scene(scene_path);
-        const api::ImportManifest manifest = load_manifest(manifest_path);
-        const api::ImportFiles files = read_manifest_files(manifest, manifest_path);
-        const auto sources = validated("import manifest '" + manifest_path + "'",
-                                       [&] { return api::import_sources(manifest, files); });
-        const api::SourceDistances distances(scene, sources);
+        const api::SourceDistances distances(scene, load_sources(manifest_path));
         const ThreadPool pool(hardware_threads());
         Tally planned(scene.objects().size()), random_paths(scene.objects().size());
         for (const std::string& request_path : request_paths) {

@@ -1,20 +1,11 @@
 #include "clients/cli/bench/method_spec.h"
 
 #include <cstdlib>
-#include <sstream>
 
 #include "clients/cli/commands.h"
 
 namespace mirsplan::cli {
 namespace {
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, separator)) parts.push_back(part);
-  return parts;
-}
 
 double number(const std::string& key, const std::string& value, double min, double max) {
   char* end = nullptr;
