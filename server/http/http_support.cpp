@@ -60,6 +60,17 @@ void send_validation_problem(httplib::Response& res, const api::ValidationError&
                std::to_string(e.errors().size()) + " error(s); see errors", e.errors());
 }
 
+void scene_not_found(httplib::Response& res, const std::string& id) {
+  send_problem(res, 404, "not-found", "Not found", "no scene with id '" + id + "'");
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+std::string ms_text(double ms) { return std::to_string(static_cast<long>(ms + 0.5)) + " ms"; }
+
 std::string media_type(const httplib::Request& req) {
   const std::string type = req.get_header_value("Content-Type");
   return squeezed_lower(type.substr(0, type.find(';')));

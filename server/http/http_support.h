@@ -2,6 +2,7 @@
 // and the helpers that write JSON and problem+json answers.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,14 @@ void send_problem(httplib::Response& res, int status, const std::string& kind,
                   const std::string& title, const std::string& detail,
                   const std::vector<api::FieldError>& errors = {});
 void send_validation_problem(httplib::Response& res, const api::ValidationError& e);
+
+// A scene's path (its id the first match) and the 404 for an id no scene has.
+constexpr const char* kScenePath = R"(/v1/scenes/(sc_[0-9a-f]{32}))";
+void scene_not_found(httplib::Response& res, const std::string& id);
+
+// Milliseconds since `start`, and as a log line writes them ("12 ms").
+double ms_since(std::chrono::steady_clock::time_point start);
+std::string ms_text(double ms);
 
 // Reads the body into req.body (a multipart one into req.files) through
 // httplib's content reader, refusing it with 413 as soon as it passes

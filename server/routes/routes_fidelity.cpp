@@ -15,12 +15,6 @@
 namespace mirsplan::server {
 namespace {
 
-constexpr const char* kScene = R"(/v1/scenes/(sc_[0-9a-f]{32}))";
-
-void scene_not_found(httplib::Response& res, const std::string& id) {
-  send_problem(res, 404, "not-found", "Not found", "no scene with id '" + id + "'");
-}
-
 // The scene's stored sources text; nullopt once a 404 or 409 is written.
 std::optional<std::string> stored_sources(Services& s, const std::string& id,
                                           httplib::Response& res) {
@@ -93,11 +87,6 @@ std::optional<api::FidelityPath> plan_path(Services& s, const std::string& scene
   return stored_plan_path(plan, scene);
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 // In the request's thread, as an import is: the plan workers' pool is not
 // shared, so a fidelity report never delays a plan's tasks.
 void fidelity_on_scene(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -125,7 +114,7 @@ void fidelity_on_scene(Services& s, const httplib::Request& req, httplib::Respon
   body["scene_id"] = id;
   if (by_plan) body["plan_id"] = (*doc)["plan_id"];
   log_info("scene " + id + " fidelity: " + std::to_string(path->tips.size()) + " poses in " +
-           std::to_string(static_cast<long>(ms_since(start) + 0.5)) + " ms");
+           ms_text(ms_since(start)));
   send_json(res, 200, body);
 }
 
@@ -142,10 +131,10 @@ std::vector<Route> fidelity_routes(Services& s) {
   using R = const httplib::Request&;
   using W = httplib::Response&;
   return {
-      {std::string(kScene) + "/fidelity",
+      {std::string(kScenePath) + "/fidelity",
        "/v1/scenes/{id}/fidelity",
        {{"POST", [&s](R req, W res) { fidelity_on_scene(s, req, res); }}}},
-      {std::string(kScene) + "/sources",
+      {std::string(kScenePath) + "/sources",
        "/v1/scenes/{id}/sources",
        {{"GET", [&s](R req, W res) { get_sources(s, req, res); }}}},
   };

@@ -13,19 +13,6 @@
 namespace mirsplan::server {
 namespace {
 
-constexpr const char* kScene = R"(/v1/scenes/(sc_[0-9a-f]{32}))";
-
-void scene_not_found(httplib::Response& res, const std::string& id) {
-  send_problem(res, 404, "not-found", "Not found", "no scene with id '" + id + "'");
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-std::string ms_text(double ms) { return std::to_string(static_cast<long>(ms + 0.5)) + " ms"; }
-
 // A valid document is read straight from the text (read_valid_scene_text);
 // anything else goes through the JSON tree, which names every error. The
 // hulls are built on the plan workers' pool. The log line says where the
@@ -156,14 +143,14 @@ std::vector<Route> scene_routes(Services& s) {
        "/v1/scenes",
        {{"POST", [&s](R req, W res) { create_scene(s, req, res); }},
         {"GET", [&s](R req, W res) { list_scenes(s, req, res); }}}},
-      {kScene,
+      {kScenePath,
        "/v1/scenes/{id}",
        {{"GET", [&s](R req, W res) { get_scene(s, req, res); }},
         {"DELETE", [&s](R req, W res) { delete_scene(s, req, res); }}}},
-      {std::string(kScene) + "/geometry",
+      {std::string(kScenePath) + "/geometry",
        "/v1/scenes/{id}/geometry",
        {{"GET", [&s](R req, W res) { get_geometry(s, req, res); }}}},
-      {std::string(kScene) + "/evaluate",
+      {std::string(kScenePath) + "/evaluate",
        "/v1/scenes/{id}/evaluate",
        {{"POST", [&s](R req, W res) { evaluate_on_scene(s, req, res); }}}},
   };
