@@ -87,6 +87,16 @@ double depth_bound(const ProbePose& pose, const Part& part, double sphere) {
   return std::min({sphere, towards, away});
 }
 
+// The likeliest deepest first, so the rest of an object's parts can often be
+// skipped on their bound alone; ties keep the order found. The list is a few
+// parts long: inserting in place beats a stable sort, which allocates a
+// buffer on every call.
+void insert_in_order(std::vector<Candidate>& near, const Candidate& k) {
+  auto at = near.end();
+  while (at != near.begin() && (at - 1)->sphere_bound < k.sphere_bound) --at;
+  near.insert(at, k);
+}
+
 }  // namespace
 
 void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Contacts& c) const {
@@ -97,13 +107,8 @@ void CostFunction::find_contacts(const ProbePose& pose, double safety_margin, Co
       pose.bounds(), pose.entry(), pose.tip(), pose.radius(), [&](const PartRef& ref) {
         const Part& part = objects[ref.object].parts[ref.part];
         const double sphere = part.radius + pose.radius() - pose.axis_distance(part.center);
-        near.push_back({ref, sphere, depth_bound(pose, part, sphere)});
+        insert_in_order(near, {ref, sphere, depth_bound(pose, part, sphere)});
       });
-  // The likeliest deepest first: the rest of an object's parts can then
-  // often be skipped on their bound alone.
-  std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
-    return a.sphere_bound > b.sphere_bound;
-  });
   for (const Candidate& k : near) {
     Contact& contact = listed(c, k.ref.object);
     if (k.bound <= contact.depth) continue;  // cannot be deeper
