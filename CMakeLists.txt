@@ -70,6 +70,7 @@ find_package(NLopt 2.7 REQUIRED)  # libnlopt-dev ships NLoptConfig.cmake
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
 # nifticlib (libnifti2-dev): Debian's NIFTIConfig.cmake names lib/ instead of
 # lib/x86_64-linux-gnu and tools that are not installed, so it cannot be used;
 # the header and the two libraries are found directly.

@@ -11,6 +11,7 @@
 #   import/            mesh and NIfTI files -> TriangleMesh, Labelmap (its own target:
 #                      nifticlib and zlib stay out of the core)
 #   synthetic/         the synthetic abdomen generator (its own target)
+#   tissue/            the tissue check: mass-spring lattices in Bullet (its own target)
 #   thread_pool/       a TaskRunner with threads (its own target: the core has none)
 # The core has no JSON, no HTTP, no logging, no threads: value types in, value
 # types out. Private headers are included relative to this folder
@@ -102,6 +103,19 @@ add_library(mirsplan::synthetic ALIAS mirsplan_synthetic)
 set_target_properties(mirsplan_synthetic PROPERTIES EXPORT_NAME synthetic)
 target_include_directories(mirsplan_synthetic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mirsplan_synthetic PUBLIC mirsplan_core)
+
+# The tissue check (tissue/simulate.h): mass-spring lattices relaxed in Bullet's
+# deformable world. Its own target: Bullet (double precision) stays out of
+# the core, and only what simulates links it.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+add_library(mirsplan_tissue
+  tissue/mass_spring.cpp
+  tissue/part_lattice.cpp
+  tissue/simulate.cpp)
+add_library(mirsplan::tissue ALIAS mirsplan_tissue)
+set_target_properties(mirsplan_tissue PROPERTIES EXPORT_NAME tissue)
+target_include_directories(mirsplan_tissue PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mirsplan_tissue PUBLIC mirsplan_core PRIVATE PkgConfig::BULLET Qhull::qhull_r)
 
 add_library(mirsplan_thread_pool thread_pool/thread_pool.cpp)
 add_library(mirsplan::thread_pool ALIAS mirsplan_thread_pool)

@@ -8,7 +8,7 @@ packages=(
   cmake g++ make pkg-config ccache
   libeigen3-dev libccd-dev libqhull-dev libnlopt-dev nlohmann-json3-dev
   libcpp-httplib-dev libspdlog-dev libsqlite3-dev libpq-dev libssl-dev
-  libnifti2-dev zlib1g-dev
+  libnifti2-dev zlib1g-dev libbullet-dev
   nodejs
 )
 # The test suites' packages are listed in docker/test-packages.txt;

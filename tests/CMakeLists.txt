@@ -32,7 +32,7 @@ endfunction()
 
 mirsplan_layer_tests(core core)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(core_tests PRIVATE mirsplan::thread_pool mirsplan::import)
+target_link_libraries(core_tests PRIVATE mirsplan::thread_pool mirsplan::import mirsplan::tissue)
 # The NIfTI tests write their fixtures with nifticlib's header structs and zlib.
 target_include_directories(core_tests PRIVATE ${NIFTI_INCLUDE_DIR})
 target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
