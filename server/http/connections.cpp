@@ -50,14 +50,22 @@ httplib::TaskQueue* Connections::new_task_queue() {
     std::lock_guard lock(mutex_);
     stopping_ = false;
   }
-  while (threads_.size() < thread_count_) threads_.emplace_back([this] { run_thread(); });
+  // A thread counts as free from its start, not from when it first waits: a
+  // connection that arrives while the threads are still starting must not
+  // close an idle one for room it already has.
+  while (threads_.size() < thread_count_) {
+    {
+      std::lock_guard lock(mutex_);
+      ++free_threads_;
+    }
+    threads_.emplace_back([this] { run_thread(); });
+  }
   return new Queue(*this);
 }
 
 void Connections::run_thread() {
   std::unique_lock lock(mutex_);
-  for (;;) {
-    ++free_threads_;
+  for (;;) {  // free (counted in free_threads_) until it takes a job
     wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
     --free_threads_;
     // Connections accepted before the stop still run: httplib ends them at once.
@@ -72,6 +80,7 @@ void Connections::run_thread() {
     if (room_pending_ > 0) --room_pending_;
     // A request whose answer was never logged (httplib gave up on it).
     release_busy();
+    ++free_threads_;
   }
 }
 
