@@ -75,6 +75,13 @@ MassSpringBody::MassSpringBody(const SpringNetwork& network)
   body.updateConstants();
   body.m_bUpdateRtCst = false;
   for (int i = 0; i < n; ++i) inverse_masses_.push_back(body.m_nodes[i].m_im);
+  node_spring_offsets_.assign(n + 1, 0);
+  for (const auto& s : springs_) ++node_spring_offsets_[s[0] + 1], ++node_spring_offsets_[s[1] + 1];
+  for (int i = 0; i < n; ++i) node_spring_offsets_[i + 1] += node_spring_offsets_[i];
+  node_springs_.resize(node_spring_offsets_[n]);
+  std::vector<int> next(node_spring_offsets_.begin(), node_spring_offsets_.end() - 1);
+  for (std::size_t k = 0; k < springs_.size(); ++k)
+    for (int end : springs_[k]) node_springs_[next[end]++] = static_cast<int>(k);
   world_->world->addSoftBody(&body);
   world_->springs = std::make_unique<btDeformableMassSpringForce>(stiffness_, 0.0, true);
   world_->world->addForce(&body, world_->springs.get());
@@ -126,11 +133,15 @@ double MassSpringBody::residual() const {
     if (!held(i)) worst = std::max(worst, f[i].norm());
   return worst;
 }
+double MassSpringBody::length(std::size_t spring) const {
+  return (position(springs_[spring][0]) - position(springs_[spring][1])).norm();
+}
+
 Vec3 MassSpringBody::spring_force(int node) const {
   Vec3 f = Vec3::Zero();
-  for (std::size_t k = 0; k < springs_.size(); ++k) {
+  for (int i = node_spring_offsets_[node]; i < node_spring_offsets_[node + 1]; ++i) {
+    const int k = node_springs_[i];
     const auto& s = springs_[k];
-    if (s[0] != node && s[1] != node) continue;
     const int other = s[0] == node ? s[1] : s[0];
     const Vec3 d = position(other) - position(node);
     const double length = d.norm();
@@ -142,8 +153,7 @@ Vec3 MassSpringBody::spring_force(int node) const {
 double MassSpringBody::elastic_energy() const {
   double e = 0;
   for (std::size_t k = 0; k < springs_.size(); ++k) {
-    const double stretch =
-        (position(springs_[k][0]) - position(springs_[k][1])).norm() - rest_lengths_[k];
+    const double stretch = length(k) - rest_lengths_[k];
     e += 0.5 * stiffness_ * stretch * stretch;
   }
   return e;
@@ -151,10 +161,8 @@ double MassSpringBody::elastic_energy() const {
 
 double MassSpringBody::max_strain() const {
   double strain = 0;
-  for (std::size_t k = 0; k < springs_.size(); ++k) {
-    const double l = (position(springs_[k][0]) - position(springs_[k][1])).norm();
-    strain = std::max(strain, std::abs(l - rest_lengths_[k]) / rest_lengths_[k]);
-  }
+  for (std::size_t k = 0; k < springs_.size(); ++k)
+    strain = std::max(strain, std::abs(length(k) - rest_lengths_[k]) / rest_lengths_[k]);
   return strain;
 }
 

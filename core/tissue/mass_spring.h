@@ -3,8 +3,9 @@
 // Nodes may be held at given positions (the probe's contact and the anchors);
 // the rest settle where the springs' forces balance. Only the equilibrium is
 // sought, so the masses are not the tissue's: each node gets the mass that
-// keeps Bullet's explicit step stable (dynamic relaxation with mass scaling
-// and kinetic damping: Day 1965, Underwood 1983). Units are SI: metres,
+// keeps Bullet's explicit step stable (dynamic relaxation with mass scaling:
+// Day 1965, Underwood 1983), and a share of every velocity is taken away after
+// each step (viscous damping). Units are SI: metres,
 // newtons, joules. Bullet stays behind this header.
 #pragma once
 
@@ -46,9 +47,8 @@ class MassSpringBody {
   void release(int node);
   bool held(int node) const;
 
-  // Steps from the current positions (a warm start) until the free nodes are
-  // in equilibrium; every velocity is zeroed whenever the kinetic energy
-  // passes a peak (kinetic damping).
+  // Steps from the current positions (a warm start), from rest, until the
+  // free nodes are in equilibrium.
   RelaxReport relax(const RelaxOptions& options);
 
   int node_count() const;
@@ -64,9 +64,13 @@ class MassSpringBody {
   std::unique_ptr<World> world_;
   std::vector<std::array<int, 2>> springs_;
   std::vector<double> rest_lengths_;
+  // The springs at node i, by index: node_springs_[node_spring_offsets_[i] ..
+  // node_spring_offsets_[i + 1]), so a node's force reads only its own.
+  std::vector<int> node_spring_offsets_, node_springs_;
   std::vector<double> inverse_masses_;
   double stiffness_;
   double residual() const;
+  double length(std::size_t spring) const;  // current, m
 };
 
 }  // namespace mirsplan

@@ -24,7 +24,7 @@ struct TissueOptions {
   // the entry point to the part's centre, at its far end.
   double anchor_share = 0.1;
   double tolerance = 1e-6;  // N: a pose is relaxed once no free node feels more
-  int max_steps = 200000;   // relaxation steps a pose at most
+  int max_steps = 200000;   // steps of one relaxation at most (a pose has up to 20 a part)
 };
 
 struct ObjectLoad {
