@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 #include <mirsplan/api/fidelity.h>
 #include <mirsplan/random.h>
@@ -84,7 +85,9 @@ int bench_fidelity(Arguments& args) {
       [&] {
         manifest_path = args.required("manifest");
         scene_path = args.required("scene");
-        request_paths = split(args.required("requests"), ',');
+        // Empty items ("a.json,,b.json", a trailing comma) are skipped.
+        for (std::string& path : split(args.required("requests"), ','))
+          if (!path.empty()) request_paths.push_back(std::move(path));
         paths = args.integer("paths", 500, 0, 100000);
         seed = args.integer("seed", 1, 0, 1L << 40);
         as_json = args.flag("json");
